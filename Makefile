@@ -1,0 +1,108 @@
+# qcsg - one non-recursive Makefile.
+#   make            the qcsg binary (build/qcsg)
+#   make test       unit tests (Criterion) and script tests through the real binary
+#   make check      the same tests under ASan + UBSan (build/asan/)
+#   make demo       the default example (examples/logo.scad)
+#   make bench      benchmarks side by side with OpenSCAD / POV-Ray
+#   make deps       install what building and testing need (Debian; idempotent, quiet)
+#   make install PREFIX=/usr/local
+#   make clean
+#
+# Module boundaries are enforced by include paths: csg/ sees only itself, lang/ sees csg/,
+# render/ sees csg/, and only cli/ sees all three.  A forbidden #include fails to compile.
+
+CC ?= cc
+PREFIX ?= /usr/local
+BUILD ?= build
+OPT ?= -O2 -g
+SAN ?=
+WARN := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+        -Wdouble-promotion -Wundef -Wwrite-strings -Werror
+CPPFLAGS_ALL := -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
+CFLAGS_ALL := $(WARN) $(OPT) $(SAN) $(CPPFLAGS_ALL) -MMD -MP $(CFLAGS)
+LDLIBS_ALL := -lm -lpthread $(LDLIBS)
+
+INC_csg    := -Icsg
+INC_lang   := -Ilang -Icsg
+INC_render := -Irender -Icsg
+INC_cli    := -Icli -Ilang -Icsg -Irender
+INC_tests  := -Itests/unit -Ilang -Icsg -Irender
+
+csg_SRC    := $(wildcard csg/*.c)
+lang_SRC   := $(wildcard lang/*.c)
+render_SRC := $(wildcard render/*.c)
+cli_SRC    := $(wildcard cli/*.c)
+unit_SRC   := $(wildcard tests/unit/*.c)
+
+obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
+LIB_OBJ := $(call obj,$(csg_SRC) $(lang_SRC) $(render_SRC))
+CLI_OBJ := $(call obj,$(cli_SRC))
+UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
+
+.PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts
+all: $(BUILD)/qcsg
+
+$(BUILD)/csg/%.o: csg/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(INC_csg) -c $< -o $@
+$(BUILD)/lang/%.o: lang/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(INC_lang) -c $< -o $@
+$(BUILD)/render/%.o: render/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(INC_render) -c $< -o $@
+$(BUILD)/cli/%.o: cli/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(INC_cli) -c $< -o $@
+$(BUILD)/tests/%.o: tests/unit/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(INC_tests) -c $< -o $@
+
+$(BUILD)/libqcsg.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/qcsg: $(CLI_OBJ) $(BUILD)/libqcsg.a
+	$(CC) $(OPT) $(SAN) $^ $(LDLIBS_ALL) -o $@
+
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libqcsg.a
+	$(CC) $(OPT) $(SAN) $^ -lcriterion $(LDLIBS_ALL) -o $@
+
+# Sources must not reach across modules with relative paths either.
+depcheck:
+	@! grep -nE '#include *"\.\./' csg/*.c csg/*.h lang/*.c lang/*.h cli/*.c \
+	    $(wildcard render/*.c render/*.h) || { echo "relative include across modules"; exit 1; }
+	@! grep -nE '#include *"(lang|render|interp|lexer|ast)\.h"' csg/*.c csg/*.h || \
+	    { echo "csg/ must depend on nothing"; exit 1; }
+
+test-unit: $(UNIT_BIN)
+	@for t in $(UNIT_BIN); do $$t --jobs 2 || exit 1; done
+
+test-scripts: $(BUILD)/qcsg
+	@QCSG=$(BUILD)/qcsg tests/run-scripts.sh tests/lang tests/errors
+
+test: depcheck all test-unit test-scripts
+
+check:
+	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \
+	    SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" test
+
+demo: all
+	$(BUILD)/qcsg check examples/logo.scad
+	$(BUILD)/qcsg dump examples/logo.scad -o build/logo.csg
+	@echo "wrote build/logo.csg (the evaluated tree; images arrive with the renderer)"
+
+bench: all
+	@bench/run.sh
+
+deps:
+	@tools/deps.sh
+
+install: $(BUILD)/qcsg
+	install -d $(DESTDIR)$(PREFIX)/bin
+	install -m 755 $(BUILD)/qcsg $(DESTDIR)$(PREFIX)/bin/qcsg
+
+clean:
+	rm -rf build
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,174 @@
+/* csg.h - the public face of the geometry module: memory, arenas and the scene model.
+ *
+ * The scene model is plain data: a tree of CsgNode over primitives, transforms and
+ * materials, plus the camera, lights and background.  It is the only thing that crosses
+ * from lang/ (which builds it) to render/ (which draws it).  csg/ depends on libc and libm.
+ */
+#ifndef QCSG_CSG_H
+#define QCSG_CSG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* ---- Memory ------------------------------------------------------------------------------ */
+
+/* All heap traffic of qcsg goes through csg_mem_realloc, so counting, limits and failure
+ * injection have one home.  A CsgMem counts the live bytes of one owner against a limit. */
+typedef struct CsgMem {
+    size_t used;  /* live bytes allocated through this counter */
+    size_t peak;  /* highest value of used */
+    size_t limit; /* 0: no limit; otherwise allocations that would pass it fail */
+} CsgMem;
+
+/* Resizes p from old_size to new_size bytes (p NULL: allocate; new_size 0: free, returns NULL).
+ * Returns NULL when the system is out of memory or the limit would be passed; p is then
+ * untouched and still owned by the caller.  m may be NULL (no counting). */
+void *csg_mem_realloc(CsgMem *m, void *p, size_t old_size, size_t new_size);
+void csg_mem_free(CsgMem *m, void *p, size_t size);
+
+/* A bump allocator: blocks chained together, freed all at once. */
+typedef struct CsgArenaBlock CsgArenaBlock;
+typedef struct CsgArena {
+    CsgMem *mem;          /* counter charged for the blocks */
+    CsgArenaBlock *head;  /* newest block first */
+    size_t bytes;         /* total bytes handed out */
+} CsgArena;
+
+void csg_arena_init(CsgArena *a, CsgMem *mem);
+/* Returns size bytes aligned for any type, zeroed; NULL when out of memory. */
+void *csg_arena_alloc(CsgArena *a, size_t size);
+/* Copies n bytes of s and appends a NUL; NULL when out of memory. */
+char *csg_arena_strndup(CsgArena *a, const char *s, size_t n);
+void csg_arena_fini(CsgArena *a);
+
+/* ---- Linear algebra ------------------------------------------------------------------------ */
+
+typedef struct { double x, y, z; } CsgVec3;
+/* A 4x4 affine matrix, row-major, column-vector convention: p' = M p. */
+typedef struct { double m[4][4]; } CsgMat4;
+
+void csg_mat4_identity(CsgMat4 *out);
+/* out = a * b; out may alias a or b. */
+void csg_mat4_mul(const CsgMat4 *a, const CsgMat4 *b, CsgMat4 *out);
+
+/* ---- The scene model --------------------------------------------------------------------- */
+
+/* Node kinds.  ORDER CsgKind: keep csg_kind_name's table in scene.c in this order. */
+typedef enum CsgKind {
+    /* operations over children */
+    CSG_GROUP,        /* implicit union: a block, a loop, a module call */
+    CSG_UNION,
+    CSG_DIFFERENCE,   /* first child minus all the others */
+    CSG_INTERSECTION,
+    CSG_TRANSFORM,    /* children under an affine matrix */
+    CSG_MATERIAL,     /* children painted with a colour and a finish */
+    CSG_RESIZE,       /* children fitted to a size; resolved by the kernel */
+    /* solids */
+    CSG_CUBE,         /* box [0,size] or centred */
+    CSG_SPHERE,
+    CSG_CYLINDER,     /* frustum along +z; also cones and open tubes */
+    CSG_POLYHEDRON,
+    CSG_ELLIPSOID,
+    CSG_PARABOLOID,
+    CSG_HYPERBOLOID,
+    CSG_PLANE,        /* half-space n.p <= d */
+    CSG_QUADRIC,      /* general quadric, negative inside */
+    CSG_KIND_COUNT
+} CsgKind;
+
+/* Modifier flags kept from the script (OpenSCAD's # and %). */
+enum { CSG_FLAG_HIGHLIGHT = 1, CSG_FLAG_BACKGROUND = 2 };
+
+/* Fragment settings of OpenSCAD primitives: kept for the .csg dump, facet nothing. */
+typedef struct CsgFrag { double fn, fa, fs; } CsgFrag;
+
+/* The finish terms of POV-Ray 3.7; a term is used only when its bit is set in CsgMaterial.set. */
+enum {
+    CSG_MAT_COLOR = 1 << 0, CSG_MAT_AMBIENT = 1 << 1, CSG_MAT_DIFFUSE = 1 << 2,
+    CSG_MAT_BRILLIANCE = 1 << 3, CSG_MAT_PHONG = 1 << 4, CSG_MAT_PHONG_SIZE = 1 << 5,
+    CSG_MAT_SPECULAR = 1 << 6, CSG_MAT_ROUGHNESS = 1 << 7, CSG_MAT_METALLIC = 1 << 8,
+    CSG_MAT_REFLECTION = 1 << 9
+};
+typedef struct CsgMaterial {
+    unsigned set;        /* CSG_MAT_* bits of the terms given */
+    double color[4];     /* linear rgba in 0..1; -1 in rgb means "unset" (scheme colour) */
+    double ambient, diffuse, brilliance, phong, phong_size, specular, roughness, metallic;
+    double reflection;
+    bool is_color;       /* written as color() (true) or material() (false) */
+} CsgMaterial;
+
+typedef struct CsgNode CsgNode;
+struct CsgNode {
+    CsgKind kind;
+    unsigned flags;        /* CSG_FLAG_* */
+    uint32_t line;         /* source line of the instantiation, for messages; 0 unknown */
+    size_t count;          /* children */
+    CsgNode **children;
+    union {
+        const char *label;    /* CSG_GROUP: the operation as written (render, hull), or NULL */
+        const CsgMat4 *matrix;                              /* CSG_TRANSFORM */
+        const CsgMaterial *material;                        /* CSG_MATERIAL */
+        struct { double size[3]; double autosz[3]; } resize; /* CSG_RESIZE */
+        struct { double size[3]; bool center; } cube;
+        struct { double r; CsgFrag frag; } sphere;
+        struct { double h, r1, r2; bool center, open; CsgFrag frag; } cylinder;
+        struct {
+            const double *points;     /* 3 per point */
+            size_t npoints;
+            const uint32_t *indices;  /* all faces' point indices, concatenated */
+            const uint32_t *face_start; /* nfaces+1 offsets into indices */
+            size_t nfaces;
+            double convexity;
+        } poly;
+        struct { double r[3]; } ellipsoid;
+        struct { double r, h; bool bounded; } paraboloid;
+        struct { double r, c, h; int sheets; bool center, bounded; } hyperboloid;
+        struct { double n[3]; double d; } plane;
+        struct { double coef[10]; } quadric;  /* A..J of Ax2+By2+Cz2+Dxy+Exz+Fyz+Gx+Hy+Iz+J */
+    } u;
+};
+
+typedef enum { CSG_CAMERA_PERSPECTIVE, CSG_CAMERA_ORTHOGRAPHIC } CsgCameraKind;
+typedef struct CsgCamera {
+    CsgCameraKind kind;
+    double eye[3], look_at[3], up[3];
+    double fov;            /* degrees, vertical for perspective; ortho: view height if > 0 */
+} CsgCamera;
+
+typedef enum { CSG_LIGHT_POINT, CSG_LIGHT_DIRECTIONAL } CsgLightKind;
+typedef struct CsgLight {
+    CsgLightKind kind;
+    double position[3];    /* point: location; directional: where the light comes from */
+    double color[3];
+    bool shadowless;
+    double fade_distance;  /* 0: no fading */
+    double fade_power;
+} CsgLight;
+
+/* The evaluated scene.  Every pointer in it points into arena. */
+typedef struct CsgScene {
+    CsgArena arena;
+    size_t count;          /* top-level objects */
+    CsgNode **roots;
+    bool has_camera;
+    CsgCamera camera;
+    size_t nlights;
+    CsgLight *lights;
+    bool has_background;
+    double background[3];
+    size_t primitives;     /* solids in the tree (for statistics and limits) */
+} CsgScene;
+
+/* Returns a new empty scene whose arena charges mem, or NULL when out of memory. */
+CsgScene *csg_scene_new(CsgMem *mem);
+/* Frees the scene and everything in its arena; NULL is a no-op. */
+void csg_scene_free(CsgScene *s);
+/* Returns a zeroed node of kind k in the scene's arena, or NULL when out of memory. */
+CsgNode *csg_node_new(CsgScene *s, CsgKind k);
+/* The OpenSCAD/qcsg name of a kind ("cube", "group", ...): static storage. */
+const char *csg_kind_name(CsgKind k);
+/* True for the solid kinds (CSG_CUBE .. CSG_QUADRIC). */
+bool csg_kind_is_solid(CsgKind k);
+
+#endif

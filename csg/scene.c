@@ -1,0 +1,72 @@
+/* scene.c - the scene model: nodes allocated in the scene's arena, kind names, matrices.
+ * lang/ fills a CsgScene; render/ and the exporters read it. */
+#include "csg.h"
+
+#include <string.h>
+
+/* ORDER CsgKind */
+static const char *const kind_names[CSG_KIND_COUNT] = {
+    "group", "union", "difference", "intersection", "multmatrix", "color", "resize",
+    "cube", "sphere", "cylinder", "polyhedron", "ellipsoid", "paraboloid", "hyperboloid",
+    "plane", "quadric",
+};
+
+const char *csg_kind_name(CsgKind k)
+{
+    return (unsigned)k < CSG_KIND_COUNT ? kind_names[k] : "?";
+}
+
+bool csg_kind_is_solid(CsgKind k)
+{
+    return k >= CSG_CUBE && k < CSG_KIND_COUNT;
+}
+
+CsgScene *csg_scene_new(CsgMem *mem)
+{
+    CsgScene *s = csg_mem_realloc(mem, NULL, 0, sizeof *s);
+    if (!s)
+        return NULL;
+    memset(s, 0, sizeof *s);
+    csg_arena_init(&s->arena, mem);
+    return s;
+}
+
+void csg_scene_free(CsgScene *s)
+{
+    if (!s)
+        return;
+    CsgMem *mem = s->arena.mem;
+    csg_arena_fini(&s->arena);
+    csg_mem_free(mem, s, sizeof *s);
+}
+
+CsgNode *csg_node_new(CsgScene *s, CsgKind k)
+{
+    CsgNode *n = csg_arena_alloc(&s->arena, sizeof *n);
+    if (n) {
+        n->kind = k;
+        if (csg_kind_is_solid(k))
+            s->primitives++;
+    }
+    return n;
+}
+
+void csg_mat4_identity(CsgMat4 *out)
+{
+    memset(out, 0, sizeof *out);
+    for (int i = 0; i < 4; i++)
+        out->m[i][i] = 1.0;
+}
+
+void csg_mat4_mul(const CsgMat4 *a, const CsgMat4 *b, CsgMat4 *out)
+{
+    CsgMat4 r;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = 0.0;
+            for (int k = 0; k < 4; k++)
+                s += a->m[i][k] * b->m[k][j];
+            r.m[i][j] = s;
+        }
+    *out = r;
+}

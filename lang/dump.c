@@ -1,0 +1,231 @@
+/* dump.c - the evaluated scene tree in OpenSCAD's .csg format: one node per line, a tab per
+ * level, numbers in OpenSCAD's 6-digit form, so `openscad` can read the file back.  qcsg's
+ * extensions (quadrics, material) are written in qcsg's own syntax. */
+#include "lang.h"
+
+#include <stdio.h>
+
+static void num(FILE *f, double x)
+{
+    char b[40];
+    fputs(lang_format_number(x, b), f);
+}
+
+static void vec(FILE *f, const double *v, int n, const char *sep)
+{
+    fputc('[', f);
+    for (int i = 0; i < n; i++) {
+        if (i)
+            fputs(sep, f);
+        num(f, v[i]);
+    }
+    fputc(']', f);
+}
+
+static void frag(FILE *f, const CsgFrag *fr)
+{
+    fputs("$fn = ", f);
+    num(f, fr->fn);
+    fputs(", $fa = ", f);
+    num(f, fr->fa);
+    fputs(", $fs = ", f);
+    num(f, fr->fs);
+    fputs(", ", f);
+}
+
+static void material(FILE *f, const CsgMaterial *m)
+{
+    if (m->is_color) {
+        fputs("color(", f);
+        vec(f, m->color, 4, ", ");
+        fputc(')', f);
+        return;
+    }
+    static const char *const names[] = {"color", "ambient", "diffuse", "brilliance", "phong",
+                                        "phong_size", "specular", "roughness", "metallic",
+                                        "reflection"};
+    const double *vals[] = {NULL, &m->ambient, &m->diffuse, &m->brilliance, &m->phong,
+                            &m->phong_size, &m->specular, &m->roughness, &m->metallic,
+                            &m->reflection};
+    fputs("material(", f);
+    bool first = true;
+    for (int k = 0; k < 10; k++) {
+        if (!(m->set & (1u << k)))
+            continue;
+        fprintf(f, "%s%s = ", first ? "" : ", ", names[k]);
+        if (k == 0)
+            vec(f, m->color, 4, ", ");
+        else
+            num(f, *vals[k]);
+        first = false;
+    }
+    fputc(')', f);
+}
+
+static void head(FILE *f, const CsgNode *n)
+{
+    switch (n->kind) {
+    case CSG_TRANSFORM:
+        fputs("multmatrix([", f);
+        for (int i = 0; i < 4; i++) {
+            if (i)
+                fputs(", ", f);
+            vec(f, n->u.matrix->m[i], 4, ", ");
+        }
+        fputs("])", f);
+        break;
+    case CSG_MATERIAL:
+        material(f, n->u.material);
+        break;
+    case CSG_RESIZE:
+        fputs("resize(newsize = ", f);
+        vec(f, n->u.resize.size, 3, ",");
+        fputs(", auto = ", f);
+        vec(f, n->u.resize.autosz, 3, ",");
+        fputs(", convexity = 0)", f);
+        break;
+    case CSG_CUBE:
+        fputs("cube(size = ", f);
+        vec(f, n->u.cube.size, 3, ", ");
+        fprintf(f, ", center = %s)", n->u.cube.center ? "true" : "false");
+        break;
+    case CSG_SPHERE:
+        fputs("sphere(", f);
+        frag(f, &n->u.sphere.frag);
+        fputs("r = ", f);
+        num(f, n->u.sphere.r);
+        fputc(')', f);
+        break;
+    case CSG_CYLINDER:
+        fputs("cylinder(", f);
+        frag(f, &n->u.cylinder.frag);
+        fputs("h = ", f);
+        num(f, n->u.cylinder.h);
+        fputs(", r1 = ", f);
+        num(f, n->u.cylinder.r1);
+        fputs(", r2 = ", f);
+        num(f, n->u.cylinder.r2);
+        fprintf(f, ", center = %s%s)", n->u.cylinder.center ? "true" : "false",
+                n->u.cylinder.open ? ", open = true" : "");
+        break;
+    case CSG_POLYHEDRON:
+        fputs("polyhedron(points = [", f);
+        for (size_t i = 0; i < n->u.poly.npoints; i++) {
+            if (i)
+                fputs(", ", f);
+            vec(f, n->u.poly.points + 3 * i, 3, ", ");
+        }
+        fputs("], faces = [", f);
+        for (size_t i = 0; i < n->u.poly.nfaces; i++) {
+            if (i)
+                fputs(", ", f);
+            fputc('[', f);
+            for (uint32_t k = n->u.poly.face_start[i]; k < n->u.poly.face_start[i + 1]; k++)
+                fprintf(f, "%s%u", k > n->u.poly.face_start[i] ? ", " : "",
+                        (unsigned)n->u.poly.indices[k]);
+            fputc(']', f);
+        }
+        fputs("], convexity = ", f);
+        num(f, n->u.poly.convexity);
+        fputc(')', f);
+        break;
+    case CSG_ELLIPSOID:
+        fputs("ellipsoid(r = ", f);
+        vec(f, n->u.ellipsoid.r, 3, ", ");
+        fputc(')', f);
+        break;
+    case CSG_PARABOLOID:
+        fputs("paraboloid(r = ", f);
+        num(f, n->u.paraboloid.r);
+        fputs(", h = ", f);
+        num(f, n->u.paraboloid.h);
+        fprintf(f, ", bounded = %s)", n->u.paraboloid.bounded ? "true" : "false");
+        break;
+    case CSG_HYPERBOLOID:
+        fputs("hyperboloid(r = ", f);
+        num(f, n->u.hyperboloid.r);
+        fputs(", c = ", f);
+        num(f, n->u.hyperboloid.c);
+        fputs(", h = ", f);
+        num(f, n->u.hyperboloid.h);
+        fprintf(f, ", sheets = %d, center = %s, bounded = %s)", n->u.hyperboloid.sheets,
+                n->u.hyperboloid.center ? "true" : "false",
+                n->u.hyperboloid.bounded ? "true" : "false");
+        break;
+    case CSG_PLANE:
+        fputs("plane(n = ", f);
+        vec(f, n->u.plane.n, 3, ", ");
+        fputs(", d = ", f);
+        num(f, n->u.plane.d);
+        fputc(')', f);
+        break;
+    case CSG_QUADRIC:
+        fputs("quadric(coef = ", f);
+        vec(f, n->u.quadric.coef, 10, ", ");
+        fputc(')', f);
+        break;
+    case CSG_GROUP:
+        fputs(n->u.label ? n->u.label : "group()", f);
+        break;
+    default:
+        fprintf(f, "%s()", csg_kind_name(n->kind));
+        break;
+    }
+}
+
+/* Writes n at depth d.  Deep trees are written with an explicit stack, so a model nested a
+ * million levels deep cannot overflow the C stack. */
+static void dump_tree(FILE *f, const CsgNode *root)
+{
+    typedef struct { const CsgNode *n; size_t next; } Item;
+    size_t cap = 64, top = 0;
+    Item *st = csg_mem_realloc(NULL, NULL, 0, cap * sizeof *st);
+    if (!st)
+        return;
+    st[top++] = (Item){root, 0};
+    while (top) {
+        Item *it = &st[top - 1];
+        const CsgNode *n = it->n;
+        size_t depth = top - 1;
+        if (it->next == 0) {
+            if (n->flags & CSG_FLAG_HIGHLIGHT)
+                fputc('#', f);
+            if (n->flags & CSG_FLAG_BACKGROUND)
+                fputc('%', f);
+            for (size_t i = 0; i < depth; i++)
+                fputc('\t', f);
+            head(f, n);
+            if (!n->count) {
+                fputs(";\n", f);
+                top--;
+                continue;
+            }
+            fputs(" {\n", f);
+        }
+        if (it->next < n->count) {
+            const CsgNode *c = n->children[it->next++];
+            if (top == cap) {
+                Item *ns = csg_mem_realloc(NULL, st, cap * sizeof *st, cap * 2 * sizeof *st);
+                if (!ns)
+                    break;
+                st = ns;
+                cap *= 2;
+            }
+            st[top++] = (Item){c, 0};
+            continue;
+        }
+        for (size_t i = 0; i < depth; i++)
+            fputc('\t', f);
+        fputs("}\n", f);
+        top--;
+    }
+    csg_mem_free(NULL, st, cap * sizeof *st);
+}
+
+int lang_scene_dump(const CsgScene *s, FILE *f)
+{
+    for (size_t i = 0; i < s->count; i++)
+        dump_tree(f, s->roots[i]);
+    fputc('\n', f);  /* OpenSCAD ends the file with an empty line */
+    return ferror(f) ? -1 : 0;
+}

@@ -1,0 +1,939 @@
+/* eval.c - expressions -> values: operators with OpenSCAD 2021.01's rules, list
+ * comprehensions, and calls of functions with tail calls run in a loop, so a tail-recursive
+ * function never grows the C stack.  Runtime errors unwind through lang_raise. */
+#include "interp.h"
+
+#include <math.h>
+#include <string.h>
+
+enum {
+    LC_MAX_ELEMENTS = 1000000,  /* OpenSCAD: a comprehension range yields at most 999,999 */
+    CFOR_MAX_ITERATIONS = 100000000, /* a C-style for that never ends stops here */
+};
+
+/* ---- arithmetic -------------------------------------------------------------------------- */
+
+static const char *op_text(TokKind k)
+{
+    switch (k) {
+    case TOK_PLUS: return "+";
+    case TOK_MINUS: return "-";
+    case TOK_STAR: return "*";
+    case TOK_SLASH: return "/";
+    case TOK_PERCENT: return "%";
+    case TOK_CARET: return "^";
+    case TOK_LT: return "<";
+    case TOK_LE: return "<=";
+    case TOK_GT: return ">";
+    case TOK_GE: return ">=";
+    case TOK_EQ: return "==";
+    case TOK_NE: return "!=";
+    case TOK_AND: return "&&";
+    case TOK_OR: return "||";
+    case TOK_BANG: return "!";
+    default: return "?";
+    }
+}
+
+static bool all_numbers(const Vec *v)
+{
+    for (size_t i = 0; i < v->count; i++)
+        if (v->items[i].type != VAL_NUM)
+            return false;
+    return true;
+}
+
+static bool all_vectors(const Vec *v)
+{
+    for (size_t i = 0; i < v->count; i++)
+        if (v->items[i].type != VAL_VEC)
+            return false;
+    return v->count > 0;
+}
+
+static Value arith(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet);
+
+/* Element-wise a op b over the shorter vector (either side may be a scalar). */
+static Value elementwise(Lang *L, TokKind op, Value a, Value b, Span sp)
+{
+    size_t n = a.type == VAL_VEC && b.type == VAL_VEC
+                   ? (a.u.v->count < b.u.v->count ? a.u.v->count : b.u.v->count)
+                   : a.type == VAL_VEC ? a.u.v->count : b.u.v->count;
+    Value r = val_vec(L, n);
+    for (size_t i = 0; i < n; i++) {
+        Value x = a.type == VAL_VEC ? a.u.v->items[i] : a;
+        Value y = b.type == VAL_VEC ? b.u.v->items[i] : b;
+        vec_push(L, r.u.v, arith(L, op, x, y, sp, true));
+    }
+    return r;
+}
+
+static double dot(const Vec *a, const Vec *b)
+{
+    double s = 0.0;
+    for (size_t i = 0; i < a->count; i++)
+        s += a->items[i].u.n * b->items[i].u.n;
+    return s;
+}
+
+/* vector * matrix: r[j] = sum_i a[i] * m[i][j]; undef unless the shapes agree. */
+static Value vec_mat(Lang *L, const Vec *a, const Vec *m)
+{
+    if (a->count != m->count || !all_numbers(a))
+        return val_undef();
+    size_t cols = m->items[0].u.v->count;
+    for (size_t i = 0; i < m->count; i++)
+        if (m->items[i].u.v->count != cols || !all_numbers(m->items[i].u.v))
+            return val_undef();
+    Value r = val_vec(L, cols);
+    for (size_t j = 0; j < cols; j++) {
+        double s = 0.0;
+        for (size_t i = 0; i < a->count; i++)
+            s += a->items[i].u.n * m->items[i].u.v->items[j].u.n;
+        vec_push(L, r.u.v, val_num(s));
+    }
+    return r;
+}
+
+static Value multiply_vectors(Lang *L, Value a, Value b, Span sp)
+{
+    const Vec *x = a.u.v, *y = b.u.v;
+    if (all_numbers(x) && all_numbers(y)) {
+        if (x->count != y->count) {
+            warn(L, sp, "vector*vector requires matching lengths (%zu != %zu)", x->count,
+                 y->count);
+            return val_undef();
+        }
+        return val_num(dot(x, y));
+    }
+    if (all_numbers(x) && all_vectors(y))
+        return vec_mat(L, x, y);
+    if (all_vectors(x) && all_numbers(y)) {
+        Value r = val_vec(L, x->count);
+        for (size_t i = 0; i < x->count; i++) {
+            const Vec *row = x->items[i].u.v;
+            if (row->count != y->count || !all_numbers(row)) {
+                val_release(L, r);
+                return val_undef();
+            }
+            vec_push(L, r.u.v, val_num(dot(row, y)));
+        }
+        return r;
+    }
+    if (all_vectors(x) && all_vectors(y)) {
+        Value r = val_vec(L, x->count);
+        for (size_t i = 0; i < x->count; i++) {
+            Value row = vec_mat(L, x->items[i].u.v, y);
+            if (row.type == VAL_UNDEF) {
+                val_release(L, r);
+                return val_undef();
+            }
+            vec_push(L, r.u.v, row);
+        }
+        return r;
+    }
+    return val_undef();
+}
+
+/* Three-way comparison for < <= > >=; returns false for an undefined operation. */
+static bool compare(Value a, Value b, int *out)
+{
+    if (a.type != b.type)
+        return false;
+    switch (a.type) {
+    case VAL_NUM:
+        if (isnan(a.u.n) || isnan(b.u.n)) {
+            *out = 2;  /* unordered: every comparison false */
+            return true;
+        }
+        *out = (a.u.n > b.u.n) - (a.u.n < b.u.n);
+        return true;
+    case VAL_BOOL:
+        *out = (int)a.u.b - (int)b.u.b;
+        return true;
+    case VAL_STR: {
+        size_t n = a.u.s->len < b.u.s->len ? a.u.s->len : b.u.s->len;
+        int c = memcmp(a.u.s->s, b.u.s->s, n);
+        *out = c ? (c > 0) - (c < 0) : (a.u.s->len > b.u.s->len) - (a.u.s->len < b.u.s->len);
+        return true;
+    }
+    case VAL_VEC: {
+        size_t n = a.u.v->count < b.u.v->count ? a.u.v->count : b.u.v->count;
+        for (size_t i = 0; i < n; i++) {
+            Value x = a.u.v->items[i], y = b.u.v->items[i];
+            if (val_equal(x, y))
+                continue;
+            return compare(x, y, out);
+        }
+        *out = (a.u.v->count > b.u.v->count) - (a.u.v->count < b.u.v->count);
+        return true;
+    }
+    default:
+        return false;
+    }
+}
+
+static Value undefined_op(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet)
+{
+    if (!quiet)
+        warn(L, sp, "undefined operation (%s %s %s)", val_type_name(a.type), op_text(op),
+             val_type_name(b.type));
+    return val_undef();
+}
+
+/* a op b for the arithmetic and ordering operators.  quiet: inside a vector operation,
+ * where OpenSCAD gives undef elements without a warning. */
+static Value arith(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet)
+{
+    if (a.type == VAL_NUM && b.type == VAL_NUM) {
+        double x = a.u.n, y = b.u.n;
+        switch (op) {
+        case TOK_PLUS: return val_num(x + y);
+        case TOK_MINUS: return val_num(x - y);
+        case TOK_STAR: return val_num(x * y);
+        case TOK_SLASH: return val_num(x / y);
+        case TOK_PERCENT: return val_num(fmod(x, y));
+        case TOK_CARET: return val_num(pow(x, y));
+        default: break;
+        }
+    }
+    int c;
+    switch (op) {
+    case TOK_EQ: return val_bool(val_equal(a, b));
+    case TOK_NE: return val_bool(!val_equal(a, b));
+    case TOK_LT: case TOK_LE: case TOK_GT: case TOK_GE:
+        if (!compare(a, b, &c))
+            return undefined_op(L, op, a, b, sp, quiet);
+        if (c == 2)
+            return val_bool(false);
+        return val_bool(op == TOK_LT ? c < 0 : op == TOK_LE ? c <= 0 : op == TOK_GT ? c > 0
+                                                                     : c >= 0);
+    case TOK_PLUS: case TOK_MINUS:
+        if (a.type == VAL_VEC && b.type == VAL_VEC)
+            return elementwise(L, op, a, b, sp);
+        break;
+    case TOK_STAR:
+        if (a.type == VAL_VEC && b.type == VAL_VEC)
+            return multiply_vectors(L, a, b, sp);
+        if ((a.type == VAL_VEC && b.type == VAL_NUM) || (a.type == VAL_NUM && b.type == VAL_VEC))
+            return elementwise(L, op, a, b, sp);
+        break;
+    case TOK_SLASH:
+        if ((a.type == VAL_VEC && b.type == VAL_NUM) || (a.type == VAL_NUM && b.type == VAL_VEC))
+            return elementwise(L, op, a, b, sp);
+        break;
+    default:
+        break;
+    }
+    return undefined_op(L, op, a, b, sp, quiet);
+}
+
+static Value negate(Lang *L, Value a, Span sp, bool quiet)
+{
+    if (a.type == VAL_NUM)
+        return val_num(-a.u.n);
+    if (a.type == VAL_VEC) {
+        Value r = val_vec(L, a.u.v->count);
+        for (size_t i = 0; i < a.u.v->count; i++)
+            vec_push(L, r.u.v, negate(L, a.u.v->items[i], sp, true));
+        return r;
+    }
+    if (!quiet)
+        warn(L, sp, "undefined operation (-%s)", val_type_name(a.type));
+    return val_undef();
+}
+
+/* ---- indexing ---------------------------------------------------------------------------- */
+
+/* Byte offset of the code point number idx in s, or -1. */
+static long utf8_offset(const Str *s, size_t idx, size_t *clen)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < s->len; i++) {
+        if (((unsigned char)s->s[i] & 0xC0) == 0x80)
+            continue;
+        if (k++ == idx) {
+            size_t j = i + 1;
+            while (j < s->len && ((unsigned char)s->s[j] & 0xC0) == 0x80)
+                j++;
+            *clen = j - i;
+            return (long)i;
+        }
+    }
+    return -1;
+}
+
+/* Number of elements of a range, or SIZE_MAX for a bad one (OpenSCAD's rules). */
+size_t range_count(const Range *r)
+{
+    double b = r->begin, s = r->step, e = r->end;
+    if (isnan(b) || isnan(s) || isnan(e) || s == 0.0)
+        return SIZE_MAX;
+    if ((s > 0 && b > e) || (s < 0 && b < e))
+        return 0;
+    double n = floor((e - b) / s) + 1.0;
+    if (!(n < 4e18))
+        return SIZE_MAX;
+    return (size_t)n;
+}
+
+static Value index_value(Lang *L, Value obj, Value idx)
+{
+    if (idx.type != VAL_NUM || !(idx.u.n >= 0) || isinf(idx.u.n))
+        return val_undef();
+    double fi = floor(idx.u.n);
+    if (obj.type == VAL_VEC) {
+        if (fi >= (double)obj.u.v->count)
+            return val_undef();
+        return val_retain(obj.u.v->items[(size_t)fi]);
+    }
+    if (obj.type == VAL_STR) {
+        size_t cl;
+        if (fi >= (double)obj.u.s->len)
+            return val_undef();
+        long off = utf8_offset(obj.u.s, (size_t)fi, &cl);
+        return off < 0 ? val_undef() : val_str(L, obj.u.s->s + off, cl);
+    }
+    if (obj.type == VAL_RANGE) {
+        size_t n = range_count(obj.u.r);
+        if (n == SIZE_MAX || fi >= (double)n)
+            return val_undef();
+        return val_num(obj.u.r->begin + fi * obj.u.r->step);
+    }
+    return val_undef();
+}
+
+static Value member(Lang *L, Value obj, const Atom *name)
+{
+    const Atoms *a = L->a;
+    if (!name)
+        return val_undef();
+    if (obj.type == VAL_VEC) {
+        size_t i = name == a->x ? 0 : name == a->y ? 1 : name == a->z ? 2 : SIZE_MAX;
+        if (i < obj.u.v->count)
+            return val_retain(obj.u.v->items[i]);
+    } else if (obj.type == VAL_RANGE) {
+        if (name == a->begin) return val_num(obj.u.r->begin);
+        if (name == a->step) return val_num(obj.u.r->step);
+        if (name == a->end) return val_num(obj.u.r->end);
+    }
+    return val_undef();
+}
+
+/* ---- ranges and comprehensions ----------------------------------------------------------- */
+
+
+static Value eval_range(Lang *L, const Expr *e, Env *env)
+{
+    Value b = eval_expr(L, e->u.range.begin, env);
+    Value s = e->u.range.step ? eval_expr(L, e->u.range.step, env) : val_num(1.0);
+    Value en = eval_expr(L, e->u.range.end, env);
+    Value r = val_undef();
+    if (b.type == VAL_NUM && s.type == VAL_NUM && en.type == VAL_NUM) {
+        double bb = b.u.n, ee = en.u.n;
+        if (!e->u.range.step && bb > ee) {
+            diag_at(L, LANG_DEPRECATED, e->span,
+                    "Using ranges of the form [begin:end] with begin value greater than the "
+                    "end value is deprecated");
+            double t = bb;
+            bb = ee;
+            ee = t;
+        }
+        r = val_range(L, bb, s.u.n, ee);
+    }
+    val_release(L, b);
+    val_release(L, s);
+    val_release(L, en);
+    return r;
+}
+
+/* Checks a range before iterating it; returns its element count, 0 (with OpenSCAD's
+ * warning) when it yields nothing. */
+size_t range_iterations(Lang *L, const Range *r, size_t limit, Span sp)
+{
+    size_t n = range_count(r);
+    if (n == 0) {
+        warn(L, sp, r->step > 0 ? "begin is greater than the end, but step is positive"
+                                : "begin is smaller than the end, but step is negative");
+        return 0;
+    }
+    if (n == SIZE_MAX || n >= limit) {
+        warn(L, sp, "Bad range parameter in for statement: too many elements (%.0f)",
+             n == SIZE_MAX ? 4294967295.0 : (double)n);
+        return 0;
+    }
+    return n;
+}
+
+static void lc_expand(Lang *L, const Expr *e, Env *env, Vec *out);
+
+/* Calls body(item) for each element of an iterable value v, as for() iterates. */
+typedef void (*IterFn)(Lang *L, Value item, void *ctx);
+void iterate_value(Lang *L, Value v, size_t limit, Span sp, IterFn fn, void *ctx)
+{
+    switch (v.type) {
+    case VAL_UNDEF:
+        return;
+    case VAL_RANGE: {
+        size_t n = range_iterations(L, v.u.r, limit, sp);
+        for (size_t i = 0; i < n; i++)
+            fn(L, val_num(v.u.r->begin + (double)i * v.u.r->step), ctx);
+        return;
+    }
+    case VAL_VEC:
+        for (size_t i = 0; i < v.u.v->count; i++)
+            fn(L, v.u.v->items[i], ctx);
+        return;
+    case VAL_STR:
+        for (size_t i = 0; i < v.u.s->len;) {
+            size_t j = i + 1;
+            while (j < v.u.s->len && ((unsigned char)v.u.s->s[j] & 0xC0) == 0x80)
+                j++;
+            Value c = val_str(L, v.u.s->s + i, j - i);
+            fn(L, c, ctx);
+            val_release(L, c);
+            i = j;
+        }
+        return;
+    default:
+        fn(L, v, ctx);
+        return;
+    }
+}
+
+typedef struct ForCtx {
+    const ArgList *args;
+    size_t level;
+    Env *env;           /* the scope of this level's iterations */
+    const Expr *body;
+    Vec *out;
+} ForCtx;
+
+static void lc_for_level(Lang *L, ForCtx *c);
+
+static void lc_for_item(Lang *L, Value item, void *vctx)
+{
+    ForCtx *c = vctx;
+    const Arg *a = &c->args->items[c->level];
+    Env *it = env_new(L, c->env, c->env, NULL);
+    if (a->name)
+        env_set(L, it, a->name, val_retain(item));
+    ForCtx next = *c;
+    next.level++;
+    next.env = it;
+    lc_for_level(L, &next);
+    env_release(L, it);
+}
+
+static void lc_for_level(Lang *L, ForCtx *c)
+{
+    if (c->level == c->args->count) {
+        lc_expand(L, c->body, c->env, c->out);
+        return;
+    }
+    const Arg *a = &c->args->items[c->level];
+    Value v = eval_expr(L, a->expr, c->env);
+    iterate_value(L, v, LC_MAX_ELEMENTS, a->expr->span, lc_for_item, c);
+    val_release(L, v);
+}
+
+/* Sequential let-style bindings into env. */
+static void bind_sequential(Lang *L, const ArgList *args, Env *env)
+{
+    for (size_t i = 0; i < args->count; i++) {
+        const Arg *a = &args->items[i];
+        Value v = eval_expr(L, a->expr, env);
+        if (a->name)
+            env_set(L, env, a->name, v);
+        else
+            val_release(L, v);
+    }
+}
+
+static void lc_cfor(Lang *L, const Expr *e, Env *env, Vec *out)
+{
+    Env *it = env_new(L, env, env, NULL);
+    bind_sequential(L, &e->u.cfor.init, it);
+    for (size_t n = 0;; n++) {
+        Value c = eval_expr(L, e->u.cfor.cond, it);
+        bool go = val_truthy(c);
+        val_release(L, c);
+        if (!go)
+            break;
+        if (n >= CFOR_MAX_ITERATIONS) {
+            env_release(L, it);
+            lang_raise(L, e->span, "for loop ran more than %d iterations",
+                       CFOR_MAX_ITERATIONS);
+        }
+        lc_expand(L, e->u.cfor.body, it, out);
+        /* the next iteration gets a fresh scope, so closures keep this one's values */
+        Env *next = env_new(L, env, env, NULL);
+        for (size_t i = 0; i < it->count; i++)
+            env_set(L, next, it->vars[i].name, val_retain(it->vars[i].v));
+        bind_sequential(L, &e->u.cfor.update, next);
+        env_release(L, it);
+        it = next;
+    }
+    env_release(L, it);
+}
+
+static void push_each(Lang *L, Value v, void *ctx)
+{
+    vec_push(L, ctx, val_retain(v));
+}
+
+static void lc_expand(Lang *L, const Expr *e, Env *env, Vec *out)
+{
+    switch (e->kind) {
+    case EX_LC_FOR: {
+        ForCtx c = {&e->u.let.args, 0, env, e->u.let.body, out};
+        lc_for_level(L, &c);
+        return;
+    }
+    case EX_LC_CFOR:
+        lc_cfor(L, e, env, out);
+        return;
+    case EX_LC_IF: {
+        Value c = eval_expr(L, e->u.tern.cond, env);
+        bool t = val_truthy(c);
+        val_release(L, c);
+        if (t)
+            lc_expand(L, e->u.tern.then, env, out);
+        else if (e->u.tern.els)
+            lc_expand(L, e->u.tern.els, env, out);
+        return;
+    }
+    case EX_LC_LET: {
+        Env *le = env_new(L, env, env, NULL);
+        bind_sequential(L, &e->u.let.args, le);
+        lc_expand(L, e->u.let.body, le, out);
+        env_release(L, le);
+        return;
+    }
+    case EX_LC_EACH: {
+        const Expr *b = e->u.op.a;
+        Value v;
+        if (b->kind >= EX_LC_FOR) {
+            v = val_vec(L, 0);
+            lc_expand(L, b, env, v.u.v);
+        } else {
+            v = eval_expr(L, b, env);
+        }
+        if (v.type == VAL_VEC || v.type == VAL_RANGE || v.type == VAL_STR)
+            iterate_value(L, v, LC_MAX_ELEMENTS, b->span, push_each, out);
+        else
+            vec_push(L, out, val_retain(v));
+        val_release(L, v);
+        return;
+    }
+    default:
+        vec_push(L, out, eval_expr(L, e, env));
+        return;
+    }
+}
+
+static Value eval_vector(Lang *L, const Expr *e, Env *env)
+{
+    Value r = val_vec(L, e->u.vec.count);
+    for (size_t i = 0; i < e->u.vec.count; i++) {
+        const Expr *x = e->u.vec.items[i];
+        if (x->kind >= EX_LC_FOR)
+            lc_expand(L, x, env, r.u.v);
+        else
+            vec_push(L, r.u.v, eval_expr(L, x, env));
+    }
+    return r;
+}
+
+/* ---- calls ------------------------------------------------------------------------------- */
+
+void callargs_eval(Lang *L, const ArgList *args, Env *env, Span call, CallArgs *out)
+{
+    out->count = 0;
+    out->call = call;
+    out->names = NULL;
+    out->vals = NULL;
+    out->spans = NULL;
+    if (!args->count)
+        return;
+    size_t n = args->count;
+    out->names = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *out->names);
+    out->vals = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *out->vals);
+    out->spans = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *out->spans);
+    if (!out->names || !out->vals || !out->spans) {
+        csg_mem_free(L->mem, out->names, n * sizeof *out->names);
+        csg_mem_free(L->mem, out->vals, n * sizeof *out->vals);
+        csg_mem_free(L->mem, out->spans, n * sizeof *out->spans);
+        lang_oom(L, call);
+    }
+    for (size_t i = 0; i < n; i++) {
+        out->names[i] = args->items[i].name;
+        out->spans[i] = args->items[i].expr->span;
+        out->vals[i] = val_undef();
+    }
+    out->count = n;
+    for (size_t i = 0; i < n; i++)
+        out->vals[i] = eval_expr(L, args->items[i].expr, env);
+}
+
+void callargs_fini(Lang *L, CallArgs *a)
+{
+    size_t n = a->count;
+    for (size_t i = 0; i < n; i++)
+        val_release(L, a->vals[i]);
+    csg_mem_free(L->mem, a->names, n * sizeof *a->names);
+    csg_mem_free(L->mem, a->vals, n * sizeof *a->vals);
+    csg_mem_free(L->mem, a->spans, n * sizeof *a->spans);
+    a->count = 0;
+}
+
+void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char *what,
+                 const Atom *fname)
+{
+    (void)what;
+    (void)fname;
+    size_t pos = 0;
+    bool too_many = false;
+    for (size_t i = 0; i < a->count; i++) {
+        if (a->names[i])
+            continue;
+        if (pos < p->count)
+            env_set(L, env, p->items[pos++].name, val_retain(a->vals[i]));
+        else
+            too_many = true;
+    }
+    if (too_many)
+        warn(L, a->call, "Too many unnamed arguments supplied");
+    for (size_t i = 0; i < a->count; i++) {
+        const Atom *n = a->names[i];
+        if (!n)
+            continue;
+        size_t k = 0;
+        while (k < p->count && p->items[k].name != n)
+            k++;
+        if (k < p->count || n->dollar)
+            env_set(L, env, n, val_retain(a->vals[i]));
+        else
+            warn(L, a->spans[i], "variable %s not specified as parameter", n->name);
+    }
+    for (size_t k = 0; k < p->count; k++) {
+        const Param *q = &p->items[k];
+        bool bound = false;
+        for (size_t i = 0; i < env->count && !bound; i++)
+            bound = env->vars[i].name == q->name;
+        if (!bound)
+            env_set(L, env, q->name, q->def ? eval_expr(L, q->def, env) : val_undef());
+    }
+}
+
+/* Stack and depth guard for every nested call. */
+static void check_depth(Lang *L, const char *kind, const Atom *name, Span sp)
+{
+    char here;
+    size_t used = (size_t)(L->stack_base > &here ? L->stack_base - &here : &here - L->stack_base);
+    if (L->depth >= L->max_depth || used > L->stack_budget)
+        lang_raise(L, sp, "Recursion detected calling %s '%s'", kind, name->name);
+}
+
+/* What a call resolves to: a user function (params, body, defining scope) or nothing. */
+typedef struct Callee {
+    const ParamList *params;
+    const Expr *body;
+    Env *def;            /* borrowed */
+    const Atom *name;
+    Value hold;          /* keeps a closure alive while it runs */
+} Callee;
+
+static const Atom *anon_name(Lang *L)
+{
+    const Atom *a = atom_intern(&L->atoms, "function literal", 16);
+    if (!a)
+        lang_oom(L, (Span){0});
+    return a;
+}
+
+/* Resolves the callee of call e without evaluating arguments.  Returns true for a user
+ * function or closure (filled into c); false otherwise, with *fval set to an evaluated
+ * non-function callee (or undef) when the callee is an expression. */
+static bool resolve(Lang *L, const Expr *e, Env *env, Callee *c)
+{
+    c->hold = val_undef();
+    const Atom *name = e->u.call.name;
+    if (name) {
+        Binding *b = env_lookup(env, name);
+        if (b && b->v.type == VAL_FUNC) {
+            c->hold = val_retain(b->v);
+        } else {
+            Env *def;
+            const FuncDef *f = env_find_func(L, env, name, &def);
+            if (!f)
+                return false;
+            c->params = &f->params;
+            c->body = f->body;
+            c->def = def;
+            c->name = name;
+            return true;
+        }
+    } else {
+        c->hold = eval_expr(L, e->u.call.callee, env);
+        if (c->hold.type != VAL_FUNC)
+            return false;
+    }
+    const Closure *cl = c->hold.u.f;
+    c->params = &cl->lit->u.func.params;
+    c->body = cl->lit->u.func.body;
+    c->def = cl->env;
+    c->name = name ? name : anon_name(L);
+    return true;
+}
+
+static void do_echo(Lang *L, const ArgList *args, Env *env, Span sp);
+static void do_assert(Lang *L, const ArgList *args, Env *env, Span sp);
+
+/* Runs a user function.  Tail positions (the branches of ?:, the bodies of let, assert and
+ * echo, and a call there) loop here instead of recursing. */
+static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
+{
+    check_depth(L, "function", c->name, call);
+    Frame fr = {"function", c->name, call, L->frame};
+    L->frame = &fr;
+    L->depth++;
+    Env *cur = env_new(L, c->def, caller, NULL);
+    bind_params(L, c->params, args, cur, "function", c->name);
+    callargs_fini(L, args);
+    const Expr *e = c->body;
+    Value result;
+    for (;;) {
+        if (!e) {
+            result = val_undef();
+            break;
+        }
+        if (e->kind == EX_TERNARY) {
+            Value v = eval_expr(L, e->u.tern.cond, cur);
+            e = val_truthy(v) ? e->u.tern.then : e->u.tern.els;
+            val_release(L, v);
+            continue;
+        }
+        if (e->kind == EX_LET || e->kind == EX_ASSERT || e->kind == EX_ECHO) {
+            if (e->kind == EX_LET) {
+                Env *le = env_new(L, cur, cur, NULL);
+                bind_sequential(L, &e->u.let.args, le);
+                env_release(L, cur);
+                cur = le;
+            } else if (e->kind == EX_ASSERT) {
+                do_assert(L, &e->u.let.args, cur, e->span);
+            } else {
+                do_echo(L, &e->u.let.args, cur, e->span);
+            }
+            e = e->u.let.body;
+            continue;
+        }
+        if (e->kind == EX_CALL) {
+            Callee next;
+            if (resolve(L, e, cur, &next)) {
+                CallArgs na;
+                callargs_eval(L, &e->u.call.args, cur, e->span, &na);
+                /* the new frame replaces this one: the C stack does not grow */
+                Env *fe = env_new(L, next.def, cur, NULL);
+                val_release(L, c->hold);
+                *c = next;
+                fr.name = c->name;
+                fr.call = e->span;
+                bind_params(L, c->params, &na, fe, "function", c->name);
+                callargs_fini(L, &na);
+                env_release(L, cur);
+                cur = fe;
+                e = c->body;
+                continue;
+            }
+            val_release(L, next.hold);
+        }
+        result = eval_expr(L, e, cur);
+        break;
+    }
+    env_release(L, cur);
+    val_release(L, c->hold);
+    L->depth--;
+    L->frame = fr.up;
+    return result;
+}
+
+static Value eval_call(Lang *L, const Expr *e, Env *env)
+{
+    Callee c;
+    if (resolve(L, e, env, &c)) {
+        CallArgs a;
+        callargs_eval(L, &e->u.call.args, env, e->span, &a);
+        return invoke(L, &c, &a, env, e->span);
+    }
+    const Atom *name = e->u.call.name;
+    if (name) {
+        CallArgs a;
+        callargs_eval(L, &e->u.call.args, env, e->span, &a);
+        Value out;
+        bool found = builtin_call(L, name, &a, env, &out);
+        callargs_fini(L, &a);
+        if (found)
+            return out;
+        warn(L, e->span, "Ignoring unknown function '%s'", name->name);
+        return val_undef();
+    }
+    val_release(L, c.hold);
+    return val_undef();
+}
+
+/* ---- echo and assert --------------------------------------------------------------------- */
+
+/* The text echo() prints for its arguments: name = value, separated by ", ". */
+static void echo_text(Lang *L, const CallArgs *a, Buf *b)
+{
+    (void)L;
+    for (size_t i = 0; i < a->count; i++) {
+        if (i)
+            buf_add(b, ", ", 2);
+        if (a->names[i]) {
+            buf_puts(b, a->names[i]->name);
+            buf_add(b, " = ", 3);
+        }
+        val_print(b, a->vals[i], true);
+    }
+}
+
+static void do_echo(Lang *L, const ArgList *args, Env *env, Span sp)
+{
+    CallArgs a;
+    callargs_eval(L, args, env, sp, &a);
+    Buf b;
+    buf_init(&b, L);
+    buf_add(&b, "", 0);
+    echo_text(L, &a, &b);
+    callargs_fini(L, &a);
+    diag_at(L, LANG_ECHO, sp, "%s", b.p);
+    buf_fini(&b);
+}
+
+static void do_assert(Lang *L, const ArgList *args, Env *env, Span sp)
+{
+    if (args->count == 0)
+        return;
+    const Expr *cond = args->items[0].expr;
+    Value c = eval_expr(L, cond, env);
+    bool ok = val_truthy(c);
+    val_release(L, c);
+    if (ok)
+        return;
+    Buf b;
+    buf_init(&b, L);
+    buf_puts(&b, "Assertion '");
+    expr_print(&b, cond);
+    buf_puts(&b, "' failed");
+    if (args->count > 1) {
+        Value m = eval_expr(L, args->items[1].expr, env);
+        buf_puts(&b, ": ");
+        val_print(&b, m, true);
+        val_release(L, m);
+    }
+    /* the message must outlive the unwinding: copy it to the stack */
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", b.p);
+    buf_fini(&b);
+    lang_raise(L, sp, "%s", msg);
+}
+
+void exec_echo(Lang *L, const ArgList *args, Env *env, Span sp) { do_echo(L, args, env, sp); }
+void exec_assert(Lang *L, const ArgList *args, Env *env, Span sp) { do_assert(L, args, env, sp); }
+
+/* ---- the expression switch --------------------------------------------------------------- */
+
+Value eval_expr(Lang *L, const Expr *e, Env *env)
+{
+    switch (e->kind) {
+    case EX_NUM: return val_num(e->u.num);
+    case EX_STR: return val_str(L, e->u.str.s, e->u.str.len);
+    case EX_BOOL: return val_bool(e->u.b);
+    case EX_UNDEF: return val_undef();
+    case EX_VAR: {
+        Binding *b = env_lookup(env, e->u.var);
+        if (b)
+            return val_retain(b->v);
+        warn(L, e->span, "Ignoring unknown variable '%s'", e->u.var->name);
+        return val_undef();
+    }
+    case EX_VEC: return eval_vector(L, e, env);
+    case EX_RANGE: return eval_range(L, e, env);
+    case EX_UNARY: {
+        Value a = eval_expr(L, e->u.op.a, env);
+        Value r;
+        if (e->u.op.op == TOK_BANG)
+            r = val_bool(!val_truthy(a));
+        else if (e->u.op.op == TOK_PLUS)
+            return a;
+        else
+            r = negate(L, a, e->span, false);
+        val_release(L, a);
+        return r;
+    }
+    case EX_BINARY: {
+        Value a = eval_expr(L, e->u.op.a, env);
+        Value b = eval_expr(L, e->u.op.b, env);
+        Value r = arith(L, e->u.op.op, a, b, e->span, false);
+        val_release(L, a);
+        val_release(L, b);
+        return r;
+    }
+    case EX_AND:
+    case EX_OR: {
+        Value a = eval_expr(L, e->u.op.a, env);
+        bool t = val_truthy(a);
+        val_release(L, a);
+        if (t == (e->kind == EX_OR))
+            return val_bool(t);
+        Value b = eval_expr(L, e->u.op.b, env);
+        t = val_truthy(b);
+        val_release(L, b);
+        return val_bool(t);
+    }
+    case EX_TERNARY: {
+        Value c = eval_expr(L, e->u.tern.cond, env);
+        bool t = val_truthy(c);
+        val_release(L, c);
+        return eval_expr(L, t ? e->u.tern.then : e->u.tern.els, env);
+    }
+    case EX_CALL: return eval_call(L, e, env);
+    case EX_INDEX: {
+        Value o = eval_expr(L, e->u.index.obj, env);
+        Value i = eval_expr(L, e->u.index.idx, env);
+        Value r = index_value(L, o, i);
+        val_release(L, o);
+        val_release(L, i);
+        return r;
+    }
+    case EX_MEMBER: {
+        Value o = eval_expr(L, e->u.member.obj, env);
+        Value r = member(L, o, e->u.member.name);
+        val_release(L, o);
+        return r;
+    }
+    case EX_FUNC: return val_closure(L, e, env);
+    case EX_LET: {
+        Env *le = env_new(L, env, env, NULL);
+        bind_sequential(L, &e->u.let.args, le);
+        Value r = eval_expr(L, e->u.let.body, le);
+        env_release(L, le);
+        return r;
+    }
+    case EX_ASSERT:
+    case EX_ECHO:
+        if (e->kind == EX_ASSERT)
+            do_assert(L, &e->u.let.args, env, e->span);
+        else
+            do_echo(L, &e->u.let.args, env, e->span);
+        return e->u.let.body ? eval_expr(L, e->u.let.body, env) : val_undef();
+    default: {
+        /* a comprehension clause outside a vector: OpenSCAD makes it a one-level list */
+        Value r = val_vec(L, 0);
+        lc_expand(L, e, env, r.u.v);
+        return r;
+    }
+    }
+}

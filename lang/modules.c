@@ -1,0 +1,853 @@
+/* modules.c - the builtin modules that make geometry: OpenSCAD's solids, transforms, colour
+ * and booleans, qcsg's quadrics and material, and the scene statements camera, light and
+ * background.  Each reads its arguments OpenSCAD's way and appends scene nodes. */
+#include "interp.h"
+
+#include <math.h>
+#include <string.h>
+
+bool color_parse(const char *s, double rgba[4]);
+
+enum { MAX_PARAMS = 16 };
+
+/* Arguments of a builtin module matched to its parameter names (positional, then named). */
+typedef struct Args {
+    Value v[MAX_PARAMS];
+    bool given[MAX_PARAMS];
+    Span sp[MAX_PARAMS];
+    CallArgs call;
+    Env *dyn;         /* the scope with the call's $-arguments bound */
+} Args;
+
+static void args_get(Lang *L, const Inst *in, Env *env, const char *const *names, Args *a)
+{
+    memset(a->given, 0, sizeof a->given);
+    callargs_eval(L, &in->args, env, in->span, &a->call);
+    a->dyn = env_new(L, env, env, NULL);
+    size_t np = 0;
+    while (names[np])
+        np++;
+    size_t pos = 0;
+    for (size_t i = 0; i < a->call.count; i++) {
+        const Atom *n = a->call.names[i];
+        size_t k = np;
+        if (!n) {
+            k = pos++;
+            if (k >= np) {
+                warn(L, in->span, "Too many unnamed arguments supplied");
+                continue;
+            }
+        } else if (n->dollar) {
+            env_set(L, a->dyn, n, val_retain(a->call.vals[i]));
+            continue;
+        } else {
+            for (k = 0; k < np && strcmp(names[k], n->name); k++)
+                ;
+            if (k == np) {
+                warn(L, a->call.spans[i], "variable %s not specified as parameter", n->name);
+                continue;
+            }
+        }
+        a->v[k] = a->call.vals[i];
+        a->given[k] = true;
+        a->sp[k] = a->call.spans[i];
+    }
+}
+
+static void args_fini(Lang *L, Args *a)
+{
+    callargs_fini(L, &a->call);
+    env_release(L, a->dyn);
+}
+
+static double num_or(const Args *a, int k, double def)
+{
+    return a->given[k] && a->v[k].type == VAL_NUM ? a->v[k].u.n : def;
+}
+
+static bool is_num(const Args *a, int k) { return a->given[k] && a->v[k].type == VAL_NUM; }
+
+static double dyn_num(Env *env, const Atom *name, double def)
+{
+    Binding *b = env_lookup(env, name);
+    return b && b->v.type == VAL_NUM ? b->v.u.n : def;
+}
+
+static CsgFrag frag(Lang *L, Env *env)
+{
+    CsgFrag f;
+    f.fn = dyn_num(env, L->a->fn, 0.0);
+    f.fa = dyn_num(env, L->a->fa, 12.0);
+    f.fs = dyn_num(env, L->a->fs, 2.0);
+    return f;
+}
+
+bool val_to_vec3(Value v, double out[3], bool allow2)
+{
+    if (v.type != VAL_VEC)
+        return false;
+    size_t n = v.u.v->count;
+    if (!(n == 3 || (allow2 && n == 2)))
+        return false;
+    for (size_t i = 0; i < n; i++) {
+        if (v.u.v->items[i].type != VAL_NUM)
+            return false;
+        out[i] = v.u.v->items[i].u.n;
+    }
+    if (n == 2)
+        out[2] = 0.0;
+    return true;
+}
+
+/* The text of a value for a warning, as OpenSCAD quotes arguments. */
+static void val_text(Lang *L, Value v, char *out, size_t n)
+{
+    Buf b;
+    buf_init(&b, L);
+    val_print(&b, v, true);
+    snprintf(out, n, "%s", b.p ? b.p : "");
+    buf_fini(&b);
+}
+
+static void leaf(Lang *L, CsgNode *n, const Inst *in, NodeList *out)
+{
+    if (in->children && in->children->ninsts)
+        warn(L, in->span, "module %s() does not support child modules", in->name->name);
+    nodes_push(L, out, n);
+}
+
+/* ---- OpenSCAD solids --------------------------------------------------------------------- */
+
+static void m_cube(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"size", "center", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_CUBE, NULL, in->span);
+    n->u.cube.size[0] = n->u.cube.size[1] = n->u.cube.size[2] = 1.0;
+    if (is_num(&a, 0)) {
+        n->u.cube.size[0] = n->u.cube.size[1] = n->u.cube.size[2] = a.v[0].u.n;
+    } else if (a.given[0] && !val_to_vec3(a.v[0], n->u.cube.size, false)) {
+        char t[200];
+        val_text(L, a.v[0], t, sizeof t);
+        warn(L, in->span, "Unable to convert cube(size=%s, ...) parameter to a number or a "
+             "vec3 of numbers", t);
+    }
+    n->u.cube.center = a.given[1] && a.v[1].type == VAL_BOOL && a.v[1].u.b;
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+/* The diameter wins over the radius, with OpenSCAD's warning. */
+static double radius(Lang *L, const Args *a, int r, int d, double def, Span sp, bool *set)
+{
+    if (is_num(a, d)) {
+        if (is_num(a, r))
+            warn(L, sp, "Ignoring radius variable '%s' as diameter '%s' is defined too.",
+                 r == 0 ? "r" : r == 3 ? "r" : "r", "d");
+        *set = true;
+        return a->v[d].u.n / 2.0;
+    }
+    if (is_num(a, r)) {
+        *set = true;
+        return a->v[r].u.n;
+    }
+    *set = false;
+    return def;
+}
+
+static void m_sphere(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"r", "d", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_SPHERE, NULL, in->span);
+    bool set;
+    n->u.sphere.r = radius(L, &a, 0, 1, 1.0, in->span, &set);
+    n->u.sphere.frag = frag(L, a.dyn);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+static void cylinder_like(Lang *L, const Inst *in, Env *env, NodeList *out, bool cone)
+{
+    static const char *const names[] = {"h", "r1", "r2", "center", "r", "d", "d1", "d2",
+                                        "open", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_CYLINDER, NULL, in->span);
+    n->u.cylinder.h = num_or(&a, 0, 1.0);
+    bool rset, r1set, r2set;
+    double r = radius(L, &a, 4, 5, 1.0, in->span, &rset);
+    double r1 = is_num(&a, 6) ? a.v[6].u.n / 2.0 : num_or(&a, 1, r);
+    double r2 = is_num(&a, 7) ? a.v[7].u.n / 2.0 : num_or(&a, 2, cone ? 0.0 : r);
+    r1set = is_num(&a, 1) || is_num(&a, 6);
+    r2set = is_num(&a, 2) || is_num(&a, 7);
+    if (rset && (r1set || r2set))
+        warn(L, in->span, "Cylinder parameters ambiguous");
+    n->u.cylinder.r1 = r1;
+    n->u.cylinder.r2 = r2;
+    n->u.cylinder.center = a.given[3] && a.v[3].type == VAL_BOOL && a.v[3].u.b;
+    n->u.cylinder.open = a.given[8] && val_truthy(a.v[8]);
+    n->u.cylinder.frag = frag(L, a.dyn);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+static void m_cylinder(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    cylinder_like(L, in, env, out, false);
+}
+
+static void m_cone(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    cylinder_like(L, in, env, out, true);
+}
+
+/* points: [[x,y,z], ...]; faces: [[i, j, k, ...], ...] with indices in range. */
+static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"points", "faces", "convexity", "triangles", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_POLYHEDRON, NULL, in->span);
+    CsgArena *ar = &L->scene->arena;
+    Value pts = a.v[0], faces = a.given[1] ? a.v[1] : a.v[3];
+    if (!a.given[1] && a.given[3])
+        diag_at(L, LANG_DEPRECATED, (Span){0}, "polyhedron(triangles=[]) will be removed in "
+                "future releases. Use polyhedron(faces=[]) instead.");
+    n->u.poly.convexity = num_or(&a, 2, 1.0);
+    if (pts.type == VAL_VEC) {
+        size_t np = pts.u.v->count;
+        double *p = csg_arena_alloc(ar, (np ? np : 1) * 3 * sizeof *p);
+        if (!p)
+            lang_oom(L, in->span);
+        for (size_t i = 0; i < np; i++)
+            if (!val_to_vec3(pts.u.v->items[i], p + 3 * i, false)) {
+                warn(L, a.sp[0], "Unable to convert points[%zu] = %s to a vec3 of numbers", i,
+                     "(value)");
+                memset(p + 3 * i, 0, 3 * sizeof *p);
+            }
+        n->u.poly.points = p;
+        n->u.poly.npoints = np;
+    } else if (a.given[0]) {
+        warn(L, a.sp[0], "Unable to convert points = %s to a vector of coordinates",
+             val_type_name(pts.type));
+    }
+    if (faces.type == VAL_VEC) {
+        size_t nf = faces.u.v->count, total = 0;
+        for (size_t f = 0; f < nf; f++)
+            if (faces.u.v->items[f].type == VAL_VEC)
+                total += faces.u.v->items[f].u.v->count;
+        uint32_t *idx = csg_arena_alloc(ar, (total ? total : 1) * sizeof *idx);
+        uint32_t *start = csg_arena_alloc(ar, (nf + 1) * sizeof *start);
+        if (!idx || !start)
+            lang_oom(L, in->span);
+        size_t k = 0, kept = 0;
+        for (size_t f = 0; f < nf; f++) {
+            Value fv = faces.u.v->items[f];
+            if (fv.type != VAL_VEC)
+                continue;
+            start[kept++] = (uint32_t)k;
+            for (size_t j = 0; j < fv.u.v->count; j++) {
+                Value iv = fv.u.v->items[j];
+                double d = iv.type == VAL_NUM ? iv.u.n : -1.0;
+                if (!(d >= 0 && d < (double)n->u.poly.npoints)) {
+                    char t[40];
+                    warn(L, in->span, "Point index %s is out of bounds",
+                         iv.type == VAL_NUM ? lang_format_number(d, t) : "(not a number)");
+                    continue;
+                }
+                idx[k++] = (uint32_t)d;
+            }
+        }
+        start[kept] = (uint32_t)k;
+        n->u.poly.indices = idx;
+        n->u.poly.face_start = start;
+        n->u.poly.nfaces = kept;
+    }
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+/* ---- transforms -------------------------------------------------------------------------- */
+
+static void transform(Lang *L, const Inst *in, Env *env, const CsgMat4 *m, NodeList *out)
+{
+    CsgMat4 *mm = csg_arena_alloc(&L->scene->arena, sizeof *mm);
+    if (!mm)
+        lang_oom(L, in->span);
+    *mm = *m;
+    NodeList kids = {0};
+    exec_children(L, in->children, env, &kids);
+    CsgNode *n = node_make(L, CSG_TRANSFORM, &kids, in->span);
+    nodes_fini(L, &kids);
+    n->u.matrix = mm;
+    nodes_push(L, out, n);
+}
+
+static void m_translate(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"v", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMat4 m;
+    csg_mat4_identity(&m);
+    double v[3];
+    if (val_to_vec3(a.v[0], v, true)) {
+        m.m[0][3] = v[0];
+        m.m[1][3] = v[1];
+        m.m[2][3] = v[2];
+    } else if (a.given[0]) {
+        char t[200];
+        val_text(L, a.v[0], t, sizeof t);
+        warn(L, in->span, "Unable to convert translate(%s) parameter to a vec3 or vec2 of "
+             "numbers", t);
+    }
+    args_fini(L, &a);
+    transform(L, in, env, &m, out);
+}
+
+/* Rotation by angle deg about the unit axis (x, y, z); exact at multiples of 90 degrees. */
+static void axis_rotation(double deg, double x, double y, double z, CsgMat4 *m)
+{
+    double c = deg_cos(deg), s = deg_sin(deg), t = 1.0 - c;
+    csg_mat4_identity(m);
+    m->m[0][0] = t * x * x + c;     m->m[0][1] = t * x * y - s * z; m->m[0][2] = t * x * z + s * y;
+    m->m[1][0] = t * x * y + s * z; m->m[1][1] = t * y * y + c;     m->m[1][2] = t * y * z - s * x;
+    m->m[2][0] = t * x * z - s * y; m->m[2][1] = t * y * z + s * x; m->m[2][2] = t * z * z + c;
+}
+
+static void m_rotate(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"a", "v", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMat4 m;
+    csg_mat4_identity(&m);
+    if (a.v[0].type == VAL_VEC) {
+        if (a.given[1]) {
+            char t1[200], t2[200];
+            val_text(L, a.v[0], t1, sizeof t1);
+            val_text(L, a.v[1], t2, sizeof t2);
+            warn(L, in->span, "When parameter a is supplied as vector, v is ignored "
+                 "rotate(a=%s, v=%s)", t1, t2);
+        }
+        double ang[3] = {0, 0, 0};
+        const Vec *v = a.v[0].u.v;
+        for (size_t i = 0; i < 3 && i < v->count; i++)
+            ang[i] = v->items[i].type == VAL_NUM ? v->items[i].u.n : 0.0;
+        CsgMat4 rx, ry, rz;
+        axis_rotation(ang[0], 1, 0, 0, &rx);
+        axis_rotation(ang[1], 0, 1, 0, &ry);
+        axis_rotation(ang[2], 0, 0, 1, &rz);
+        csg_mat4_mul(&ry, &rx, &m);
+        csg_mat4_mul(&rz, &m, &m);
+    } else if (is_num(&a, 0)) {
+        double ax[3] = {0, 0, 1};
+        if (a.given[1] && val_to_vec3(a.v[1], ax, false)) {
+            double len = sqrt(ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]);
+            if (len > 0 && isfinite(len))
+                axis_rotation(a.v[0].u.n, ax[0] / len, ax[1] / len, ax[2] / len, &m);
+        } else {
+            axis_rotation(a.v[0].u.n, 0, 0, 1, &m);
+        }
+    }
+    args_fini(L, &a);
+    transform(L, in, env, &m, out);
+}
+
+static void m_scale(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"v", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMat4 m;
+    csg_mat4_identity(&m);
+    double v[3] = {1, 1, 1};
+    if (is_num(&a, 0)) {
+        v[0] = v[1] = v[2] = a.v[0].u.n;
+    } else if (val_to_vec3(a.v[0], v, true)) {
+        if (a.v[0].u.v->count == 2)
+            v[2] = 1.0;
+    } else if (a.given[0]) {
+        char t[200];
+        val_text(L, a.v[0], t, sizeof t);
+        warn(L, in->span, "Unable to convert scale(%s) parameter to a number, a vec3 or vec2 "
+             "of numbers or a number", t);
+    }
+    for (int i = 0; i < 3; i++)
+        m.m[i][i] = v[i];
+    args_fini(L, &a);
+    transform(L, in, env, &m, out);
+}
+
+static void m_mirror(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"v", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMat4 m;
+    csg_mat4_identity(&m);
+    double v[3];
+    if (val_to_vec3(a.v[0], v, true)) {
+        double l2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        if (l2 > 0 && isfinite(l2))
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++)
+                    m.m[i][j] = (i == j) - 2.0 * v[i] * v[j] / l2;
+    } else if (a.given[0]) {
+        char t[200];
+        val_text(L, a.v[0], t, sizeof t);
+        warn(L, in->span, "Unable to convert mirror(%s) parameter to a vec3 or vec2 of "
+             "numbers", t);
+    }
+    args_fini(L, &a);
+    transform(L, in, env, &m, out);
+}
+
+static void m_multmatrix(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"m", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMat4 m;
+    csg_mat4_identity(&m);
+    if (a.v[0].type == VAL_VEC) {
+        const Vec *rows = a.v[0].u.v;
+        for (size_t i = 0; i < 4 && i < rows->count; i++) {
+            if (rows->items[i].type != VAL_VEC)
+                continue;
+            const Vec *r = rows->items[i].u.v;
+            for (size_t j = 0; j < 4 && j < r->count; j++)
+                if (r->items[j].type == VAL_NUM)
+                    m.m[i][j] = r->items[j].u.n;
+        }
+        double w = m.m[3][3];
+        if (w != 1.0 && w != 0.0 && isfinite(w))
+            for (int i = 0; i < 4; i++)
+                for (int j = 0; j < 4; j++)
+                    m.m[i][j] /= w;
+    } else if (a.given[0]) {
+        warn(L, in->span, "Unable to convert multmatrix(m) parameter to a 4x4 or 3x4 matrix");
+    }
+    args_fini(L, &a);
+    transform(L, in, env, &m, out);
+}
+
+static void m_resize(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"newsize", "auto", "convexity", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    double size[3] = {0, 0, 0}, au[3] = {0, 0, 0};
+    if (is_num(&a, 0))
+        size[0] = size[1] = size[2] = a.v[0].u.n;
+    else if (!val_to_vec3(a.v[0], size, true) && a.given[0])
+        warn(L, in->span, "Unable to convert resize(newsize) parameter to a vec3 of numbers");
+    if (a.v[1].type == VAL_BOOL) {
+        au[0] = au[1] = au[2] = a.v[1].u.b;
+    } else if (a.v[1].type == VAL_VEC) {
+        for (size_t i = 0; i < 3 && i < a.v[1].u.v->count; i++)
+            au[i] = val_truthy(a.v[1].u.v->items[i]);
+    }
+    args_fini(L, &a);
+    NodeList kids = {0};
+    exec_children(L, in->children, env, &kids);
+    CsgNode *n = node_make(L, CSG_RESIZE, &kids, in->span);
+    nodes_fini(L, &kids);
+    memcpy(n->u.resize.size, size, sizeof size);
+    memcpy(n->u.resize.autosz, au, sizeof au);
+    nodes_push(L, out, n);
+}
+
+/* ---- colour and material ----------------------------------------------------------------- */
+
+static void material_node(Lang *L, const Inst *in, Env *env, const CsgMaterial *mat,
+                          NodeList *out)
+{
+    CsgMaterial *m = csg_arena_alloc(&L->scene->arena, sizeof *m);
+    if (!m)
+        lang_oom(L, in->span);
+    *m = *mat;
+    NodeList kids = {0};
+    exec_children(L, in->children, env, &kids);
+    CsgNode *n = node_make(L, CSG_MATERIAL, &kids, in->span);
+    nodes_fini(L, &kids);
+    n->u.material = m;
+    nodes_push(L, out, n);
+}
+
+/* Reads a colour argument (vector or string) into rgba; warns as OpenSCAD does. */
+static bool color_arg(Lang *L, Value c, Span sp, double rgba[4])
+{
+    if (c.type == VAL_VEC) {
+        const Vec *v = c.u.v;
+        if (v->count < 3 || v->count > 4)
+            return false;
+        for (size_t i = 0; i < v->count; i++) {
+            if (v->items[i].type != VAL_NUM)
+                return false;
+            double x = v->items[i].u.n;
+            rgba[i] = x;
+            if (!(x >= 0.0 && x <= 1.0)) {
+                char t[40];
+                lang_format_number(x, t);
+                warn(L, sp, "color() expects numbers between 0.0 and 1.0. Value of %s%s is "
+                     "out of range", t, strchr(t, '.') || strchr(t, 'e') || strchr(t, 'n')
+                     ? "" : ".0");
+            }
+        }
+        return true;
+    }
+    if (c.type == VAL_STR) {
+        if (color_parse(c.u.s->s, rgba))
+            return true;
+        warn(L, sp, "Unable to parse color \"%s\"\nPlease see "
+             "https://en.wikipedia.org/wiki/Web_colors", c.u.s->s);
+        rgba[0] = rgba[1] = rgba[2] = -1.0;
+        rgba[3] = 1.0;
+        return true;
+    }
+    return false;
+}
+
+static void m_color(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"c", "alpha", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMaterial mat = {0};
+    mat.is_color = true;
+    mat.set = CSG_MAT_COLOR;
+    mat.color[0] = mat.color[1] = mat.color[2] = -1.0;
+    mat.color[3] = 1.0;
+    if (a.given[0] && !color_arg(L, a.v[0], in->span, mat.color)) {
+        mat.color[0] = mat.color[1] = mat.color[2] = -1.0;
+        mat.color[3] = 1.0;
+    }
+    if (is_num(&a, 1))
+        mat.color[3] = a.v[1].u.n;
+    args_fini(L, &a);
+    material_node(L, in, env, &mat, out);
+}
+
+/* material(color, ambient, diffuse, brilliance, phong, phong_size, specular, roughness,
+ *          metallic, reflection) { ... } */
+static void m_material(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"color", "ambient", "diffuse", "brilliance", "phong",
+                                        "phong_size", "specular", "roughness", "metallic",
+                                        "reflection", "alpha", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgMaterial mat = {0};
+    mat.color[0] = mat.color[1] = mat.color[2] = -1.0;
+    mat.color[3] = 1.0;
+    if (a.given[0]) {
+        if (color_arg(L, a.v[0], a.sp[0], mat.color))
+            mat.set |= CSG_MAT_COLOR;
+        else
+            warn(L, a.sp[0], "material(color=...) expects a colour name or [r, g, b(, a)]");
+    }
+    if (is_num(&a, 10)) {
+        mat.color[3] = a.v[10].u.n;
+        mat.set |= CSG_MAT_COLOR;
+    }
+    double *fields[] = {NULL, &mat.ambient, &mat.diffuse, &mat.brilliance, &mat.phong,
+                        &mat.phong_size, &mat.specular, &mat.roughness, &mat.metallic,
+                        &mat.reflection};
+    for (int k = 1; k <= 9; k++) {
+        if (!a.given[k])
+            continue;
+        if (a.v[k].type == VAL_NUM && isfinite(a.v[k].u.n) && a.v[k].u.n >= 0.0) {
+            *fields[k] = a.v[k].u.n;
+            mat.set |= 1u << k;
+        } else {
+            warn(L, a.sp[k], "material(%s=...) expects a non-negative number", names[k]);
+        }
+    }
+    args_fini(L, &a);
+    material_node(L, in, env, &mat, out);
+}
+
+/* ---- booleans ---------------------------------------------------------------------------- */
+
+static void op_node(Lang *L, const Inst *in, Env *env, CsgKind k, NodeList *out)
+{
+    Args a;
+    static const char *const none[] = {"convexity", NULL};
+    args_get(L, in, env, none, &a);
+    args_fini(L, &a);
+    NodeList kids = {0};
+    exec_children(L, in->children, env, &kids);
+    nodes_push(L, out, node_make(L, k, &kids, in->span));
+    nodes_fini(L, &kids);
+}
+
+static void m_union(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    op_node(L, in, env, CSG_UNION, out);
+}
+static void m_difference(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    op_node(L, in, env, CSG_DIFFERENCE, out);
+}
+static void m_intersection(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    op_node(L, in, env, CSG_INTERSECTION, out);
+}
+static void m_group(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    op_node(L, in, env, CSG_GROUP, out);
+}
+static void labelled(Lang *L, const Inst *in, Env *env, NodeList *out, const char *label)
+{
+    op_node(L, in, env, CSG_GROUP, out);
+    out->items[out->count - 1]->u.label = label;
+}
+static void m_render(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    labelled(L, in, env, out, "render(convexity = 1)");
+}
+static void m_unsupported(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    warn(L, in->span, "%s() is not supported by qcsg: its children are used as a union",
+         in->name->name);
+    labelled(L, in, env, out, !strcmp(in->name->name, "hull") ? "hull()"
+                              : !strcmp(in->name->name, "minkowski") ? "minkowski()" : NULL);
+}
+static void m_2d(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    (void)env;
+    (void)out;
+    warn(L, in->span, "%s() is 2D geometry, which qcsg does not support: ignored",
+         in->name->name);
+}
+
+/* ---- quadric extensions ------------------------------------------------------------------ */
+
+static void m_ellipsoid(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"r", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_ELLIPSOID, NULL, in->span);
+    double r[3] = {1, 1, 1};
+    if (is_num(&a, 0))
+        r[0] = r[1] = r[2] = a.v[0].u.n;
+    else if (a.given[0] && !val_to_vec3(a.v[0], r, false))
+        warn(L, a.sp[0], "ellipsoid(r=...) expects a number or [rx, ry, rz]");
+    memcpy(n->u.ellipsoid.r, r, sizeof r);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+static bool bounded_arg(const Args *a, int k)
+{
+    return !a->given[k] || val_truthy(a->v[k]);
+}
+
+static void m_paraboloid(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"r", "h", "bounded", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_PARABOLOID, NULL, in->span);
+    n->u.paraboloid.r = num_or(&a, 0, 1.0);
+    n->u.paraboloid.h = num_or(&a, 1, 1.0);
+    n->u.paraboloid.bounded = bounded_arg(&a, 2);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+static void m_hyperboloid(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"r", "c", "h", "sheets", "center", "bounded", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_HYPERBOLOID, NULL, in->span);
+    n->u.hyperboloid.r = num_or(&a, 0, 1.0);
+    n->u.hyperboloid.c = num_or(&a, 1, 1.0);
+    n->u.hyperboloid.sheets = (int)num_or(&a, 3, 1.0);
+    if (n->u.hyperboloid.sheets != 1 && n->u.hyperboloid.sheets != 2) {
+        warn(L, a.sp[3], "hyperboloid(sheets=...) must be 1 or 2; using 1");
+        n->u.hyperboloid.sheets = 1;
+    }
+    n->u.hyperboloid.h = num_or(&a, 2, n->u.hyperboloid.sheets == 1 ? 2.0 : 4.0);
+    n->u.hyperboloid.center = !a.given[4] || val_truthy(a.v[4]);
+    n->u.hyperboloid.bounded = bounded_arg(&a, 5);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+static void m_plane(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"n", "d", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_PLANE, NULL, in->span);
+    double v[3] = {0, 0, 1};
+    if (a.given[0] && !val_to_vec3(a.v[0], v, false))
+        warn(L, a.sp[0], "plane(n=...) expects a vector [x, y, z]");
+    if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0) {
+        warn(L, in->span, "plane(n=[0, 0, 0]) has no direction; using [0, 0, 1]");
+        v[2] = 1.0;
+    }
+    memcpy(n->u.plane.n, v, sizeof v);
+    n->u.plane.d = num_or(&a, 1, 0.0);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+static void m_quadric(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j",
+                                        "coef", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgNode *n = node_make(L, CSG_QUADRIC, NULL, in->span);
+    if (a.given[10]) {
+        const Value c = a.v[10];
+        bool ok = c.type == VAL_VEC && c.u.v->count == 10;
+        for (size_t i = 0; ok && i < 10; i++)
+            ok = c.u.v->items[i].type == VAL_NUM;
+        if (ok)
+            for (size_t i = 0; i < 10; i++)
+                n->u.quadric.coef[i] = c.u.v->items[i].u.n;
+        else
+            warn(L, a.sp[10], "quadric(coef=...) expects a vector of 10 numbers");
+    } else {
+        for (int i = 0; i < 10; i++)
+            n->u.quadric.coef[i] = num_or(&a, i, 0.0);
+    }
+    bool any = false;
+    for (int i = 0; i < 9; i++)
+        any |= n->u.quadric.coef[i] != 0.0;
+    if (!any)
+        warn(L, in->span, "quadric() with every coefficient but J zero is not a surface");
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+/* ---- scene statements -------------------------------------------------------------------- */
+
+static void vec3_arg(Lang *L, const Args *a, int k, const char *what, double out[3])
+{
+    if (a->given[k] && !val_to_vec3(a->v[k], out, false))
+        warn(L, a->sp[k], "%s expects a vector [x, y, z]", what);
+}
+
+static void m_camera(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"eye", "center", "up", "fov", "projection", "height",
+                                        NULL};
+    (void)out;
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgCamera c = {0};
+    double eye[3] = {0, -10, 5}, at[3] = {0, 0, 0}, up[3] = {0, 0, 1};
+    vec3_arg(L, &a, 0, "camera(eye=...)", eye);
+    vec3_arg(L, &a, 1, "camera(center=...)", at);
+    vec3_arg(L, &a, 2, "camera(up=...)", up);
+    memcpy(c.eye, eye, sizeof eye);
+    memcpy(c.look_at, at, sizeof at);
+    memcpy(c.up, up, sizeof up);
+    c.fov = num_or(&a, 3, 22.5);
+    c.kind = CSG_CAMERA_PERSPECTIVE;
+    if (a.given[4]) {
+        const char *p = a.v[4].type == VAL_STR ? a.v[4].u.s->s : "";
+        if (!strcmp(p, "orthographic") || !strcmp(p, "o") || !strcmp(p, "ortho"))
+            c.kind = CSG_CAMERA_ORTHOGRAPHIC;
+        else if (strcmp(p, "perspective") && strcmp(p, "p"))
+            warn(L, a.sp[4], "camera(projection=...) is \"perspective\" or \"orthographic\"");
+    }
+    if (c.kind == CSG_CAMERA_ORTHOGRAPHIC && is_num(&a, 5))
+        c.fov = a.v[5].u.n;
+    else if (c.kind == CSG_CAMERA_ORTHOGRAPHIC)
+        c.fov = 0.0;
+    if (eye[0] == at[0] && eye[1] == at[1] && eye[2] == at[2])
+        warn(L, in->span, "camera eye and center are the same point");
+    if (L->scene->has_camera)
+        warn(L, in->span, "more than one camera: the last one is used");
+    L->scene->camera = c;
+    L->scene->has_camera = true;
+    args_fini(L, &a);
+}
+
+static void m_light(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"position", "direction", "color", "shadowless",
+                                        "fade_distance", "fade_power", NULL};
+    (void)out;
+    Args a;
+    args_get(L, in, env, names, &a);
+    CsgLight l = {0};
+    l.kind = a.given[1] && !a.given[0] ? CSG_LIGHT_DIRECTIONAL : CSG_LIGHT_POINT;
+    double p[3] = {0, 0, 100}, c[4] = {1, 1, 1, 1};
+    vec3_arg(L, &a, l.kind == CSG_LIGHT_POINT ? 0 : 1, "light(position/direction=...)", p);
+    if (a.given[0] && a.given[1])
+        warn(L, in->span, "light() takes position (a point light) or direction (a "
+             "directional light), not both: using position");
+    if (a.given[2] && !color_arg(L, a.v[2], a.sp[2], c))
+        warn(L, a.sp[2], "light(color=...) expects a colour name or [r, g, b]");
+    memcpy(l.position, p, sizeof p);
+    memcpy(l.color, c, sizeof l.color);
+    l.shadowless = a.given[3] && val_truthy(a.v[3]);
+    l.fade_distance = num_or(&a, 4, 0.0);
+    l.fade_power = num_or(&a, 5, 0.0);
+    CsgScene *s = L->scene;
+    CsgLight *nl = csg_arena_alloc(&s->arena, (s->nlights + 1) * sizeof *nl);
+    if (!nl)
+        lang_oom(L, in->span);
+    if (s->nlights)
+        memcpy(nl, s->lights, s->nlights * sizeof *nl);
+    nl[s->nlights++] = l;
+    s->lights = nl;
+    args_fini(L, &a);
+}
+
+static void m_background(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"color", NULL};
+    (void)out;
+    Args a;
+    args_get(L, in, env, names, &a);
+    double c[4] = {0, 0, 0, 1};
+    if (!color_arg(L, a.v[0], in->span, c))
+        warn(L, in->span, "background() expects a colour name or [r, g, b]");
+    memcpy(L->scene->background, c, sizeof L->scene->background);
+    L->scene->has_background = true;
+    args_fini(L, &a);
+}
+
+/* ---- dispatch ---------------------------------------------------------------------------- */
+
+typedef void (*ModuleFn)(Lang *L, const Inst *in, Env *env, NodeList *out);
+static const struct { const char *name; ModuleFn fn; } builtins[] = {
+    {"cube", m_cube}, {"sphere", m_sphere}, {"cylinder", m_cylinder},
+    {"polyhedron", m_polyhedron}, {"translate", m_translate}, {"rotate", m_rotate},
+    {"scale", m_scale}, {"mirror", m_mirror}, {"multmatrix", m_multmatrix},
+    {"resize", m_resize}, {"color", m_color}, {"union", m_union},
+    {"difference", m_difference}, {"intersection", m_intersection}, {"group", m_group},
+    {"render", m_render}, {"hull", m_unsupported}, {"minkowski", m_unsupported},
+    {"linear_extrude", m_unsupported}, {"rotate_extrude", m_unsupported},
+    {"offset", m_unsupported}, {"projection", m_unsupported},
+    {"circle", m_2d}, {"square", m_2d}, {"polygon", m_2d}, {"text", m_2d},
+    {"import", m_2d}, {"surface", m_2d},
+    {"ellipsoid", m_ellipsoid}, {"cone", m_cone}, {"paraboloid", m_paraboloid},
+    {"hyperboloid", m_hyperboloid}, {"plane", m_plane}, {"quadric", m_quadric},
+    {"material", m_material}, {"camera", m_camera}, {"light", m_light},
+    {"background", m_background},
+};
+
+bool module_builtin(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    const char *name = in->name->name;
+    for (size_t i = 0; i < sizeof builtins / sizeof builtins[0]; i++)
+        if (!strcmp(builtins[i].name, name)) {
+            builtins[i].fn(L, in, env, out);
+            return true;
+        }
+    return false;
+}
