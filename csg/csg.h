@@ -125,7 +125,7 @@ struct CsgNode {
         struct { double r, h; bool bounded; } paraboloid;
         struct { double r, c, h; int sheets; bool center, bounded; } hyperboloid;
         struct { double n[3]; double d; } plane;
-        struct { double coef[10]; } quadric;  /* A..J of Ax2+By2+Cz2+Dxy+Exz+Fyz+Gx+Hy+Iz+J */
+        struct { const double *coef; } quadric;  /* 10 values, A..J of Ax2+By2+Cz2+Dxy+Exz+Fyz+Gx+Hy+Iz+J */
     } u;
 };
 

@@ -4,6 +4,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 void *csg_mem_realloc(CsgMem *m, void *p, size_t old_size, size_t new_size)
 {
@@ -34,15 +35,18 @@ void csg_mem_free(CsgMem *m, void *p, size_t size)
     free(p);
 }
 
-/* Arena blocks: a header followed by the payload.  Large requests get a block of their own. */
+/* Arena blocks: a header followed by the payload.  Blocks grow geometrically from 64 KiB to
+ * 8 MiB; blocks of 2 MiB and more are aligned to 2 MiB and offered to the kernel as huge
+ * pages, since a million-node scene otherwise spends half its time in page faults. */
 struct CsgArenaBlock {
     CsgArenaBlock *next;
     size_t size;  /* payload bytes */
     size_t used;
+    bool huge;    /* from posix_memalign: freed with free(), not realloc'd */
     max_align_t payload[];
 };
 
-enum { ARENA_BLOCK = 1 << 16 };
+enum { ARENA_FIRST = 1 << 16, ARENA_MAX = 1 << 23, HUGE_PAGE = 1 << 21 };
 
 void csg_arena_init(CsgArena *a, CsgMem *mem)
 {
@@ -51,19 +55,52 @@ void csg_arena_init(CsgArena *a, CsgMem *mem)
     a->bytes = 0;
 }
 
+static CsgArenaBlock *block_new(CsgArena *a, size_t want)
+{
+    size_t total = sizeof(CsgArenaBlock) + want;
+    CsgArenaBlock *b;
+    if (total >= HUGE_PAGE) {
+        total = (total + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
+        if (a->mem && a->mem->limit && a->mem->used + total > a->mem->limit)
+            return NULL;
+        void *p = NULL;
+        if (posix_memalign(&p, HUGE_PAGE, total) != 0)
+            return NULL;
+#ifdef MADV_HUGEPAGE
+        madvise(p, total, MADV_HUGEPAGE);  /* advice only: failure changes nothing */
+#endif
+        if (a->mem) {
+            a->mem->used += total;
+            if (a->mem->used > a->mem->peak)
+                a->mem->peak = a->mem->used;
+        }
+        b = p;
+        b->huge = true;
+    } else {
+        b = csg_mem_realloc(a->mem, NULL, 0, total);
+        if (!b)
+            return NULL;
+        b->huge = false;
+    }
+    b->size = total - sizeof *b;
+    b->used = 0;
+    return b;
+}
+
 void *csg_arena_alloc(CsgArena *a, size_t size)
 {
     const size_t align = sizeof(max_align_t);
     size = (size + align - 1) / align * align;
     CsgArenaBlock *b = a->head;
     if (!b || b->size - b->used < size) {
-        size_t want = size > ARENA_BLOCK / 4 ? size : ARENA_BLOCK;
-        b = csg_mem_realloc(a->mem, NULL, 0, sizeof *b + want);
+        size_t grow = b ? b->size * 2 : ARENA_FIRST;
+        if (grow > ARENA_MAX)
+            grow = ARENA_MAX;
+        bool alone = size > grow / 4;
+        b = block_new(a, alone ? size : grow);
         if (!b)
             return NULL;
-        b->size = want;
-        b->used = 0;
-        if (want == size && a->head) {
+        if (alone && a->head) {
             /* keep the partly used block in front for the small requests that follow */
             b->next = a->head->next;
             a->head->next = b;
@@ -94,7 +131,14 @@ void csg_arena_fini(CsgArena *a)
     CsgArenaBlock *b = a->head;
     while (b) {
         CsgArenaBlock *next = b->next;
-        csg_mem_free(a->mem, b, sizeof *b + b->size);
+        size_t total = sizeof *b + b->size;
+        if (b->huge) {
+            if (a->mem)
+                a->mem->used -= total;
+            free(b);
+        } else {
+            csg_mem_free(a->mem, b, total);
+        }
         b = next;
     }
     a->head = NULL;

@@ -707,6 +707,10 @@ static void m_quadric(Lang *L, const Inst *in, Env *env, NodeList *out)
     Args a;
     args_get(L, in, env, names, &a);
     CsgNode *n = node_make(L, CSG_QUADRIC, NULL, in->span);
+    double *coef = csg_arena_alloc(&L->scene->arena, 10 * sizeof *coef);
+    if (!coef)
+        lang_oom(L, in->span);
+    n->u.quadric.coef = coef;
     if (a.given[10]) {
         const Value c = a.v[10];
         bool ok = c.type == VAL_VEC && c.u.v->count == 10;
@@ -714,16 +718,16 @@ static void m_quadric(Lang *L, const Inst *in, Env *env, NodeList *out)
             ok = c.u.v->items[i].type == VAL_NUM;
         if (ok)
             for (size_t i = 0; i < 10; i++)
-                n->u.quadric.coef[i] = c.u.v->items[i].u.n;
+                coef[i] = c.u.v->items[i].u.n;
         else
             warn(L, a.sp[10], "quadric(coef=...) expects a vector of 10 numbers");
     } else {
         for (int i = 0; i < 10; i++)
-            n->u.quadric.coef[i] = num_or(&a, i, 0.0);
+            coef[i] = num_or(&a, i, 0.0);
     }
     bool any = false;
     for (int i = 0; i < 9; i++)
-        any |= n->u.quadric.coef[i] != 0.0;
+        any |= coef[i] != 0.0;
     if (!any)
         warn(L, in->span, "quadric() with every coefficient but J zero is not a surface");
     args_fini(L, &a);
