@@ -79,7 +79,7 @@ test-unit: $(UNIT_BIN)
 	@for t in $(UNIT_BIN); do $$t --jobs 2 || exit 1; done
 
 test-scripts: $(BUILD)/qcsg
-	@QCSG=$(BUILD)/qcsg tests/run-scripts.sh tests/lang tests/errors
+	@QCSG=$(BUILD)/qcsg tests/run-scripts.sh tests/lang tests/ext tests/errors
 
 test: depcheck all test-unit test-scripts
 

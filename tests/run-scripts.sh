@@ -6,6 +6,7 @@
 #                   output, made by tests/openscad-regen.sh; regenerate only on purpose)
 #   FILE.csg        qcsg FILE.scad -o out.csg must write exactly this (likewise)
 #   FILE.out        qcsg check FILE.scad must print exactly this on stdout
+#   // expect-echo: text        (in order, all of them) stdout is exactly these "ECHO: text"
 #   // args: ...                extra command-line arguments (word-split)
 #   // expect-exit: N           the exit status (default 0)
 #   // expect-error: L:C: msg   stderr has "FILE:L:C: error: msg"
@@ -62,6 +63,14 @@ check_one() {
         if [ "$rc" -ge 124 ]; then ok=0; reason="crashed or hung (exit $rc)"; fi
         if [ $ok = 1 ] && [ "$rc" -ne "$exit_want" ]; then
             ok=0; reason="check exit $rc, want $exit_want"
+        fi
+        if grep -q '^// expect-echo: ' "$t"; then
+            what=1
+            sed -n 's|^// expect-echo: |ECHO: |p' "$t" > "$tmp/want.out"
+            if [ $ok = 1 ] && ! cmp -s "$tmp/stdout" "$tmp/want.out"; then
+                ok=0; reason="stdout differs from the expect-echo lines"
+                diff "$tmp/want.out" "$tmp/stdout" | head -8 > "$tmp/why"
+            fi
         fi
         if [ $ok = 1 ] && [ -f "$base.out" ]; then
             what=1
