@@ -5,6 +5,8 @@
 #include "lang.h"
 
 #include <errno.h>
+#include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,20 +41,22 @@ typedef struct Out {
     char *log;          /* OpenSCAD-format echo log being collected */
     size_t loglen, logcap;
     bool keep_log;
+    bool log_lost;      /* the log passed its memory limit: it must not be written */
+    CsgMem logmem;
     const char *main_dir;  /* messages in the log name files relative to it */
 } Out;
 
 static void log_add(Out *o, const char *s, size_t n)
 {
-    if (!o->keep_log)
+    if (!o->keep_log || o->log_lost)
         return;
     if (o->loglen + n + 1 > o->logcap) {
         size_t ncap = o->logcap ? o->logcap * 2 : 4096;
         while (ncap < o->loglen + n + 1)
             ncap *= 2;
-        char *p = csg_mem_realloc(NULL, o->log, o->logcap, ncap);
+        char *p = csg_mem_realloc(&o->logmem, o->log, o->logcap, ncap);
         if (!p) {
-            o->keep_log = false;
+            o->log_lost = true;  /* a log missing lines is worse than none */
             return;
         }
         o->log = p;
@@ -90,6 +94,108 @@ static void log_message(Out *o, const LangMessage *m)
         log_add(o, line, (size_t)n < sizeof line ? (size_t)n : sizeof line - 1);
 }
 
+/* Length in bytes of the character at s[i] of an n-byte text: a valid UTF-8 sequence, or 1
+ * for a byte that starts none.  *safe is false for what must not reach a terminal as it is:
+ * control characters (C0, DEL, C1), bytes that are not UTF-8, and the bidirectional
+ * overrides that can make a line display differently from what it holds. */
+static int char_at(const unsigned char *s, int n, int i, bool *safe)
+{
+    static const unsigned long least[] = {0, 0, 0x80, 0x800, 0x10000};
+    unsigned c = s[i];
+    *safe = false;
+    if (c < 0x80) {
+        *safe = (c >= 0x20 && c != 0x7F) || c == '\t';
+        return 1;
+    }
+    int k = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (k == 0 || i + k > n)
+        return 1;
+    unsigned long cp = c & (0x7Fu >> k);
+    for (int j = 1; j < k; j++) {
+        if ((s[i + j] & 0xC0) != 0x80)
+            return 1;
+        cp = cp << 6 | (s[i + j] & 0x3Fu);
+    }
+    if (cp < least[k] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+        return 1;
+    *safe = cp >= 0xA0 && !(cp >= 0x202A && cp <= 0x202E) && !(cp >= 0x2066 && cp <= 0x2069);
+    return k;
+}
+
+/* Writes n bytes of s, each unsafe character (see char_at) as U+FFFD; newlines are kept when
+ * keep_newlines (multi-line messages). */
+static void put_clean(FILE *f, const char *text, int n, bool keep_newlines)
+{
+    const unsigned char *s = (const unsigned char *)text;
+    for (int i = 0; i < n;) {
+        bool safe;
+        int k = char_at(s, n, i, &safe);
+        if (safe || (keep_newlines && s[i] == '\n'))
+            fwrite(s + i, 1, (size_t)k, f);
+        else
+            fputs("\xEF\xBF\xBD", f);
+        i += k;
+    }
+}
+
+enum { SRC_WINDOW = 100, SRC_LEAD = 40 };  /* columns of a long source line shown, and before the caret */
+
+/* The source line and a caret line under the message's span.  Columns are bytes in the
+ * message; here they become characters, so the caret stands under the right glyph of a
+ * UTF-8 line.  A line longer than SRC_WINDOW characters shows a window around the caret. */
+static void print_source(FILE *f, const LangMessage *m)
+{
+    const unsigned char *s = (const unsigned char *)m->src_line;
+    int n = m->src_len, a = m->col - 1, b = m->col - 1 + (m->span > 0 ? m->span : 1);
+    int cells = 0, ca = -1, cb = -1;
+    for (int i = 0; i < n;) {
+        bool safe;
+        int k = char_at(s, n, i, &safe);
+        if (ca < 0 && i + k > a)
+            ca = cells;
+        if (cb < 0 && i >= b)
+            cb = cells;
+        cells++;
+        i += k;
+    }
+    if (ca < 0)
+        ca = cells;  /* just past the end of the line */
+    if (cb <= ca)
+        cb = cb < 0 ? (ca < cells ? cells : ca + 1) : ca + 1;
+    int from = 0, to = cells;
+    if (cells > SRC_WINDOW) {
+        from = ca > SRC_LEAD ? ca - SRC_LEAD : 0;
+        to = from + SRC_WINDOW < cells ? from + SRC_WINDOW : cells;
+        if (to - from < SRC_WINDOW)
+            from = to - SRC_WINDOW;
+        if (cb > to + 1)
+            cb = to + 1;
+    }
+    fprintf(f, "%5d | %s", m->line, from ? "..." : "");
+    int c = 0, start = 0;
+    for (int i = 0; i < n && c < to; c++) {
+        bool safe;
+        int k = char_at(s, n, i, &safe);
+        if (c == from)
+            start = i;
+        i += k;
+        if (c + 1 == to || i >= n)
+            put_clean(f, m->src_line + start, i - start, false);
+    }
+    fprintf(f, "%s\n      | %s", to < cells ? "..." : "", from ? "   " : "");
+    c = 0;
+    for (int i = 0; i < n && c < ca; c++) {
+        bool safe;
+        int k = char_at(s, n, i, &safe);
+        if (c >= from)
+            fputc(s[i] == '\t' ? '\t' : ' ', f);
+        i += k;
+    }
+    for (int i = ca; i < cb; i++)
+        fputc(i == ca ? '^' : '~', f);
+    fputc('\n', f);
+}
+
 static void on_message(void *ctx, const LangMessage *m)
 {
     Out *o = ctx;
@@ -102,36 +208,37 @@ static void on_message(void *ctx, const LangMessage *m)
     fflush(stdout);
     static const char *const names[] = {"echo", "warning", "deprecated", "error", "note",
                                         "note"};
-    const char *level = names[m->level];
-    const char *text = m->text;
-    char buf[1200];
-    if (m->level == LANG_TRACE) {
-        snprintf(buf, sizeof buf, "%s", m->text);
-        text = buf;
+    if (m->path && m->line) {
+        put_clean(stderr, m->path, (int)strlen(m->path), false);
+        fprintf(stderr, ":%d:%d: %s: ", m->line, m->col, names[m->level]);
+    } else {
+        fprintf(stderr, "qcsg: %s: ", names[m->level]);
     }
-    if (m->path && m->line)
-        fprintf(stderr, "%s:%d:%d: %s: %s\n", m->path, m->line, m->col, level, text);
-    else
-        fprintf(stderr, "qcsg: %s: %s\n", level, text);
-    if (m->src_line && m->level != LANG_TRACE) {
-        fprintf(stderr, "%5d | %.*s\n      | ", m->line, m->src_len, m->src_line);
-        for (int i = 1; i < m->col; i++)
-            fputc(i - 1 < m->src_len && m->src_line[i - 1] == '\t' ? '\t' : ' ', stderr);
-        for (int i = 0; i < m->span; i++)
-            fputc(i == 0 ? '^' : '~', stderr);
-        fputc('\n', stderr);
-    }
+    put_clean(stderr, m->text, (int)strlen(m->text), true);
+    fputc('\n', stderr);
+    if (m->src_line && m->level != LANG_TRACE)
+        print_source(stderr, m);
 }
 
-/* Writes data to path through a temporary file renamed into place. */
+/* Writes data to path through a temporary file in the same folder, flushed to disk and then
+ * renamed into place: a reader sees the old file or the whole new one, never a part.  On
+ * failure the temporary is removed, the old file stays, and the error is reported.
+ * "-" writes to standard output. */
 static int write_atomic(const char *path, int (*fn)(FILE *, void *), void *arg)
 {
-    if (strcmp(path, "-") == 0)
-        return fn(stdout, arg) || fflush(stdout) ? -1 : 0;
-    size_t n = strlen(path) + 16;
-    char *tmp = malloc(n);
-    if (!tmp)
+    if (strcmp(path, "-") == 0) {
+        if (fn(stdout, arg) == 0 && fflush(stdout) == 0)
+            return 0;
+        fprintf(stderr, "qcsg: error: cannot write to standard output: %s\n",
+                strerror(errno ? errno : EIO));
         return -1;
+    }
+    size_t n = strlen(path) + 32;
+    char *tmp = malloc(n);
+    if (!tmp) {
+        fprintf(stderr, "qcsg: error: cannot write '%s': out of memory\n", path);
+        return -1;
+    }
     snprintf(tmp, n, "%s.tmp%ld", path, (long)getpid());
     FILE *f = fopen(tmp, "wb");
     if (!f) {
@@ -139,13 +246,22 @@ static int write_atomic(const char *path, int (*fn)(FILE *, void *), void *arg)
         free(tmp);
         return -1;
     }
+    errno = 0;
     int rc = fn(f, arg);
-    if (fclose(f) != 0)
+    if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0))
         rc = -1;
-    if (rc == 0 && rename(tmp, path) != 0)
+    int err = errno;
+    if (fclose(f) != 0 && rc == 0) {
         rc = -1;
+        err = errno;
+    }
+    if (rc == 0 && rename(tmp, path) != 0) {
+        rc = -1;
+        err = errno;
+    }
     if (rc != 0) {
-        fprintf(stderr, "qcsg: error: cannot write '%s': %s\n", path, strerror(errno));
+        fprintf(stderr, "qcsg: error: cannot write '%s': %s\n", path,
+                strerror(err ? err : EIO));
         remove(tmp);
     }
     free(tmp);
@@ -171,93 +287,208 @@ static bool ends_with(const char *s, const char *suffix)
     return a >= b && strcmp(s + a - b, suffix) == 0;
 }
 
-static int usage_error(const char *fmt, const char *arg)
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int usage_error(const char *fmt, ...)
 {
-    fprintf(stderr, "qcsg: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\nTry 'qcsg --help'.\n");
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("qcsg: error: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputs("\nTry 'qcsg --help'.\n", stderr);
+    va_end(ap);
     return LANG_EX_USAGE;
 }
 
-static bool parse_size(const char *s, size_t *out)
+/* A positive whole number no larger than max, as the value of option opt. */
+static bool parse_count(const char *opt, const char *s, size_t max, size_t *out)
 {
     char *end;
     errno = 0;
     unsigned long long v = strtoull(s, &end, 10);
-    if (errno || end == s || *end || v == 0 || s[0] == '-')
+    bool ok = !errno && end != s && !*end && v > 0 && s[0] >= '0' && s[0] <= '9' && v <= max;
+    if (!ok) {
+        if (!errno && end != s && !*end && s[0] != '-' && v > max)
+            usage_error("%s takes at most %zu, got '%s'", opt, max, s);
+        else
+            usage_error("%s needs a positive whole number, got '%s'", opt, s);
         return false;
+    }
     *out = (size_t)v;
     return true;
 }
 
+/* -D name=value, as run.c reads it: a name (letters, digits, '_', a leading '$'), optional
+ * blanks, '=', then a value that is not blank. */
+static bool check_define(const char *d)
+{
+    const char *eq = strchr(d, '=');
+    size_t n = eq ? (size_t)(eq - d) : 0;
+    while (n && (d[n - 1] == ' ' || d[n - 1] == '\t'))
+        n--;
+    bool ok = n > 0;
+    for (size_t k = 0; ok && k < n; k++) {
+        char c = d[k];
+        ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+             c == '_' || (c == '$' && k == 0 && n > 1);
+    }
+    if (!eq) {
+        usage_error("-D needs name=value, got '%s' (no '=')", d);
+        return false;
+    }
+    if (n == 0) {
+        usage_error("-D needs name=value, got '%s' (no name before '=')", d);
+        return false;
+    }
+    if (!ok) {
+        usage_error("-D needs name=value, got '%s' ('%.*s' is not a variable name)", d,
+                    (int)(eq - d), d);
+        return false;
+    }
+    if (!eq[1 + strspn(eq + 1, " \t")]) {
+        usage_error("-D needs name=value, got '%s' (the value is empty)", d);
+        return false;
+    }
+    return true;
+}
+
+/* Options that take a value, as "-o V", "-oV" is not accepted, "--max-memory=V" is. */
+static const char *const valued[] = {"-o", "-D", "--max-memory", "--max-depth", "--max-nodes"};
+
+/* If a is an option that takes a value, returns its name and sets *v to the value (from
+ * "--opt=V", "-DV" or the next argument, advancing *i); NULL if a is not such an option. */
+static const char *valued_option(int argc, char **argv, int *i, const char **v, bool *missing)
+{
+    const char *a = argv[*i];
+    *missing = false;
+    for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++) {
+        size_t n = strlen(valued[k]);
+        if (strncmp(a, valued[k], n) != 0)
+            continue;
+        if (a[n] == '\0') {
+            if (*i + 1 >= argc) {
+                *missing = true;
+                return valued[k];
+            }
+            *v = argv[++*i];
+            return valued[k];
+        }
+        if (a[n] == '=' && a[1] == '-') {
+            *v = a + n + 1;
+            return valued[k];
+        }
+        if (k == 1) {  /* -Dname=value */
+            *v = a + 2;
+            return valued[k];
+        }
+    }
+    return NULL;
+}
+
+/* Collects the arguments into opt/out and the out-parameters; returns 0, or an exit status
+ * (usage errors, --help, --version). */
+typedef struct Args {
+    const char *cmd, *file, *outpath;
+    const char **defines;
+    size_t ndef, mem_mib;
+} Args;
+
+static int parse_args(int argc, char **argv, Args *g, LangOptions *opt, Out *out)
+{
+    const char *first = NULL;  /* the first plain argument, when it is not a command */
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = NULL;
+        bool missing;
+        const char *name = valued_option(argc, argv, &i, &v, &missing);
+        if (missing)
+            return usage_error("option '%s' needs a value", name);
+        if (name) {
+            size_t n = 0;
+            if (!strcmp(name, "-o")) {
+                if (!*v)
+                    return usage_error("-o needs a file name");
+                g->outpath = v;
+            } else if (!strcmp(name, "-D")) {
+                if (!check_define(v))
+                    return LANG_EX_USAGE;
+                g->defines[g->ndef++] = v;
+            } else if (!strcmp(name, "--max-memory")) {
+                if (!parse_count(name, v, SIZE_MAX >> 20, &n))
+                    return LANG_EX_USAGE;
+                g->mem_mib = n;
+            } else if (!parse_count(name, v, (size_t)1 << 30, &n)) {
+                return LANG_EX_USAGE;
+            } else if (!strcmp(name, "--max-depth")) {
+                opt->max_depth = n;
+            } else {
+                opt->max_nodes = n;
+            }
+        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            fputs(usage, stdout);
+            return -1;
+        } else if (!strcmp(a, "--version")) {
+            printf("qcsg %s (OpenSCAD 2021.01 language, POV-Ray 3.7 shading)\n", QCSG_VERSION);
+            return -1;
+        } else if (!strcmp(a, "--strict")) {
+            opt->strict = true;
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+            out->quiet = true;
+        } else if (a[0] == '-' && a[1]) {
+            return usage_error("unknown option '%s'", a);
+        } else if (!g->cmd && !g->file && (!strcmp(a, "check") || !strcmp(a, "dump"))) {
+            g->cmd = a;
+        } else if (!g->file) {
+            g->file = a;
+            if (!g->cmd)
+                first = a;
+        } else if (first && !g->outpath) {
+            return usage_error("unknown command '%s' (the commands are check and dump)", first);
+        } else {
+            return usage_error("unexpected argument '%s' (give one FILE)", a);
+        }
+    }
+    if (!g->file)
+        return usage_error("%s", g->cmd ? "missing FILE" : "missing COMMAND or FILE");
+    if (!g->cmd && !g->outpath)
+        return usage_error("give a command (check, dump) or -o OUT.echo|OUT.csg for '%s'",
+                           g->file);
+    const char *o = g->outpath;
+    bool dump = g->cmd && !strcmp(g->cmd, "dump");
+    if (o && !dump && !ends_with(o, ".echo") && !ends_with(o, ".csg")) {
+        if (ends_with(o, ".png") || ends_with(o, ".ppm"))
+            return usage_error("'%s': rendering images is not built yet (see issue 4)", o);
+        return usage_error("cannot tell the output format of '%s' (use .echo or .csg)", o);
+    }
+    return 0;
+}
+
+/* Reports a failed write to standard output (a full disk, a closed pipe). */
+static int check_stdout(int rc)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout))
+        return rc;
+    fprintf(stderr, "qcsg: error: cannot write to standard output: %s\n",
+            strerror(errno ? errno : EIO));
+    return rc == LANG_OK ? LANG_EX_IO : rc;
+}
+
 int main(int argc, char **argv)
 {
-    const char *cmd = NULL, *file = NULL, *outpath = NULL;
-    const char **defines = calloc((size_t)argc + 1, sizeof *defines);
+    Args g = {0};
+    g.defines = calloc((size_t)argc + 1, sizeof *g.defines);
     const char **libpath = calloc(256, sizeof *libpath);
-    if (!defines || !libpath)
+    if (!g.defines || !libpath)
         return LANG_EX_INTERNAL;
     LangOptions opt = {0};
     Out out = {0};
-    size_t ndef = 0, mem_mib = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            fputs(usage, stdout);
-            return 0;
-        } else if (!strcmp(a, "--version")) {
-            printf("qcsg %s (OpenSCAD 2021.01 language, POV-Ray 3.7 shading)\n", QCSG_VERSION);
-            return 0;
-        } else if (!strcmp(a, "-o") || !strcmp(a, "-D") || !strcmp(a, "--max-memory") ||
-                   !strcmp(a, "--max-depth") || !strcmp(a, "--max-nodes")) {
-            if (i + 1 >= argc)
-                return usage_error("option '%s' needs a value", a);
-            const char *v = argv[++i];
-            size_t n = 0;
-            if (!strcmp(a, "-o"))
-                outpath = v;
-            else if (!strcmp(a, "-D"))
-                defines[ndef++] = v;
-            else if (!parse_size(v, &n))
-                return usage_error("option needs a positive whole number, got '%s'", v);
-            else if (!strcmp(a, "--max-memory"))
-                mem_mib = n;
-            else if (!strcmp(a, "--max-depth"))
-                opt.max_depth = n;
-            else
-                opt.max_nodes = n;
-        } else if (!strncmp(a, "-D", 2) && a[2]) {
-            defines[ndef++] = a + 2;
-        } else if (!strcmp(a, "--strict")) {
-            opt.strict = true;
-        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
-            out.quiet = true;
-        } else if (a[0] == '-' && a[1]) {
-            return usage_error("unknown option '%s'", a);
-        } else if (!cmd && !file && (!strcmp(a, "check") || !strcmp(a, "dump"))) {
-            cmd = a;
-        } else if (!file) {
-            file = a;
-        } else {
-            return usage_error("unexpected argument '%s'", a);
-        }
+    int prc = parse_args(argc, argv, &g, &opt, &out);
+    if (prc != 0) {
+        free(g.defines);
+        free(libpath);
+        return prc < 0 ? check_stdout(LANG_OK) : prc;
     }
-    if (!file)
-        return usage_error("%s", cmd ? "missing FILE" : "missing COMMAND or FILE");
-    bool dump = cmd && !strcmp(cmd, "dump");
-    if (!cmd && !outpath)
-        return usage_error("give a command (check, dump) or -o OUT.echo|OUT.csg for '%s'",
-                           file);
-    if (outpath && !dump && !ends_with(outpath, ".echo") && !ends_with(outpath, ".csg")) {
-        if (ends_with(outpath, ".png") || ends_with(outpath, ".ppm"))
-            return usage_error("'%s': rendering images is not built yet (see issue 4)",
-                               outpath);
-        return usage_error("cannot tell the output format of '%s' (use .echo or .csg)",
-                           outpath);
-    }
-    if (outpath && ends_with(outpath, ".csg"))
-        dump = true;
-    out.keep_log = outpath && ends_with(outpath, ".echo");
+    const char *file = g.file, *outpath = g.outpath;
+    bool dump = (g.cmd && !strcmp(g.cmd, "dump")) || (outpath && ends_with(outpath, ".csg"));
+    out.keep_log = outpath && ends_with(outpath, ".echo") && !(g.cmd && !strcmp(g.cmd, "dump"));
     if (out.keep_log)
         out.quiet = true;
     /* the main file's folder: messages in the echo log name files relative to it */
@@ -271,29 +502,37 @@ int main(int argc, char **argv)
     char *ospcopy = osp ? strdup(osp) : NULL;
     for (char *t = ospcopy ? strtok(ospcopy, ":") : NULL; t && nlib < 255; t = strtok(NULL, ":"))
         libpath[nlib++] = t;
-    opt.defines = defines;
-    opt.ndefines = ndef;
+    opt.defines = g.defines;
+    opt.ndefines = g.ndef;
     opt.libpath = libpath;
     opt.nlibpath = nlib;
     opt.on_message = on_message;
     opt.ctx = &out;
     CsgMem mem = {0};
-    mem.limit = mem_mib ? mem_mib << 20 : 0;
+    mem.limit = g.mem_mib << 20;
     opt.max_memory = mem.limit;
+    /* the echo log lives beside the scene, under the same limit */
+    out.logmem.limit = mem.limit ? mem.limit : (size_t)8 << 30;
     CsgScene *scene = NULL;
     int rc = lang_run(file, &opt, &mem, &scene);
-    fflush(stdout);
-    if (out.keep_log && (rc == LANG_OK || rc == LANG_EX_SCENE))
+    rc = check_stdout(rc);
+    if (out.keep_log && out.log_lost) {
+        fprintf(stderr, "qcsg: error: the echo log passed the memory limit (%zu MiB; raise it "
+                "with --max-memory): '%s' is not written\n", out.logmem.limit >> 20, outpath);
+        if (rc == LANG_OK)
+            rc = LANG_EX_SCENE;
+    } else if (out.keep_log && (rc == LANG_OK || rc == LANG_EX_SCENE)) {
         if (write_atomic(outpath, put_log, &out) != 0 && rc == LANG_OK)
             rc = LANG_EX_IO;
+    }
     if (rc == LANG_OK && dump)
         if (write_atomic(outpath ? outpath : "-", put_csg, scene) != 0)
             rc = LANG_EX_IO;
     csg_scene_free(scene);
-    csg_mem_free(NULL, out.log, out.logcap);
+    csg_mem_free(&out.logmem, out.log, out.logcap);
     free(dir);
     free(ospcopy);
-    free(defines);
+    free(g.defines);
     free(libpath);
     return rc;
 }

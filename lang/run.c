@@ -271,20 +271,34 @@ int lang_run(const char *path, const LangOptions *opt, CsgMem *mem, CsgScene **o
     Lang tmp;
     memset(&tmp, 0, sizeof tmp);
     tmp.mem = mem;
+    if (mem->limit == 0)  /* reading /dev/zero must stop somewhere */
+        mem->limit = opt->max_memory ? opt->max_memory : DEFAULT_MAX_MEMORY;
     size_t len;
     const char *err = NULL;
     char *text = source_read(&tmp, path, &len, &err);
     *out = NULL;
     if (!text) {
+        /* a file that does not fit the memory limit is the script's fault, not the disk's */
+        bool too_big = strcmp(err, "out of memory") == 0;
+        bool huge = strncmp(err, "larger than", 11) == 0;
         if (opt->on_message) {
-            char msg[600];
-            snprintf(msg, sizeof msg, "cannot read '%s': %s", path, err);
+            char msg[700];
+            const char *what = strcmp(path, "-") ? path : "standard input";
+            if (huge)
+                snprintf(msg, sizeof msg, "cannot read '%s': it is %s", what, err);
+            else if (too_big)
+                snprintf(msg, sizeof msg, "cannot read '%s': it is larger than the memory "
+                         "limit (%zu MiB; raise it with --max-memory)", what, mem->limit >> 20);
+            else if (strcmp(path, "-") == 0)
+                snprintf(msg, sizeof msg, "cannot read standard input: %s", err);
+            else
+                snprintf(msg, sizeof msg, "cannot read '%s': %s", path, err);
             LangMessage m = {0};
             m.level = LANG_ERROR;
             m.text = msg;
             opt->on_message(opt->ctx, &m);
         }
-        return LANG_EX_IO;
+        return too_big || huge ? LANG_EX_SCENE : LANG_EX_IO;
     }
     return run(strcmp(path, "-") ? path : "<stdin>", text, len, opt, mem, out);
 }

@@ -69,6 +69,8 @@ void atom_table_fini(AtomTable *t)
 
 /* ---- files ------------------------------------------------------------------------------- */
 
+#define SOURCE_MAX_BYTES ((size_t)1 << 31)
+
 char *source_read(Lang *L, const char *path, size_t *len, const char **err)
 {
     FILE *f = strcmp(path, "-") ? fopen(path, "rb") : stdin;
@@ -97,6 +99,13 @@ char *source_read(Lang *L, const char *path, size_t *len, const char **err)
                 return NULL;
             }
             break;
+        }
+        if (cap >= SOURCE_MAX_BYTES) {  /* spans hold 32-bit offsets */
+            csg_mem_free(L->mem, buf, cap);
+            if (f != stdin)
+                fclose(f);
+            *err = "larger than 2 GiB, the most a script may hold";
+            return NULL;
         }
         char *nb = csg_mem_realloc(L->mem, buf, cap, cap * 2);
         if (!nb) {
