@@ -171,4 +171,73 @@ const char *csg_kind_name(CsgKind k);
 /* True for the solid kinds (CSG_CUBE .. CSG_QUADRIC). */
 bool csg_kind_is_solid(CsgKind k);
 
+/* ---- The geometry kernel: exact solids and ray intervals ---------------------------------- */
+
+/* A ray p(t) = o + t d, world units; d need not be unit length (t is then in units of |d|). */
+typedef struct CsgRay { double o[3], d[3]; } CsgRay;
+
+/* An axis-aligned box; an empty box has lo > hi, an unbounded one infinite ends. */
+typedef struct CsgBox { double lo[3], hi[3]; } CsgBox;
+
+typedef struct CsgPrim CsgPrim;
+
+/* One end of an interval: where the ray crosses a surface of a primitive.  prim is NULL at an
+ * infinite end.  flip: the solid's inside is on the surface's outer side here (the surface
+ * bounds a subtracted solid), so its normal must be reversed. */
+typedef struct CsgEnd {
+    double t;
+    const CsgPrim *prim;
+    uint8_t surface;       /* 0: the quadric; 1..: the primitive's planes */
+    uint8_t flip;
+} CsgEnd;
+
+/* The part of the ray inside a solid from in.t to out.t (in.t < out.t). */
+typedef struct CsgInterval { CsgEnd in, out; } CsgInterval;
+
+/* Sorted, disjoint intervals: items[i].out.t < items[i+1].in.t. */
+typedef struct CsgSpans { size_t count; CsgInterval *items; } CsgSpans;
+
+/* Per-thread working memory for ray queries: a stack of interval storage that grows only when
+ * a list outgrows it (never per ray once warm). */
+typedef struct CsgScratch {
+    CsgMem *mem;
+    CsgInterval *buf;
+    size_t top, cap;
+} CsgScratch;
+
+/* Counters per thread, as POV-Ray's statistics (add them up across threads). */
+typedef struct CsgStats {
+    uint64_t rays, box_tests, prim_tests, csg_evals;
+} CsgStats;
+
+/* A scene compiled for ray queries: transforms folded into world-space primitives. */
+typedef struct CsgWorld CsgWorld;
+
+/* Compiles the solids of a scene.  Returns NULL when out of memory, and sets *err (static
+ * text) for a construct the kernel cannot represent yet.  The world keeps pointers into the
+ * scene (materials), which must outlive it. */
+CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err);
+void csg_world_free(CsgWorld *w);
+/* The world's bounds (infinite where an unbounded solid is not clipped). */
+CsgBox csg_world_bounds(const CsgWorld *w);
+
+void csg_scratch_init(CsgScratch *s, CsgMem *mem);
+void csg_scratch_fini(CsgScratch *s);
+
+/* The intervals of the whole line of r inside the world's solids.  out->items point into the
+ * scratch, valid until the next query with it.  Returns 0, or -1 when out of memory. */
+int csg_world_spans(const CsgWorld *w, const CsgRay *r, CsgScratch *s, CsgStats *st,
+                    CsgSpans *out);
+/* True if p is inside some solid of the world (boundary points may go either way). */
+bool csg_world_inside(const CsgWorld *w, const double p[3]);
+/* The outward unit normal of the surface at an interval end, at the point p on it. */
+void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
+/* The first crossing of r's surfaces with t > tmin: returns true and fills *hit. */
+bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit);
+
+/* Roots of a t^2 + 2 b t + c = 0 (note the half b) without cancellation, ascending.
+ * Returns how many (0, 1 or 2); a linear equation gives one root. */
+int csg_solve_quadratic(double a, double b, double c, double t[2]);
+
 #endif

@@ -1,0 +1,161 @@
+/* interval.c - booleans on ray-interval lists (Roth 1982): union, intersection and
+ * difference of sorted, disjoint lists, by merging.  The coincident-face rule: after each
+ * operation, intervals and gaps shorter than CSG_EPS_SLIVER (relative) are removed, so flush
+ * faces neither leave slivers of solid nor hairline cracks. */
+#include "kernel.h"
+
+#include <math.h>
+
+static bool tiny(double t0, double t1)
+{
+    if (isinf(t0) || isinf(t1))
+        return false;
+    double s = fabs(t0) > 1.0 ? fabs(t0) : 1.0;
+    return t1 - t0 <= CSG_EPS_SLIVER * s;
+}
+
+/* Appends [in, out] to out[0..n), merging with the last interval across a tiny gap and
+ * dropping a sliver.  Returns the new count. */
+static size_t emit(CsgInterval *out, size_t n, CsgEnd in, CsgEnd outend)
+{
+    if (!(in.t < outend.t) || tiny(in.t, outend.t))
+        return n;
+    if (n > 0 && (in.t <= out[n - 1].out.t || tiny(out[n - 1].out.t, in.t))) {
+        if (outend.t > out[n - 1].out.t)
+            out[n - 1].out = outend;
+        return n;
+    }
+    out[n].in = in;
+    out[n].out = outend;
+    return n + 1;
+}
+
+size_t spans_union(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
+{
+    size_t i = 0, j = 0, n = 0;
+    while (i < a->count || j < b->count) {
+        const CsgInterval *x;
+        if (j >= b->count || (i < a->count && a->items[i].in.t <= b->items[j].in.t))
+            x = &a->items[i++];
+        else
+            x = &b->items[j++];
+        n = emit(out, n, x->in, x->out);
+    }
+    return n;
+}
+
+size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
+{
+    size_t i = 0, j = 0, n = 0;
+    while (i < a->count && j < b->count) {
+        const CsgInterval *x = &a->items[i], *y = &b->items[j];
+        CsgEnd lo = x->in.t >= y->in.t ? x->in : y->in;
+        CsgEnd hi = x->out.t <= y->out.t ? x->out : y->out;
+        n = emit(out, n, lo, hi);
+        if (x->out.t <= y->out.t)
+            i++;
+        else
+            j++;
+    }
+    return n;
+}
+
+static CsgEnd flipped(CsgEnd e)
+{
+    e.flip ^= 1;
+    return e;
+}
+
+size_t spans_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
+{
+    size_t j = 0, n = 0;
+    for (size_t i = 0; i < a->count; i++) {
+        CsgEnd in = a->items[i].in, end = a->items[i].out;
+        while (j < b->count && b->items[j].out.t <= in.t)
+            j++;
+        size_t k = j;
+        for (; k < b->count && b->items[k].in.t < end.t; k++) {
+            const CsgInterval *y = &b->items[k];
+            if (y->in.t > in.t)
+                n = emit(out, n, in, flipped(y->in));
+            if (y->out.t > in.t)
+                in = flipped(y->out);
+            if (!(in.t < end.t))
+                break;
+        }
+        if (in.t < end.t)
+            n = emit(out, n, in, end);
+    }
+    return n;
+}
+
+/* ---- boxes ------------------------------------------------------------------------------- */
+
+CsgBox box_empty(void)
+{
+    CsgBox b;
+    for (int i = 0; i < 3; i++) {
+        b.lo[i] = CSG_INF;
+        b.hi[i] = -CSG_INF;
+    }
+    return b;
+}
+
+CsgBox box_infinite(void)
+{
+    CsgBox b;
+    for (int i = 0; i < 3; i++) {
+        b.lo[i] = -CSG_INF;
+        b.hi[i] = CSG_INF;
+    }
+    return b;
+}
+
+bool box_is_empty(const CsgBox *b)
+{
+    return !(b->lo[0] <= b->hi[0] && b->lo[1] <= b->hi[1] && b->lo[2] <= b->hi[2]);
+}
+
+void box_extend(CsgBox *b, const CsgBox *c)
+{
+    for (int i = 0; i < 3; i++) {
+        if (c->lo[i] < b->lo[i]) b->lo[i] = c->lo[i];
+        if (c->hi[i] > b->hi[i]) b->hi[i] = c->hi[i];
+    }
+}
+
+void box_clip(CsgBox *b, const CsgBox *c)
+{
+    for (int i = 0; i < 3; i++) {
+        if (c->lo[i] > b->lo[i]) b->lo[i] = c->lo[i];
+        if (c->hi[i] < b->hi[i]) b->hi[i] = c->hi[i];
+    }
+}
+
+bool box_hit(const CsgBox *b, const CsgRay *r, double *t0, double *t1)
+{
+    double lo = -CSG_INF, hi = CSG_INF;
+    for (int i = 0; i < 3; i++) {
+        if (isinf(b->lo[i]) && isinf(b->hi[i]) && b->lo[i] < 0 && b->hi[i] > 0)
+            continue;  /* unbounded along this axis */
+        if (r->d[i] == 0.0) {
+            if (r->o[i] < b->lo[i] || r->o[i] > b->hi[i])
+                return false;
+            continue;
+        }
+        double inv = 1.0 / r->d[i];
+        double a = (b->lo[i] - r->o[i]) * inv, c = (b->hi[i] - r->o[i]) * inv;
+        if (a > c) {
+            double t = a;
+            a = c;
+            c = t;
+        }
+        if (a > lo) lo = a;
+        if (c < hi) hi = c;
+        if (lo > hi)
+            return false;
+    }
+    *t0 = lo;
+    *t1 = hi;
+    return true;
+}

@@ -1,0 +1,72 @@
+/* kernel.h - private to csg/: compiled primitives and the CSG tree the ray queries walk. */
+#ifndef QCSG_KERNEL_H
+#define QCSG_KERNEL_H
+
+#include "csg.h"
+#include "tolerance.h"
+
+enum { PRIM_MAX_PLANES = 6 };
+
+/* A primitive in world space: the solid { p : f(p) <= 0 and every h_k(p) <= 0 } where
+ * f(p) = [p 1] Q [p 1]' (if has_quadric) and h_k(p) = plane[k] . [p 1].  Every primitive
+ * kind (box, sphere, cylinder, cone, paraboloid, hyperboloid, half-space, general quadric)
+ * is one of these, so transforms only rewrite Q (M^-T Q M^-1) and the planes (M^-T h). */
+struct CsgPrim {
+    bool has_quadric;
+    double Q[4][4];                    /* symmetric */
+    double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */
+    int nplanes;
+    double plane[PRIM_MAX_PLANES][4];
+    unsigned invisible;                /* bit k+1: plane k bounds the solid but is no surface
+                                          (an open cylinder's caps); bit 0: the quadric */
+    const CsgMaterial *material;       /* innermost material, or NULL */
+    CsgBox box;
+    uint32_t id;                       /* index in the world, for object-id images */
+};
+
+typedef enum { WN_UNION, WN_INTERSECTION, WN_DIFFERENCE, WN_PRIM } WNodeKind;
+
+typedef struct WNode WNode;
+struct WNode {
+    WNodeKind kind;
+    uint32_t count;
+    WNode **kids;                      /* operations */
+    const CsgPrim *prim;               /* WN_PRIM */
+    CsgBox box;
+};
+
+struct CsgWorld {
+    CsgArena arena;
+    WNode *root;                       /* a union of the scene's top-level solids, or NULL */
+    size_t nprims, capprims;
+    CsgPrim **prims;
+};
+
+/* ---- prim.c ------------------------------------------------------------------------------ */
+
+/* Fills p from a solid scene node under the world matrix m.  Returns false when the solid is
+ * empty (a non-positive size or radius), with p untouched. */
+bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err);
+/* The intervals of the ray inside p (at most 2), ascending; returns their count. */
+int prim_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2]);
+bool prim_inside(const CsgPrim *p, const double x[3]);
+
+/* ---- interval.c -------------------------------------------------------------------------- */
+
+/* Combine sorted, disjoint lists a and b into out (room for a->count + b->count + 1 items);
+ * returns the count.  out may not alias a or b. */
+size_t spans_union(const CsgSpans *a, const CsgSpans *b, CsgInterval *out);
+size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out);
+size_t spans_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out);
+
+/* ---- boxes ------------------------------------------------------------------------------- */
+
+CsgBox box_empty(void);
+CsgBox box_infinite(void);
+bool box_is_empty(const CsgBox *b);
+void box_extend(CsgBox *b, const CsgBox *c);
+void box_clip(CsgBox *b, const CsgBox *c);
+/* Does the line of r meet b?  The parameter range of the crossing goes to t0..t1. */
+bool box_hit(const CsgBox *b, const CsgRay *r, double *t0, double *t1);
+
+#endif

@@ -1,0 +1,483 @@
+/* prim.c - primitives: each solid of the scene model as a quadric clipped by half-spaces in
+ * world space, its closed-form ray intervals, its inside test, normals and bounds.
+ * The transform is folded in once (Q' = M^-T Q M^-1, h' = M^-T h): rays are never moved. */
+#include "kernel.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- local descriptions ------------------------------------------------------------------ */
+
+typedef struct Local {
+    bool has_quadric;
+    double Q[4][4];
+    int nplanes;
+    double plane[PRIM_MAX_PLANES][4];
+    unsigned invisible;
+    double lo[3], hi[3];   /* local bounds; infinite where unbounded */
+    bool ellipsoid;        /* Q is diag(1/a^2, 1/b^2, 1/c^2, -1): exact world bounds */
+    double radii[3];
+} Local;
+
+static void add_plane(Local *l, double a, double b, double c, double d)
+{
+    double *h = l->plane[l->nplanes++];
+    h[0] = a;
+    h[1] = b;
+    h[2] = c;
+    h[3] = d;
+}
+
+/* z between z0 and z1 (either may be infinite: no plane). */
+static void add_slab_z(Local *l, double z0, double z1)
+{
+    if (isfinite(z0))
+        add_plane(l, 0, 0, -1, z0);   /* -z + z0 <= 0 */
+    if (isfinite(z1))
+        add_plane(l, 0, 0, 1, -z1);   /*  z - z1 <= 0 */
+    l->lo[2] = z0;
+    l->hi[2] = z1;
+}
+
+static void set_xy(Local *l, double r)
+{
+    l->lo[0] = l->lo[1] = -r;
+    l->hi[0] = l->hi[1] = r;
+}
+
+static bool local_cube(const CsgNode *n, Local *l)
+{
+    const double *s = n->u.cube.size;
+    if (!(s[0] > 0 && s[1] > 0 && s[2] > 0))
+        return false;
+    for (int i = 0; i < 3; i++) {
+        double lo = n->u.cube.center ? -s[i] / 2 : 0.0, hi = lo + s[i];
+        double e[3] = {0, 0, 0};
+        e[i] = 1;
+        add_plane(l, -e[0], -e[1], -e[2], lo);
+        add_plane(l, e[0], e[1], e[2], -hi);
+        l->lo[i] = lo;
+        l->hi[i] = hi;
+    }
+    return true;
+}
+
+static void diag_quadric(Local *l, double a, double b, double c, double d)
+{
+    l->has_quadric = true;
+    l->Q[0][0] = a;
+    l->Q[1][1] = b;
+    l->Q[2][2] = c;
+    l->Q[3][3] = d;
+}
+
+static bool local_ellipsoid(const double r[3], Local *l)
+{
+    if (!(r[0] > 0 && r[1] > 0 && r[2] > 0))
+        return false;
+    diag_quadric(l, 1 / (r[0] * r[0]), 1 / (r[1] * r[1]), 1 / (r[2] * r[2]), -1);
+    for (int i = 0; i < 3; i++) {
+        l->lo[i] = -r[i];
+        l->hi[i] = r[i];
+        l->radii[i] = r[i];
+    }
+    l->ellipsoid = true;
+    return true;
+}
+
+/* A frustum along +z: x^2 + y^2 <= (r1 + k z)^2 with k = (r2 - r1)/h, between its caps. */
+static bool local_cylinder(const CsgNode *n, Local *l)
+{
+    double h = n->u.cylinder.h, r1 = n->u.cylinder.r1, r2 = n->u.cylinder.r2;
+    if (!(h > 0) || !(r1 >= 0) || !(r2 >= 0) || (r1 == 0 && r2 == 0))
+        return false;
+    double z0 = n->u.cylinder.center ? -h / 2 : 0.0;
+    double k = isfinite(h) ? (r2 - r1) / h : 0.0;
+    double r0 = r1 - k * z0;              /* radius at z = 0 */
+    l->has_quadric = true;
+    l->Q[0][0] = l->Q[1][1] = 1;
+    l->Q[2][2] = -k * k;
+    l->Q[2][3] = l->Q[3][2] = -r0 * k;
+    l->Q[3][3] = -r0 * r0;
+    add_slab_z(l, z0, z0 + h);
+    if (n->u.cylinder.open)
+        l->invisible = ((1u << l->nplanes) - 1) << 1;  /* the caps: planes 0.. */
+    set_xy(l, r1 > r2 ? r1 : r2);
+    return true;
+}
+
+/* x^2 + y^2 <= (r^2/h) z, capped at z = h unless unbounded. */
+static bool local_paraboloid(const CsgNode *n, Local *l)
+{
+    double r = n->u.paraboloid.r, h = n->u.paraboloid.h;
+    if (!(r > 0) || !(h > 0) || !isfinite(h))
+        return false;
+    l->has_quadric = true;
+    l->Q[0][0] = l->Q[1][1] = 1;
+    l->Q[2][3] = l->Q[3][2] = -r * r / h / 2;
+    if (n->u.paraboloid.bounded) {
+        add_plane(l, 0, 0, 1, -h);
+        set_xy(l, r);
+        l->lo[2] = 0;
+        l->hi[2] = h;
+    }
+    return true;
+}
+
+/* One sheet: (x^2+y^2)/r^2 - z^2/c^2 <= 1; two sheets: z^2/c^2 - (x^2+y^2)/r^2 >= 1. */
+static bool local_hyperboloid(const CsgNode *n, Local *l)
+{
+    double r = n->u.hyperboloid.r, c = n->u.hyperboloid.c, h = n->u.hyperboloid.h;
+    if (!(r > 0) || !(c > 0))
+        return false;
+    bool two = n->u.hyperboloid.sheets == 2;
+    double zc = n->u.hyperboloid.center || !isfinite(h) ? 0.0 : h / 2;  /* waist height */
+    l->has_quadric = true;
+    l->Q[0][0] = l->Q[1][1] = 1 / (r * r);
+    l->Q[2][2] = -1 / (c * c);
+    l->Q[2][3] = l->Q[3][2] = zc / (c * c);
+    l->Q[3][3] = -zc * zc / (c * c) + (two ? 1.0 : -1.0);
+    if (n->u.hyperboloid.bounded && isfinite(h)) {
+        if (!(h > 0))
+            return false;
+        add_slab_z(l, zc - h / 2, zc + h / 2);
+        double e = h / 2 / c;
+        double rmax = two ? r * sqrt(e * e > 1 ? e * e - 1 : 0) : r * sqrt(1 + e * e);
+        set_xy(l, rmax);
+    }
+    return true;
+}
+
+static bool local_quadric(const double *q, Local *l)
+{
+    l->has_quadric = true;
+    double A = q[0], B = q[1], C = q[2], D = q[3], E = q[4], F = q[5];
+    double G = q[6], H = q[7], I = q[8], J = q[9];
+    double m[4][4] = {{A, D / 2, E / 2, G / 2}, {D / 2, B, F / 2, H / 2},
+                      {E / 2, F / 2, C, I / 2}, {G / 2, H / 2, I / 2, J}};
+    memcpy(l->Q, m, sizeof m);
+    return true;
+}
+
+static bool local_of(const CsgNode *n, Local *l, const char **err)
+{
+    memset(l, 0, sizeof *l);
+    for (int i = 0; i < 3; i++) {
+        l->lo[i] = -CSG_INF;
+        l->hi[i] = CSG_INF;
+    }
+    switch (n->kind) {
+    case CSG_CUBE: return local_cube(n, l);
+    case CSG_SPHERE: {
+        double r[3] = {n->u.sphere.r, n->u.sphere.r, n->u.sphere.r};
+        return local_ellipsoid(r, l);
+    }
+    case CSG_ELLIPSOID: return local_ellipsoid(n->u.ellipsoid.r, l);
+    case CSG_CYLINDER: return local_cylinder(n, l);
+    case CSG_PARABOLOID: return local_paraboloid(n, l);
+    case CSG_HYPERBOLOID: return local_hyperboloid(n, l);
+    case CSG_PLANE: {
+        const double *v = n->u.plane.n;
+        add_plane(l, v[0], v[1], v[2], -n->u.plane.d);
+        return true;
+    }
+    case CSG_QUADRIC: return local_quadric(n->u.quadric.coef, l);
+    case CSG_POLYHEDRON:
+        *err = "polyhedron() cannot be ray-traced yet (meshes come with issue 6)";
+        return false;
+    default:
+        return false;
+    }
+}
+
+/* ---- transforms -------------------------------------------------------------------------- */
+
+/* Inverse of an affine matrix; false if singular. */
+static bool affine_inverse(const CsgMat4 *m, double inv[4][4])
+{
+    const double (*a)[4] = m->m;
+    double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+    double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
+    double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+    double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+    if (!(fabs(det) > 0) || !isfinite(det))
+        return false;
+    double id = 1.0 / det;
+    inv[0][0] = c00 * id;
+    inv[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * id;
+    inv[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * id;
+    inv[1][0] = c01 * id;
+    inv[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * id;
+    inv[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * id;
+    inv[2][0] = c02 * id;
+    inv[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * id;
+    inv[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * id;
+    for (int i = 0; i < 3; i++)
+        inv[i][3] = -(inv[i][0] * a[0][3] + inv[i][1] * a[1][3] + inv[i][2] * a[2][3]);
+    inv[3][0] = inv[3][1] = inv[3][2] = 0;
+    inv[3][3] = 1;
+    return true;
+}
+
+static void world_box(const Local *l, const CsgMat4 *m, CsgBox *b)
+{
+    const double (*a)[4] = m->m;
+    if (l->ellipsoid) {  /* exact: the extent along axis i is |row i of M diag(r)| */
+        for (int i = 0; i < 3; i++) {
+            double e = 0;
+            for (int j = 0; j < 3; j++)
+                e += (a[i][j] * l->radii[j]) * (a[i][j] * l->radii[j]);
+            e = sqrt(e);
+            b->lo[i] = a[i][3] - e;
+            b->hi[i] = a[i][3] + e;
+        }
+        return;
+    }
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(l->lo[i]) || !isfinite(l->hi[i])) {
+            *b = box_infinite();
+            return;
+        }
+    *b = box_empty();
+    for (int c = 0; c < 8; c++) {
+        double p[3] = {c & 1 ? l->hi[0] : l->lo[0], c & 2 ? l->hi[1] : l->lo[1],
+                       c & 4 ? l->hi[2] : l->lo[2]};
+        for (int i = 0; i < 3; i++) {
+            double w = a[i][0] * p[0] + a[i][1] * p[1] + a[i][2] * p[2] + a[i][3];
+            if (w < b->lo[i]) b->lo[i] = w;
+            if (w > b->hi[i]) b->hi[i] = w;
+        }
+    }
+}
+
+bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err)
+{
+    Local l;
+    double inv[4][4];
+    if (!local_of(n, &l, err) || !affine_inverse(m, inv))
+        return false;
+    memset(p, 0, sizeof *p);
+    p->has_quadric = l.has_quadric;
+    if (l.has_quadric) {
+        double t[4][4];  /* Q M^-1 */
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double s = 0;
+                for (int k = 0; k < 4; k++)
+                    s += l.Q[i][k] * inv[k][j];
+                t[i][j] = s;
+            }
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double s = 0;
+                for (int k = 0; k < 4; k++)
+                    s += inv[k][i] * t[k][j];
+                p->Q[i][j] = s;
+            }
+        for (int i = 0; i < 4; i++)  /* exact symmetry, whatever the rounding */
+            for (int j = i + 1; j < 4; j++)
+                p->Q[i][j] = p->Q[j][i] = (p->Q[i][j] + p->Q[j][i]) / 2;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                if (fabs(p->Q[i][j]) > p->qnorm)
+                    p->qnorm = fabs(p->Q[i][j]);
+    }
+    p->nplanes = l.nplanes;
+    for (int k = 0; k < l.nplanes; k++)
+        for (int j = 0; j < 4; j++)
+            p->plane[k][j] = inv[0][j] * l.plane[k][0] + inv[1][j] * l.plane[k][1] +
+                             inv[2][j] * l.plane[k][2] + inv[3][j] * l.plane[k][3];
+    p->invisible = l.invisible;
+    world_box(&l, m, &p->box);
+    return true;
+}
+
+/* ---- ray intervals ----------------------------------------------------------------------- */
+
+int csg_solve_quadratic(double a, double b, double c, double t[2])
+{
+    if (a == 0.0) {
+        if (b == 0.0)
+            return 0;
+        t[0] = -c / (2 * b);
+        return 1;
+    }
+    double disc = b * b - a * c;
+    if (disc < 0)
+        return 0;
+    double q = -(b + copysign(sqrt(disc), b));
+    if (q == 0.0) {  /* b = 0 and disc = 0: a double root at 0 */
+        t[0] = t[1] = 0.0;
+        return 2;
+    }
+    double r0 = q / a, r1 = c / q;
+    t[0] = r0 < r1 ? r0 : r1;
+    t[1] = r0 < r1 ? r1 : r0;
+    return 2;
+}
+
+static CsgEnd end_at(double t, const CsgPrim *p, int surface)
+{
+    CsgEnd e;
+    e.t = t;
+    e.prim = isinf(t) ? NULL : p;
+    e.surface = (uint8_t)surface;
+    e.flip = 0;
+    return e;
+}
+
+static double dot4(const double h[4], const double v[3], double w)
+{
+    return h[0] * v[0] + h[1] * v[1] + h[2] * v[2] + h[3] * w;
+}
+
+/* The quadric's intervals on the whole line, at most 2. */
+static int quadric_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
+{
+    double Qd[4], Qo[4];
+    for (int i = 0; i < 4; i++) {
+        Qd[i] = p->Q[i][0] * r->d[0] + p->Q[i][1] * r->d[1] + p->Q[i][2] * r->d[2];
+        Qo[i] = p->Q[i][0] * r->o[0] + p->Q[i][1] * r->o[1] + p->Q[i][2] * r->o[2] + p->Q[i][3];
+    }
+    double a = Qd[0] * r->d[0] + Qd[1] * r->d[1] + Qd[2] * r->d[2];
+    double b = Qd[0] * r->o[0] + Qd[1] * r->o[1] + Qd[2] * r->o[2] + Qd[3];
+    double c = Qo[0] * r->o[0] + Qo[1] * r->o[1] + Qo[2] * r->o[2] + Qo[3];
+    double dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
+    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * dd)
+        a = 0.0;
+    double t[2];
+    int n = csg_solve_quadratic(a, b, c, t);
+    if (a == 0.0) {
+        if (n == 0) {  /* constant: inside everywhere or nowhere */
+            if (c > 0)
+                return 0;
+            out[0].in = end_at(-CSG_INF, p, 0);
+            out[0].out = end_at(CSG_INF, p, 0);
+            return 1;
+        }
+        bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
+        out[0].in = end_at(below ? -CSG_INF : t[0], p, 0);
+        out[0].out = end_at(below ? t[0] : CSG_INF, p, 0);
+        return 1;
+    }
+    if (a > 0) {
+        if (n == 0 || !(t[0] < t[1]))
+            return 0;  /* missed, or a tangent touch (no volume) */
+        out[0].in = end_at(t[0], p, 0);
+        out[0].out = end_at(t[1], p, 0);
+        return 1;
+    }
+    if (n == 0 || !(t[0] < t[1])) {
+        out[0].in = end_at(-CSG_INF, p, 0);
+        out[0].out = end_at(CSG_INF, p, 0);
+        return 1;
+    }
+    out[0].in = end_at(-CSG_INF, p, 0);
+    out[0].out = end_at(t[0], p, 0);
+    out[1].in = end_at(t[1], p, 0);
+    out[1].out = end_at(CSG_INF, p, 0);
+    return 2;
+}
+
+static int spans_local(const CsgPrim *p, const CsgRay *r, CsgInterval out[2]);
+
+/* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
+ * the quadric's constant term is then of the order of the solid's size, not of the squared
+ * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
+int prim_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
+{
+    bool bounded = true;
+    for (int i = 0; i < 3; i++)
+        bounded &= isfinite(p->box.lo[i]) && isfinite(p->box.hi[i]);
+    if (!bounded)
+        return spans_local(p, r, out);
+    double t0, t1;
+    if (!box_hit(&p->box, r, &t0, &t1))
+        return 0;
+    double shift = (t0 + t1) / 2;
+    CsgRay m = *r;
+    for (int i = 0; i < 3; i++)
+        m.o[i] = r->o[i] + shift * r->d[i];
+    int n = spans_local(p, &m, out);
+    for (int i = 0; i < n; i++) {
+        out[i].in.t += shift;
+        out[i].out.t += shift;
+    }
+    return n;
+}
+
+static int spans_local(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
+{
+    CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
+    double dlen = sqrt(r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2]);
+    for (int k = 0; k < p->nplanes; k++) {
+        const double *h = p->plane[k];
+        double nd = dot4(h, r->d, 0.0), no = dot4(h, r->o, 1.0);
+        double nlen = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        if (fabs(nd) <= CSG_EPS_PARALLEL * nlen * dlen) {
+            if (no > 0)
+                return 0;
+            continue;
+        }
+        double t = -no / nd;
+        if (nd > 0 && t < hi.t)
+            hi = end_at(t, p, k + 1);
+        else if (nd < 0 && t > lo.t)
+            lo = end_at(t, p, k + 1);
+    }
+    if (!(lo.t < hi.t))
+        return 0;
+    if (!p->has_quadric) {
+        out[0].in = lo;
+        out[0].out = hi;
+        return 1;
+    }
+    CsgInterval q[2];
+    int nq = quadric_spans(p, r, q), n = 0;
+    for (int i = 0; i < nq; i++) {
+        CsgEnd a = q[i].in.t > lo.t ? q[i].in : lo;
+        CsgEnd b = q[i].out.t < hi.t ? q[i].out : hi;
+        if (a.t < b.t) {
+            out[n].in = a;
+            out[n].out = b;
+            n++;
+        }
+    }
+    return n;
+}
+
+bool prim_inside(const CsgPrim *p, const double x[3])
+{
+    for (int k = 0; k < p->nplanes; k++)
+        if (dot4(p->plane[k], x, 1.0) > 0)
+            return false;
+    if (!p->has_quadric)
+        return true;
+    double f = 0;
+    double v[4] = {x[0], x[1], x[2], 1.0};
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            f += v[i] * p->Q[i][j] * v[j];
+    return f <= 0;
+}
+
+void csg_end_normal(const CsgEnd *e, const double x[3], double n[3])
+{
+    const CsgPrim *p = e->prim;
+    if (!p) {
+        n[0] = n[1] = 0;
+        n[2] = 1;
+        return;
+    }
+    if (e->surface == 0) {
+        for (int i = 0; i < 3; i++)
+            n[i] = p->Q[i][0] * x[0] + p->Q[i][1] * x[1] + p->Q[i][2] * x[2] + p->Q[i][3];
+    } else {
+        for (int i = 0; i < 3; i++)
+            n[i] = p->plane[e->surface - 1][i];
+    }
+    double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    double s = (e->flip ? -1.0 : 1.0) / (len > 0 ? len : 1.0);
+    for (int i = 0; i < 3; i++)
+        n[i] *= s;
+}

@@ -1,0 +1,409 @@
+/* world.c - the scene compiled for ray queries: build (transforms and materials folded into
+ * world-space primitives, bounds propagated, resize resolved), then the ray-interval CSG
+ * evaluation with box pruning and early outs, the point-inside query and the first hit. */
+#include "kernel.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- building ---------------------------------------------------------------------------- */
+
+typedef struct Build {
+    CsgWorld *w;
+    const char *err;
+    bool oom;
+} Build;
+
+static void *balloc(Build *b, size_t n)
+{
+    void *p = csg_arena_alloc(&b->w->arena, n);
+    if (!p)
+        b->oom = true;
+    return p;
+}
+
+static WNode *build(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat);
+
+static WNode *op_node(Build *b, WNodeKind k, WNode **kids, size_t count)
+{
+    WNode *w = balloc(b, sizeof *w);
+    WNode **copy = balloc(b, count * sizeof *copy);
+    if (!w || !copy)
+        return NULL;
+    memcpy(copy, kids, count * sizeof *copy);
+    w->kind = k;
+    w->kids = copy;
+    w->count = (uint32_t)count;
+    /* bounds: union of the kids; intersection: their overlap; difference: the first kid */
+    w->box = k == WN_UNION ? box_empty() : kids[0]->box;
+    for (size_t i = 0; i < count; i++) {
+        if (k == WN_UNION)
+            box_extend(&w->box, &kids[i]->box);
+        else if (k == WN_INTERSECTION)
+            box_clip(&w->box, &kids[i]->box);
+    }
+    return w;
+}
+
+/* The children of n built into kids[] (heap, freed by the caller); empty ones dropped. */
+static size_t build_kids(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat,
+                         WNode ***out, bool keep_first_empty)
+{
+    WNode **kids = csg_mem_realloc(b->w->arena.mem, NULL, 0,
+                                   (n->count ? n->count : 1) * sizeof *kids);
+    if (!kids) {
+        b->oom = true;
+        *out = NULL;
+        return 0;
+    }
+    size_t k = 0;
+    for (size_t i = 0; i < n->count; i++) {
+        WNode *c = build(b, n->children[i], m, mat);
+        if (c || (keep_first_empty && i == 0))
+            kids[k++] = c;
+    }
+    *out = kids;
+    return k;
+}
+
+static const CsgMaterial *merge_material(Build *b, const CsgMaterial *outer,
+                                         const CsgMaterial *inner)
+{
+    if (!outer)
+        return inner;
+    CsgMaterial *m = balloc(b, sizeof *m);
+    if (!m)
+        return inner;
+    *m = *outer;  /* the child's terms win, term by term, as POV-Ray's innermost texture */
+    double *dst[] = {NULL, &m->ambient, &m->diffuse, &m->brilliance, &m->phong,
+                     &m->phong_size, &m->specular, &m->roughness, &m->metallic,
+                     &m->reflection};
+    const double *src[] = {NULL, &inner->ambient, &inner->diffuse, &inner->brilliance,
+                           &inner->phong, &inner->phong_size, &inner->specular,
+                           &inner->roughness, &inner->metallic, &inner->reflection};
+    if (inner->set & CSG_MAT_COLOR && inner->color[0] >= 0)
+        memcpy(m->color, inner->color, sizeof m->color);
+    for (int k = 1; k < 10; k++)
+        if (inner->set & (1u << k))
+            *dst[k] = *src[k];
+    m->set |= inner->set;
+    return m;
+}
+
+static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
+{
+    CsgPrim tmp;
+    if (!prim_from_node(n, m, &tmp, &b->err))
+        return NULL;
+    CsgPrim *p = balloc(b, sizeof *p);
+    WNode *w = balloc(b, sizeof *w);
+    if (!p || !w)
+        return NULL;
+    *p = tmp;
+    p->material = mat;
+    CsgWorld *wd = b->w;
+    if (wd->nprims == wd->capprims) {
+        size_t ncap = wd->capprims ? wd->capprims * 2 : 64;
+        CsgPrim **np = csg_mem_realloc(b->w->arena.mem, b->w->prims,
+                                       wd->capprims * sizeof *np, ncap * sizeof *np);
+        if (!np) {
+            b->oom = true;
+            return NULL;
+        }
+        b->w->prims = np;
+        wd->capprims = ncap;
+    }
+    p->id = (uint32_t)wd->nprims;
+    wd->prims[wd->nprims++] = p;
+    w->kind = WN_PRIM;
+    w->prim = p;
+    w->box = p->box;
+    return w;
+}
+
+/* resize(): scale the children's bounds to the new size (0: keep, unless auto). */
+static WNode *build_resize(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
+{
+    CsgBox box = box_empty();
+    CsgMat4 id;
+    csg_mat4_identity(&id);
+    for (size_t i = 0; i < n->count; i++) {
+        WNode *c = build(b, n->children[i], &id, mat);
+        if (c)
+            box_extend(&box, &c->box);
+    }
+    double s[3] = {1, 1, 1}, ratio = 0;
+    bool have = false;
+    for (int i = 0; i < 3; i++) {
+        double ext = box.hi[i] - box.lo[i];
+        if (n->u.resize.size[i] > 0 && ext > 0 && isfinite(ext)) {
+            s[i] = n->u.resize.size[i] / ext;
+            if (!have || s[i] > ratio)
+                ratio = s[i];
+            have = true;
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        if (!(n->u.resize.size[i] > 0) && n->u.resize.autosz[i] && have)
+            s[i] = ratio;
+    CsgMat4 sm, mm;
+    csg_mat4_identity(&sm);
+    for (int i = 0; i < 3; i++)
+        sm.m[i][i] = s[i];
+    csg_mat4_mul(m, &sm, &mm);
+    WNode **kids;
+    size_t k = build_kids(b, n, &mm, mat, &kids, false);
+    WNode *w = k == 0 ? NULL : k == 1 ? kids[0] : op_node(b, WN_UNION, kids, k);
+    csg_mem_free(b->w->arena.mem, kids, (n->count ? n->count : 1) * sizeof *kids);
+    return w;
+}
+
+static WNode *build(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
+{
+    if (b->oom || (n->flags & CSG_FLAG_BACKGROUND))
+        return NULL;  /* % subtrees are not part of the result, as in OpenSCAD */
+    if (csg_kind_is_solid(n->kind))
+        return build_prim(b, n, m, mat);
+    if (n->kind == CSG_TRANSFORM) {
+        CsgMat4 mm;
+        csg_mat4_mul(m, n->u.matrix, &mm);
+        WNode **kids;
+        size_t k = build_kids(b, n, &mm, mat, &kids, false);
+        WNode *w = k == 0 ? NULL : k == 1 ? kids[0] : op_node(b, WN_UNION, kids, k);
+        csg_mem_free(b->w->arena.mem, kids, (n->count ? n->count : 1) * sizeof *kids);
+        return w;
+    }
+    if (n->kind == CSG_MATERIAL)
+        mat = merge_material(b, mat, n->u.material);
+    if (n->kind == CSG_RESIZE)
+        return build_resize(b, n, m, mat);
+    WNodeKind k = n->kind == CSG_DIFFERENCE ? WN_DIFFERENCE
+                  : n->kind == CSG_INTERSECTION ? WN_INTERSECTION : WN_UNION;
+    WNode **kids;
+    size_t cnt = build_kids(b, n, m, mat, &kids, k != WN_UNION);
+    WNode *w = NULL;
+    if (k == WN_DIFFERENCE && cnt > 0 && kids[0])
+        w = cnt == 1 ? kids[0] : op_node(b, k, kids, cnt);
+    else if (k == WN_INTERSECTION && cnt > 0 && kids[0] && cnt == n->count)
+        w = cnt == 1 ? kids[0] : op_node(b, k, kids, cnt);
+    else if (k == WN_UNION && cnt > 0)
+        w = cnt == 1 ? kids[0] : op_node(b, k, kids, cnt);
+    csg_mem_free(b->w->arena.mem, kids, (n->count ? n->count : 1) * sizeof *kids);
+    return w;
+}
+
+CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
+{
+    CsgWorld *w = csg_mem_realloc(mem, NULL, 0, sizeof *w);
+    if (!w)
+        return NULL;
+    memset(w, 0, sizeof *w);
+    csg_arena_init(&w->arena, mem);
+    Build b = {0};
+    b.w = w;
+    CsgMat4 id;
+    csg_mat4_identity(&id);
+    WNode **roots = csg_mem_realloc(mem, NULL, 0, (s->count ? s->count : 1) * sizeof *roots);
+    size_t k = 0;
+    for (size_t i = 0; roots && i < s->count; i++) {
+        WNode *r = build(&b, s->roots[i], &id, NULL);
+        if (r)
+            roots[k++] = r;
+    }
+    if (roots && k)
+        w->root = k == 1 ? roots[0] : op_node(&b, WN_UNION, roots, k);
+    csg_mem_free(mem, roots, (s->count ? s->count : 1) * sizeof *roots);
+    if (!roots || b.oom) {
+        csg_world_free(w);
+        return NULL;
+    }
+    *err = b.err;
+    return w;
+}
+
+void csg_world_free(CsgWorld *w)
+{
+    if (!w)
+        return;
+    CsgMem *mem = w->arena.mem;
+    csg_mem_free(mem, w->prims, w->capprims * sizeof *w->prims);
+    csg_arena_fini(&w->arena);
+    csg_mem_free(mem, w, sizeof *w);
+}
+
+CsgBox csg_world_bounds(const CsgWorld *w)
+{
+    return w->root ? w->root->box : box_empty();
+}
+
+/* ---- ray queries ------------------------------------------------------------------------- */
+
+void csg_scratch_init(CsgScratch *s, CsgMem *mem)
+{
+    s->mem = mem;
+    s->buf = NULL;
+    s->top = s->cap = 0;
+}
+
+void csg_scratch_fini(CsgScratch *s)
+{
+    csg_mem_free(s->mem, s->buf, s->cap * sizeof *s->buf);
+    s->buf = NULL;
+    s->top = s->cap = 0;
+}
+
+/* Room for n more intervals at the top of the scratch; -1 when out of memory.  Lists are kept
+ * as offsets, so growing (the rare path) does not invalidate them. */
+static int reserve(CsgScratch *s, size_t n)
+{
+    if (s->top + n <= s->cap)
+        return 0;
+    size_t ncap = s->cap ? s->cap : 256;
+    while (ncap < s->top + n)
+        ncap *= 2;
+    CsgInterval *b = csg_mem_realloc(s->mem, s->buf, s->cap * sizeof *b, ncap * sizeof *b);
+    if (!b)
+        return -1;
+    s->buf = b;
+    s->cap = ncap;
+    return 0;
+}
+
+typedef struct List { size_t off, count; } List;
+
+static CsgSpans view(const CsgScratch *s, List l)
+{
+    CsgSpans v = {l.count, s->buf + l.off};
+    return v;
+}
+
+/* Evaluates n on r into a list at the top of the scratch; -1 when out of memory. */
+static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *out)
+{
+    out->off = s->top;
+    out->count = 0;
+    st->box_tests++;
+    double t0, t1;
+    if (!box_hit(&n->box, r, &t0, &t1))
+        return 0;
+    if (n->kind == WN_PRIM) {
+        st->prim_tests++;
+        if (reserve(s, 2))
+            return -1;
+        out->count = (size_t)prim_spans(n->prim, r, s->buf + s->top);
+        s->top += out->count;
+        return 0;
+    }
+    st->csg_evals++;
+    size_t base = s->top;
+    List acc;
+    if (eval(n->kids[0], r, s, st, &acc))
+        return -1;
+    for (uint32_t i = 1; i < n->count; i++) {
+        if (acc.count == 0 && n->kind != WN_UNION)
+            break;  /* nothing left to intersect with or subtract from */
+        List k;
+        if (eval(n->kids[i], r, s, st, &k))
+            return -1;
+        if (k.count == 0 && n->kind == WN_INTERSECTION) {
+            acc.count = 0;
+            break;
+        }
+        if (k.count == 0) {
+            s->top = acc.off + acc.count;
+            continue;
+        }
+        if (reserve(s, acc.count + k.count + 1))
+            return -1;
+        CsgSpans a = view(s, acc), b = view(s, k);
+        CsgInterval *res = s->buf + s->top;
+        size_t m = n->kind == WN_UNION ? spans_union(&a, &b, res)
+                   : n->kind == WN_INTERSECTION ? spans_intersection(&a, &b, res)
+                   : spans_difference(&a, &b, res);
+        memmove(s->buf + base, res, m * sizeof *res);
+        acc.off = base;
+        acc.count = m;
+        s->top = base + m;
+    }
+    *out = acc;
+    s->top = acc.off + acc.count;
+    return 0;
+}
+
+int csg_world_spans(const CsgWorld *w, const CsgRay *r, CsgScratch *s, CsgStats *st,
+                    CsgSpans *out)
+{
+    CsgStats dummy;
+    if (!st)
+        st = &dummy;
+    st->rays++;
+    s->top = 0;
+    out->count = 0;
+    out->items = NULL;
+    if (!w->root)
+        return 0;
+    List l;
+    if (eval(w->root, r, s, st, &l))
+        return -1;
+    *out = view(s, l);
+    return 0;
+}
+
+static bool inside(const WNode *n, const double p[3])
+{
+    for (int i = 0; i < 3; i++)
+        if (p[i] < n->box.lo[i] || p[i] > n->box.hi[i])
+            return false;
+    switch (n->kind) {
+    case WN_PRIM:
+        return prim_inside(n->prim, p);
+    case WN_UNION:
+        for (uint32_t i = 0; i < n->count; i++)
+            if (inside(n->kids[i], p))
+                return true;
+        return false;
+    case WN_INTERSECTION:
+        for (uint32_t i = 0; i < n->count; i++)
+            if (!inside(n->kids[i], p))
+                return false;
+        return true;
+    case WN_DIFFERENCE:
+        if (!inside(n->kids[0], p))
+            return false;
+        for (uint32_t i = 1; i < n->count; i++)
+            if (inside(n->kids[i], p))
+                return false;
+        return true;
+    }
+    return false;
+}
+
+bool csg_world_inside(const CsgWorld *w, const double p[3])
+{
+    return w->root && inside(w->root, p);
+}
+
+static bool visible(const CsgEnd *e)
+{
+    return e->prim && !(e->prim->invisible & (1u << e->surface));
+}
+
+bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
+{
+    CsgSpans sp;
+    if (csg_world_spans(w, r, s, st, &sp))
+        return false;
+    for (size_t i = 0; i < sp.count; i++) {
+        const CsgInterval *iv = &sp.items[i];
+        if (iv->in.t > tmin && visible(&iv->in)) {
+            *hit = iv->in;
+            return true;
+        }
+        if (iv->out.t > tmin && visible(&iv->out)) {
+            *hit = iv->out;
+            return true;
+        }
+    }
+    return false;
+}

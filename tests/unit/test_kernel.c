@@ -1,0 +1,373 @@
+/* test_kernel.c - the geometry kernel: primitive intervals, booleans, inside/outside,
+ * transforms and the coincident-face rule, on scenes built directly in the scene model. */
+#include <criterion/criterion.h>
+
+#include "csg.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static CsgScene *scene;
+static CsgMem mem;
+
+static void setup(void)
+{
+    memset(&mem, 0, sizeof mem);
+    scene = csg_scene_new(&mem);
+}
+
+static void teardown(void)
+{
+    csg_scene_free(scene);
+    cr_assert_eq(mem.used, 0, "scene memory all returned");
+}
+
+TestSuite(kernel, .init = setup, .fini = teardown);
+
+static CsgNode *node(CsgKind k, size_t nkids, CsgNode **kids)
+{
+    CsgNode *n = csg_node_new(scene, k);
+    if (nkids) {
+        n->children = csg_arena_alloc(&scene->arena, nkids * sizeof *kids);
+        memcpy(n->children, kids, nkids * sizeof *kids);
+        n->count = nkids;
+    }
+    return n;
+}
+
+static CsgNode *sphere(double r)
+{
+    CsgNode *n = node(CSG_SPHERE, 0, NULL);
+    n->u.sphere.r = r;
+    return n;
+}
+
+static CsgNode *cube(double x, double y, double z, bool center)
+{
+    CsgNode *n = node(CSG_CUBE, 0, NULL);
+    n->u.cube.size[0] = x;
+    n->u.cube.size[1] = y;
+    n->u.cube.size[2] = z;
+    n->u.cube.center = center;
+    return n;
+}
+
+static CsgNode *xform(const double m[3][4], CsgNode *kid)
+{
+    CsgNode *n = node(CSG_TRANSFORM, 1, &kid);
+    CsgMat4 *mm = csg_arena_alloc(&scene->arena, sizeof *mm);
+    csg_mat4_identity(mm);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 4; j++)
+            mm->m[i][j] = m[i][j];
+    n->u.matrix = mm;
+    return n;
+}
+
+static CsgNode *translate(double x, double y, double z, CsgNode *kid)
+{
+    const double m[3][4] = {{1, 0, 0, x}, {0, 1, 0, y}, {0, 0, 1, z}};
+    return xform(m, kid);
+}
+
+static CsgNode *op2(CsgKind k, CsgNode *a, CsgNode *b)
+{
+    CsgNode *kids[2] = {a, b};
+    return node(k, 2, kids);
+}
+
+static void set_root(CsgNode *n)
+{
+    scene->roots = csg_arena_alloc(&scene->arena, sizeof *scene->roots);
+    scene->roots[0] = n;
+    scene->count = 1;
+}
+
+/* Builds the world of the scene's root and shoots one ray; returns the world. */
+static CsgWorld *world(void)
+{
+    const char *err = NULL;
+    CsgWorld *w = csg_world_build(scene, &mem, &err);
+    cr_assert_not_null(w);
+    cr_assert_null(err);
+    return w;
+}
+
+static CsgSpans shoot(CsgWorld *w, CsgScratch *s, double ox, double oy, double oz, double dx,
+                      double dy, double dz)
+{
+    CsgRay r = {{ox, oy, oz}, {dx, dy, dz}};
+    CsgSpans sp;
+    cr_assert_eq(csg_world_spans(w, &r, s, NULL, &sp), 0);
+    return sp;
+}
+
+Test(kernel, sphere_hits_and_normals)
+{
+    set_root(sphere(1));
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgSpans sp = shoot(w, &s, -5, 0, 0, 1, 0, 0);
+    cr_assert_eq(sp.count, 1);
+    cr_assert_float_eq(sp.items[0].in.t, 4.0, 1e-12);
+    cr_assert_float_eq(sp.items[0].out.t, 6.0, 1e-12);
+    double p[3] = {-1, 0, 0}, n[3];
+    csg_end_normal(&sp.items[0].in, p, n);
+    cr_assert_float_eq(n[0], -1.0, 1e-12);
+    sp = shoot(w, &s, -5, 2, 0, 1, 0, 0);
+    cr_assert_eq(sp.count, 0, "a miss");
+    sp = shoot(w, &s, -5, 1, 0, 1, 0, 0);
+    cr_assert_eq(sp.count, 0, "a tangent ray encloses no volume");
+    sp = shoot(w, &s, 0, 0, 0, 0, 0, 1);
+    cr_assert_eq(sp.count, 1, "from inside: the interval starts behind the origin");
+    cr_assert_float_eq(sp.items[0].in.t, -1.0, 1e-12);
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+Test(kernel, far_ray_has_no_cancellation)
+{
+    set_root(sphere(1));
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgSpans sp = shoot(w, &s, -1e6, 0.3, 0, 1, 0, 0);
+    cr_assert_eq(sp.count, 1);
+    double x = sqrt(1 - 0.09);
+    cr_assert(fabs(sp.items[0].in.t - (1e6 - x)) <= 1e-9 * 1e6);
+    cr_assert(fabs(sp.items[0].out.t - (1e6 + x)) <= 1e-9 * 1e6);
+    /* the hit point itself, to a few ulps of 1e6 */
+    cr_assert(fabs((-1e6 + sp.items[0].in.t) - -x) < 1e-9, "hit point %.17g", -1e6 + sp.items[0].in.t);
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+Test(kernel, cylinder_parallel_to_axis)
+{
+    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
+    c->u.cylinder.h = 2;
+    c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
+    set_root(c);
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgSpans sp = shoot(w, &s, 0.5, 0, -5, 0, 0, 1);
+    cr_assert_eq(sp.count, 1);
+    cr_assert_float_eq(sp.items[0].in.t, 5.0, 1e-12);
+    cr_assert_float_eq(sp.items[0].out.t, 7.0, 1e-12);
+    cr_assert_eq(sp.items[0].in.surface, 1, "enters through the bottom cap");
+    sp = shoot(w, &s, 1.5, 0, -5, 0, 0, 1);
+    cr_assert_eq(sp.count, 0, "parallel outside");
+    sp = shoot(w, &s, -5, 0, 1, 1, 0, 0);
+    cr_assert_eq(sp.count, 1);
+    cr_assert_float_eq(sp.items[0].in.t, 4.0, 1e-12);
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+Test(kernel, difference_flips_the_cut_normal)
+{
+    set_root(op2(CSG_DIFFERENCE, cube(2, 2, 2, true), sphere(0.5)));
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgSpans sp = shoot(w, &s, -5, 0, 0, 1, 0, 0);
+    cr_assert_eq(sp.count, 2);
+    cr_assert_float_eq(sp.items[0].out.t, 4.5, 1e-12);
+    cr_assert_eq(sp.items[0].out.flip, 1);
+    double p[3] = {-0.5, 0, 0}, n[3];
+    csg_end_normal(&sp.items[0].out, p, n);
+    cr_assert_float_eq(n[0], 1.0, 1e-12, "the cavity's wall faces into the cavity");
+    double in[3] = {-0.75, 0, 0}, hole[3] = {0, 0, 0};
+    cr_assert(csg_world_inside(w, in));
+    cr_assert_not(csg_world_inside(w, hole));
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+Test(kernel, flush_faces_leave_no_sliver)
+{
+    /* a unit cube minus a cube sharing its x and y faces, from z = 0.5 up */
+    set_root(op2(CSG_DIFFERENCE, cube(1, 1, 1, false), translate(0, 0, 0.5, cube(1, 1, 1, false))));
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    for (int i = 0; i < 100; i++) {
+        double y = 0.005 + 0.0099 * i;
+        CsgSpans sp = shoot(w, &s, -1, y, 0.75, 1, 1e-3, 0);
+        cr_assert_eq(sp.count, 0, "removed part at y=%g", y);
+        sp = shoot(w, &s, -1, y, 0.25, 1, 0, 0);
+        cr_assert_eq(sp.count, 1);
+    }
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+Test(kernel, mirror_keeps_inside)
+{
+    const double m[3][4] = {{-1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+    set_root(xform(m, translate(3, 0, 0, sphere(1))));
+    CsgWorld *w = world();
+    double p[3] = {-3, 0, 0}, q[3] = {3, 0, 0};
+    cr_assert(csg_world_inside(w, p));
+    cr_assert_not(csg_world_inside(w, q));
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgSpans sp = shoot(w, &s, -10, 0, 0, 1, 0, 0);
+    cr_assert_eq(sp.count, 1);
+    cr_assert_float_eq(sp.items[0].in.t, 6.0, 1e-12);
+    double x[3] = {-4, 0, 0}, n[3];
+    csg_end_normal(&sp.items[0].in, x, n);
+    cr_assert_float_eq(n[0], -1.0, 1e-12, "outward normal after a mirror");
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+Test(kernel, half_space_is_unbounded)
+{
+    CsgNode *p = node(CSG_PLANE, 0, NULL);
+    p->u.plane.n[2] = 1;
+    set_root(p);
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgSpans sp = shoot(w, &s, 0, 0, 5, 0, 0, -1);
+    cr_assert_eq(sp.count, 1);
+    cr_assert_float_eq(sp.items[0].in.t, 5.0, 1e-12);
+    cr_assert(isinf(sp.items[0].out.t));
+    CsgBox b = csg_world_bounds(w);
+    cr_assert(isinf(b.hi[0]));
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+/* ---- properties over random trees ------------------------------------------------------ */
+
+static double rnd(unsigned *seed) { return (double)rand_r(seed) / RAND_MAX; }
+
+static CsgNode *random_prim(unsigned *seed)
+{
+    CsgNode *n;
+    switch (rand_r(seed) % 4) {
+    case 0: n = sphere(0.3 + rnd(seed)); break;
+    case 1: n = cube(0.3 + rnd(seed), 0.3 + rnd(seed), 0.3 + rnd(seed), rand_r(seed) % 2); break;
+    case 2:
+        n = node(CSG_CYLINDER, 0, NULL);
+        n->u.cylinder.h = 0.5 + rnd(seed);
+        n->u.cylinder.r1 = 0.2 + rnd(seed);
+        n->u.cylinder.r2 = rnd(seed);
+        n->u.cylinder.center = true;
+        break;
+    default:
+        n = node(CSG_ELLIPSOID, 0, NULL);
+        for (int i = 0; i < 3; i++)
+            n->u.ellipsoid.r[i] = 0.2 + rnd(seed);
+        break;
+    }
+    double a = rnd(seed) * 6.283, c = cos(a), s = sin(a), k = 0.5 + rnd(seed);
+    const double m[3][4] = {{c * k, -s, 0, rnd(seed) - 0.5}, {s, c, 0, rnd(seed) - 0.5},
+                            {0, 0, rand_r(seed) % 2 ? -1 : 1, rnd(seed) - 0.5}};
+    return xform(m, n);
+}
+
+static CsgNode *random_tree(unsigned *seed, int depth)
+{
+    if (depth == 0 || rand_r(seed) % 4 == 0)
+        return random_prim(seed);
+    static const CsgKind ops[] = {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE};
+    return op2(ops[rand_r(seed) % 3], random_tree(seed, depth - 1), random_tree(seed, depth - 1));
+}
+
+static void random_ray(unsigned *seed, CsgRay *r)
+{
+    for (int i = 0; i < 3; i++) {
+        r->o[i] = 4 * rnd(seed) - 2;
+        r->d[i] = 2 * rnd(seed) - 1;
+    }
+}
+
+Test(kernel, random_trees_are_consistent)
+{
+    unsigned seed = 12345;
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    for (int tree = 0; tree < 200; tree++) {
+        set_root(random_tree(&seed, 4));
+        CsgWorld *w = world();
+        for (int k = 0; k < 50; k++) {
+            CsgRay r;
+            random_ray(&seed, &r);
+            CsgSpans sp;
+            cr_assert_eq(csg_world_spans(w, &r, &s, NULL, &sp), 0);
+            for (size_t i = 0; i < sp.count; i++) {
+                const CsgInterval *iv = &sp.items[i];
+                cr_assert(iv->in.t < iv->out.t, "ordered");
+                if (i + 1 < sp.count)
+                    cr_assert(iv->out.t < sp.items[i + 1].in.t, "disjoint");
+                if (isinf(iv->in.t) || isinf(iv->out.t))
+                    continue;
+                double t = (iv->in.t + iv->out.t) / 2, p[3];
+                for (int j = 0; j < 3; j++)
+                    p[j] = r.o[j] + t * r.d[j];
+                if (iv->out.t - iv->in.t > 1e-6)
+                    cr_assert(csg_world_inside(w, p), "tree %d ray %d: interval midpoint inside",
+                              tree, k);
+                if (i + 1 < sp.count && sp.items[i + 1].in.t - iv->out.t > 1e-6) {
+                    double g = (iv->out.t + sp.items[i + 1].in.t) / 2;
+                    for (int j = 0; j < 3; j++)
+                        p[j] = r.o[j] + g * r.d[j];
+                    cr_assert_not(csg_world_inside(w, p), "gap midpoint outside");
+                }
+            }
+        }
+        csg_world_free(w);
+    }
+    csg_scratch_fini(&s);
+}
+
+Test(kernel, self_booleans)
+{
+    unsigned seed = 777;
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    for (int tree = 0; tree < 100; tree++) {
+        CsgNode *a = random_tree(&seed, 3);
+        static const CsgKind ops[] = {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE};
+        CsgNode *roots[4] = {a, op2(ops[0], a, a), op2(ops[1], a, a), op2(ops[2], a, a)};
+        CsgWorld *w[4];
+        for (int i = 0; i < 4; i++) {
+            set_root(roots[i]);
+            w[i] = world();
+        }
+        for (int k = 0; k < 30; k++) {
+            CsgRay r;
+            random_ray(&seed, &r);
+            /* the scratch is reused by each query: keep A's ends as numbers */
+            CsgSpans base;
+            csg_world_spans(w[0], &r, &s, NULL, &base);
+            size_t n = base.count;
+            double ends[64];
+            for (size_t i = 0; i < n && i < 32; i++) {
+                ends[2 * i] = base.items[i].in.t;
+                ends[2 * i + 1] = base.items[i].out.t;
+            }
+            for (int j = 1; j < 3; j++) {
+                CsgSpans o;
+                csg_world_spans(w[j], &r, &s, NULL, &o);
+                cr_assert_eq(o.count, n, "A op A = A");
+                for (size_t i = 0; i < n && i < 32; i++) {
+                    cr_assert_eq(o.items[i].in.t, ends[2 * i]);
+                    cr_assert_eq(o.items[i].out.t, ends[2 * i + 1]);
+                }
+            }
+            CsgSpans d;
+            csg_world_spans(w[3], &r, &s, NULL, &d);
+            cr_assert_eq(d.count, 0, "A - A is empty");
+        }
+        for (int i = 0; i < 4; i++)
+            csg_world_free(w[i]);
+    }
+    csg_scratch_fini(&s);
+}
