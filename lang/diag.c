@@ -37,6 +37,29 @@ static void emit(Lang *L, LangLevel lv, Span sp, const char *text)
         L->opt->on_message(L->opt->ctx, &m);
 }
 
+enum { CHAIN_SHOWN = 8, TRACE_INNER = 8, TRACE_OUTER = 4 };
+
+/* Notes for the include/use chain of file, innermost first; a long chain shows its first
+ * CHAIN_SHOWN links and a count. */
+static void include_chain(Lang *L, uint32_t f)
+{
+    size_t n = 0;
+    while (f < L->nsources && L->sources[f]->included_from) {
+        const Source *s = L->sources[f];
+        if (n++ < CHAIN_SHOWN) {
+            emit(L, LANG_NOTE, s->included_at, s->used ? "used from here" : "included from here");
+        }
+        f = s->included_from - 1;
+        if (n > L->nsources)  /* a cycle in the links would be a bug; do not hang on it */
+            break;
+    }
+    if (n > CHAIN_SHOWN) {
+        char text[80];
+        snprintf(text, sizeof text, "... and %zu more levels of include", n - CHAIN_SHOWN);
+        emit(L, LANG_NOTE, (Span){0}, text);
+    }
+}
+
 void diag_vat(Lang *L, LangLevel lv, Span sp, const char *fmt, va_list ap)
 {
     char text[1024];
@@ -51,17 +74,10 @@ void diag_vat(Lang *L, LangLevel lv, Span sp, const char *fmt, va_list ap)
     else if (lv == LANG_WARNING)
         L->nwarnings++;
     emit(L, lv, sp, text);
-    if (lv != LANG_NOTE && lv != LANG_TRACE && lv != LANG_ECHO && sp.line) {
-        /* the include chain, innermost first */
-        uint32_t f = sp.file;
-        int guard = 0;
-        while (f < L->nsources && L->sources[f]->included_from && guard++ < 100) {
-            emit(L, LANG_NOTE, L->sources[f]->included_at, "included from here");
-            f = L->sources[f]->included_from - 1;
-        }
-    }
+    if (lv != LANG_NOTE && lv != LANG_TRACE && lv != LANG_ECHO && sp.line)
+        include_chain(L, sp.file);
     if (strict_stop) {
-        emit(L, LANG_NOTE, sp, "a warning is an error under --strict");
+        emit(L, LANG_NOTE, (Span){0}, "this is a warning; --strict makes it an error");
         longjmp(*L->bail, 1);
     }
 }
@@ -74,22 +90,43 @@ void diag_at(Lang *L, LangLevel lv, Span sp, const char *fmt, ...)
     va_end(ap);
 }
 
-static void trace(Lang *L)
+static void trace_frame(Lang *L, const Frame *f)
 {
-    int n = 0;
-    for (Frame *f = L->frame; f; f = f->up) {
-        if (++n > 20) {
-            size_t rest = 0;
-            for (; f; f = f->up)
-                rest++;
-            char text[64];
-            snprintf(text, sizeof text, "... and %zu more calls", rest);
-            emit(L, LANG_TRACE, (Span){0}, text);
-            break;
+    char text[300];
+    snprintf(text, sizeof text, "called by '%s'", f->name->name);
+    emit(L, LANG_TRACE, f->call, text);
+}
+
+/* The call trace, innermost call first, as OpenSCAD's TRACE lines.  Deep recursion shows
+ * the innermost TRACE_INNER and outermost TRACE_OUTER calls around a count of the rest;
+ * skip_first drops an innermost call already named by the error's own place. */
+static void trace(Lang *L, bool skip_first)
+{
+    const Frame *top = L->frame;
+    if (skip_first && top)
+        top = top->up;
+    size_t n = 0;
+    for (const Frame *f = top; f; f = f->up)
+        n++;
+    size_t i = 0;
+    const Atom *same = NULL;  /* the one name of the calls left out, if they share it */
+    bool mixed = false;
+    for (const Frame *f = top; f; f = f->up, i++) {
+        if (n <= TRACE_INNER + TRACE_OUTER + 1 || i < TRACE_INNER || i >= n - TRACE_OUTER) {
+            if (i == n - TRACE_OUTER && n > TRACE_INNER + TRACE_OUTER + 1) {
+                char text[400];
+                size_t k = n - TRACE_INNER - TRACE_OUTER;
+                if (!mixed && same)
+                    snprintf(text, sizeof text, "... %zu more calls of '%s' ...", k, same->name);
+                else
+                    snprintf(text, sizeof text, "... %zu more calls ...", k);
+                emit(L, LANG_TRACE, (Span){0}, text);
+            }
+            trace_frame(L, f);
+        } else {
+            mixed |= same && same != f->name;
+            same = f->name;
         }
-        char text[300];
-        snprintf(text, sizeof text, "called by '%s'", f->name->name);
-        emit(L, LANG_TRACE, f->call, text);
     }
 }
 
@@ -99,13 +136,18 @@ _Noreturn void lang_raise(Lang *L, Span sp, const char *fmt, ...)
     va_start(ap, fmt);
     diag_vat(L, LANG_ERROR, sp, fmt, ap);
     va_end(ap);
-    trace(L);
+    trace(L, false);
     longjmp(*L->bail, 1);
 }
 
 _Noreturn void lang_oom(Lang *L, Span sp)
 {
     L->stop_parsing = true;
-    lang_raise(L, sp, "out of memory (limit %zu MiB; raise it with --max-memory)",
-               L->mem->limit >> 20);
+    bool at_call = !sp.line && L->frame;  /* no place given: the innermost call is the best */
+    if (at_call)
+        sp = L->frame->call;
+    diag_at(L, LANG_ERROR, sp, "out of memory (limit %zu MiB; raise it with --max-memory)",
+            L->mem->limit >> 20);
+    trace(L, at_call);
+    longjmp(*L->bail, 1);
 }

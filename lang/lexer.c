@@ -5,6 +5,7 @@
 #include "lexer.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -37,6 +38,8 @@ void lex_init(Lexer *lx, const char *src, size_t len, uint32_t file, CsgArena *a
     lx->file = file;
     lx->line = 1;
     lx->arena = arena;
+    if (len >= 3 && !memcmp(src, "\xEF\xBB\xBF", 3))
+        lx->cur += 3;  /* a UTF-8 byte order mark, as some editors write: skipped */
 }
 
 static bool is_ident_char(int c)
@@ -70,6 +73,45 @@ static Token error_tok(Lexer *lx, const char *start, uint32_t line, const char *
     return t;
 }
 
+/* An error token whose message is formatted into the arena (static text if that fails). */
+static Token error_fmt(Lexer *lx, const char *start, uint32_t line, const char *ls,
+                       const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+static Token error_fmt(Lexer *lx, const char *start, uint32_t line, const char *ls,
+                       const char *fmt, ...)
+{
+    char buf[200];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    char *msg = csg_arena_strndup(lx->arena, buf, strlen(buf));
+    return error_tok(lx, start, line, ls, msg ? msg : "unexpected character");
+}
+
+size_t lex_utf8_len(const char *p, const char *end, unsigned long *cp)
+{
+    static const unsigned long least[] = {0, 0, 0x80, 0x800, 0x10000};
+    const unsigned char *s = (const unsigned char *)p;
+    unsigned c = s[0];
+    *cp = c;
+    if (c < 0x80)
+        return 1;
+    size_t k = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
+             : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (k == 0 || (size_t)(end - p) < k)
+        return 0;
+    unsigned long v = c & (0x7Fu >> k);
+    for (size_t j = 1; j < k; j++) {
+        if ((s[j] & 0xC0) != 0x80)
+            return 0;
+        v = v << 6 | (s[j] & 0x3Fu);
+    }
+    if (v < least[k] || v > 0x10FFFF || (v >= 0xD800 && v <= 0xDFFF))
+        return 0;
+    *cp = v;
+    return k;
+}
+
 static void newline(Lexer *lx)
 {
     lx->line++;
@@ -99,7 +141,7 @@ static const char *skip_space(Lexer *lx, const char **cstart, uint32_t *cline,
             lx->cur += 2;
             for (;;) {
                 if (lx->cur >= lx->end)
-                    return "unterminated comment";
+                    return "unterminated comment: '/*' has no closing '*/'";
                 if (*lx->cur == '*' && lx->cur + 1 < lx->end && lx->cur[1] == '/') {
                     lx->cur += 2;
                     break;
@@ -192,7 +234,8 @@ static Token lex_string(Lexer *lx, const char *start, uint32_t line, const char 
     }
     if (p >= lx->end) {
         lx->cur = lx->end;
-        Token t = error_tok(lx, start, line, ls, "unterminated string");
+        Token t = error_tok(lx, start, line, ls,
+                            "unterminated string: '\"' has no closing '\"'");
         t.span.len = 1;
         return t;
     }
@@ -204,7 +247,9 @@ static Token lex_string(Lexer *lx, const char *start, uint32_t line, const char 
         return error_tok(lx, start, line, ls, "out of memory");
     }
     size_t n = 0;
-    const char *q = lx->cur;
+    const char *q = lx->cur, *bad = NULL;
+    uint32_t bad_line = 0;
+    const char *bad_ls = NULL;
     while (q < p) {
         if (*q == '\n') {
             out[n++] = *q++;
@@ -213,7 +258,19 @@ static Token lex_string(Lexer *lx, const char *start, uint32_t line, const char 
             continue;
         }
         if (*q != '\\') {
-            out[n++] = *q++;
+            unsigned long cp;
+            size_t k = (unsigned char)*q < 0x80 ? 1 : lex_utf8_len(q, p, &cp);
+            if (k == 0) {  /* kept as it is, as OpenSCAD does; the parser warns */
+                if (!bad) {
+                    bad = q;
+                    bad_line = lx->line;
+                    bad_ls = lx->line_start;
+                }
+                k = 1;
+            }
+            memcpy(out + n, q, k);
+            n += k;
+            q += k;
             continue;
         }
         q++;
@@ -258,34 +315,45 @@ static Token lex_string(Lexer *lx, const char *start, uint32_t line, const char 
         t.span.len = 1;
     t.text = out;
     t.len = n;
+    if (bad) {
+        t.bad.file = lx->file;
+        t.bad.line = bad_line;
+        t.bad.col = (uint32_t)(bad - bad_ls) + 1;
+        t.bad.off = (uint32_t)(bad - lx->src);
+        t.bad.len = 1;
+        t.bad_byte = (unsigned char)*bad;
+    }
     return t;
 }
 
-/* After `include` or `use`: blanks, then <path>.  Returns false if no '<' follows. */
-static bool lex_path(Lexer *lx, Token *t)
+/* After `include` or `use`: blanks, then <path>.  Returns 1 with the path in t, 0 if no
+ * '<' follows (the word is a plain name), -1 if the '<' has no '>' on its line. */
+static int lex_path(Lexer *lx, Token *t)
 {
     const char *p = lx->cur;
     while (p < lx->end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n'))
         p++;
     if (p >= lx->end || *p != '<')
-        return false;
+        return 0;
     const char *q = p + 1;
     while (q < lx->end && *q != '>' && *q != '\n')
         q++;
-    if (q >= lx->end || *q != '>')
-        return false;
     for (const char *r = lx->cur; r < p; r++)
         if (*r == '\n') {
             lx->cur = r + 1;
             newline(lx);
         }
+    if (q >= lx->end || *q != '>') {
+        lx->cur = q;  /* the rest of the line is the broken name */
+        return -1;
+    }
     t->text = csg_arena_strndup(lx->arena, p + 1, (size_t)(q - p - 1));
     t->len = (size_t)(q - p - 1);
     lx->cur = q + 1;
     t->span.len = (uint32_t)(lx->cur - (lx->src + t->span.off));
     if (t->span.len > (uint32_t)(lx->cur - lx->line_start))
         t->span.len = (uint32_t)(lx->cur - lx->line_start);
-    return t->text != NULL;
+    return t->text != NULL ? 1 : -1;
 }
 
 static Token lex_word(Lexer *lx, const char *start, uint32_t line, const char *ls)
@@ -303,8 +371,17 @@ static Token lex_word(Lexer *lx, const char *start, uint32_t line, const char *l
     if ((t.len == 7 && !memcmp(start, "include", 7)) || (t.len == 3 && !memcmp(start, "use", 3))) {
         Token p = t;
         p.kind = t.len == 7 ? TOK_INCLUDE : TOK_USE;
-        if (lex_path(lx, &p))
+        int r = lex_path(lx, &p);
+        if (r > 0)
             return p;
+        if (r < 0) {
+            Token e = error_tok(lx, start, line, ls, t.len == 7
+                                ? "missing '>' after the file name of 'include <...'"
+                                : "missing '>' after the file name of 'use <...'");
+            if (e.span.line != lx->line)  /* the '<' was on a later line */
+                e.span.len = t.span.len;
+            return e;
+        }
     }
     return t;
 }
@@ -317,6 +394,35 @@ static Token two(Lexer *lx, const char *start, uint32_t line, const char *ls, ch
         return make(lx, pair, start, line, ls);
     }
     return make(lx, single, start, line, ls);
+}
+
+/* A character that starts no token, cur just past its first byte.  The message names it;
+ * a valid UTF-8 character is one token, any other byte is one token of its own. */
+static Token unexpected(Lexer *lx, const char *start, uint32_t line, const char *ls)
+{
+    unsigned c = (unsigned char)*start;
+    unsigned long cp;
+    size_t k = lex_utf8_len(start, lx->end, &cp);
+    if (k > 1)
+        lx->cur = start + k;
+    if (c == 0)
+        return error_tok(lx, start, line, ls, "unexpected NUL byte (a script is text)");
+    if (c == '\'')
+        return error_tok(lx, start, line, ls,
+                         "unexpected character '\'' (strings are written in double quotes)");
+    if (c >= 0x21 && c < 0x7F)
+        return error_fmt(lx, start, line, ls, "unexpected character '%c'", (char)c);
+    if (c < 0x80)
+        return error_fmt(lx, start, line, ls, "unexpected control character 0x%02x", c);
+    if (k == 0)
+        return error_fmt(lx, start, line, ls, "invalid UTF-8: byte 0x%02x", c);
+    if (cp == 0x201C || cp == 0x201D || cp == 0x201E || cp == 0xAB || cp == 0xBB)
+        return error_fmt(lx, start, line, ls, "unexpected character '%.*s' (U+%04lX); strings "
+                         "are written in straight double quotes \"...\"", (int)k, start, cp);
+    if (cp == 0xFEFF)
+        return error_tok(lx, start, line, ls, "unexpected byte order mark (U+FEFF)");
+    return error_fmt(lx, start, line, ls, "unexpected character '%.*s' (U+%04lX); names are "
+                     "ASCII letters, digits and '_'", (int)k, start, cp);
 }
 
 Token lex_next(Lexer *lx)
@@ -396,11 +502,6 @@ Token lex_next(Lexer *lx)
         }
         return error_tok(lx, start, line, ls, "unexpected character '|' (did you mean '||'?)");
     default:
-        /* swallow the rest of a UTF-8 sequence so the caret covers one character */
-        while (lx->cur < lx->end && ((unsigned char)*lx->cur & 0xC0) == 0x80)
-            lx->cur++;
-        if (c == 0)
-            return error_tok(lx, start, line, ls, "unexpected NUL byte");
-        return error_tok(lx, start, line, ls, "unexpected character");
+        return unexpected(lx, start, line, ls);
     }
 }

@@ -28,6 +28,8 @@ typedef struct Token {
                           TOK_ERROR: the message.  Points into the lexer's arena. */
     size_t len;        /* bytes of text */
     double num;        /* TOK_NUMBER */
+    Span bad;          /* TOK_STRING: the first byte that is not UTF-8 (line 0: none) */
+    unsigned bad_byte;
 } Token;
 
 typedef struct Lexer {
@@ -40,6 +42,9 @@ typedef struct Lexer {
 void lex_init(Lexer *lx, const char *src, size_t len, uint32_t file, CsgArena *arena);
 /* Returns the next token; bad input becomes TOK_ERROR with a message, never a print. */
 Token lex_next(Lexer *lx);
+/* Bytes of the UTF-8 character at p (before end), its code point in *cp; 0 when p starts
+ * no valid sequence (overlong forms and surrogates are not valid). */
+size_t lex_utf8_len(const char *p, const char *end, unsigned long *cp);
 /* "identifier", "')'", ...: static storage, for messages. */
 const char *lex_tok_name(TokKind k);
 

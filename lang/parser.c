@@ -35,10 +35,17 @@
  */
 #include "interp.h"
 
+#include <limits.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAX_ERRORS = 20, MAX_INCLUDE_DEPTH = 64, MAX_NESTING = 2000 };
+enum {
+    MAX_ERRORS = 20,          /* syntax errors reported before the parser gives up */
+    MAX_INCLUDE_DEPTH = 64,   /* include chains deeper than this stop with an error */
+    MAX_NESTING = 2000,       /* expressions and statements nested deeper than this stop */
+    BINARY_SCAN = 4096,       /* bytes looked at to tell a binary file from a script */
+};
 
 /* Statements of one scope as written, before sorting into a Block. */
 typedef struct RawBlock {
@@ -51,14 +58,22 @@ typedef struct RawBlock {
     UseRef *uses;
 } RawBlock;
 
+/* A delimiter waiting for its closer, for the notes at an unclosed opener. */
+typedef struct Open {
+    TokKind closer;
+    Span span;
+} Open;
+
 typedef struct Parser {
     Lang *L;
     Lexer lx;
     Token cur, prev;
-    bool panic;
+    bool panic;               /* an error was reported; quiet until resynchronised */
     uint32_t file;
     int include_depth;
     int nesting;
+    Open *open;               /* innermost last; an included file has its own */
+    size_t nopen, capopen;
 } Parser;
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -89,16 +104,18 @@ static void push(Parser *p, void **items, size_t *count, size_t *cap, size_t ele
 #define PUSH(p, arr, cnt, cap, item) \
     push((p), (void **)&(arr), &(cnt), &(cap), sizeof *(arr), &(item))
 
-static void error_at(Parser *p, Span sp, const char *fmt, const char *arg)
+/* Reports a syntax error unless one is being recovered from.  Returns whether it did. */
+static bool error_at(Parser *p, Span sp, const char *fmt, const char *arg)
 {
     if (p->panic || p->L->stop_parsing)
-        return;
+        return false;
     p->panic = true;
     diag_at(p->L, LANG_ERROR, sp, fmt, arg);
     if (p->L->nerrors >= MAX_ERRORS) {
-        diag_at(p->L, LANG_NOTE, sp, "too many errors; stopping");
+        diag_at(p->L, LANG_NOTE, (Span){0}, "stopping after %d errors", MAX_ERRORS);
         p->L->stop_parsing = true;
     }
+    return true;
 }
 
 static void advance(Parser *p)
@@ -110,6 +127,9 @@ static void advance(Parser *p)
             break;
         error_at(p, p->cur.span, "%s", p->cur.text);
     }
+    if (p->cur.kind == TOK_STRING && p->cur.bad.line)
+        warn(p->L, p->cur.bad, "invalid UTF-8 in a string: byte 0x%02x is kept as it is",
+             p->cur.bad_byte);
 }
 
 static bool check(const Parser *p, TokKind k) { return p->cur.kind == k; }
@@ -122,21 +142,99 @@ static bool match(Parser *p, TokKind k)
     return true;
 }
 
-/* The error for an unexpected token: "expected X before Y". */
+static const char *closer_name(TokKind closer)
+{
+    return lex_tok_name(closer == TOK_RPAREN ? TOK_LPAREN
+                        : closer == TOK_RBRACKET ? TOK_LBRACKET : TOK_LBRACE);
+}
+
+/* Records an opener whose closer `closer` is expected later. */
+static void open_push(Parser *p, TokKind closer, Span sp)
+{
+    Open o = {closer, sp};
+    PUSH(p, p->open, p->nopen, p->capopen, o);
+}
+
+/* Forgets the opener at sp and everything opened after it. */
+static void open_pop(Parser *p, Span sp)
+{
+    for (size_t i = p->nopen; i-- > 0;)
+        if (p->open[i].span.off == sp.off) {
+            p->nopen = i;
+            return;
+        }
+}
+
+static bool is_open(const Parser *p, TokKind closer)
+{
+    for (size_t i = 0; i < p->nopen; i++)
+        if (p->open[i].closer == closer)
+            return true;
+    return false;
+}
+
+/* How a token is named in "found ..." */
+static void describe(const Token *t, char *buf, size_t n)
+{
+    switch (t->kind) {
+    case TOK_EOF:
+        snprintf(buf, n, "the end of the file");
+        break;
+    case TOK_IDENT:
+    case TOK_NUMBER:
+        snprintf(buf, n, "'%.*s%s'", (int)(t->len > 40 ? 40 : t->len), t->text,
+                 t->len > 40 ? "..." : "");
+        break;
+    case TOK_STRING:
+        snprintf(buf, n, "a string");
+        break;
+    case TOK_INCLUDE:
+    case TOK_USE:
+        snprintf(buf, n, "'%s <%.*s>'", t->kind == TOK_INCLUDE ? "include" : "use",
+                 (int)(t->len > 40 ? 40 : t->len), t->text);
+        break;
+    default:
+        snprintf(buf, n, "%s", lex_tok_name(t->kind));
+        break;
+    }
+}
+
+/* The place just after the previous token: where a missing ';' or ')' belongs. */
+static Span after_prev(const Parser *p)
+{
+    Span sp = p->prev.span;
+    sp.col += sp.len;
+    sp.off += sp.len;
+    sp.len = 1;
+    return sp;
+}
+
+/* Reports "expected WHAT, found X".  When X starts a later line (or is the end of the
+ * file), the caret goes just after the previous token, where WHAT was missed.  A closer
+ * that nothing opened is reported as unmatched instead.  Returns whether it reported. */
+static bool report_expected(Parser *p, const char *what)
+{
+    const Token *t = &p->cur;
+    char found[120], msg[400];
+    if ((t->kind == TOK_RPAREN || t->kind == TOK_RBRACKET || t->kind == TOK_RBRACE) &&
+        !is_open(p, t->kind)) {
+        snprintf(msg, sizeof msg, "unmatched %s (nothing opened it)", lex_tok_name(t->kind));
+        return error_at(p, t->span, "%s", msg);
+    }
+    describe(t, found, sizeof found);
+    snprintf(msg, sizeof msg, "expected %s, found %s", what, found);
+    bool later = p->prev.span.line && p->prev.span.file == t->span.file &&
+                 (t->kind == TOK_EOF || t->span.line > p->prev.span.line);
+    return error_at(p, later ? after_prev(p) : t->span, "%s", msg);
+}
+
+/* report_expected, and at the end of the file a note at the innermost unclosed opener. */
 static void error_expected(Parser *p, const char *what)
 {
-    char msg[200];
-    const Token *t = &p->cur;
-    if (t->kind == TOK_EOF)
-        snprintf(msg, sizeof msg, "expected %s at end of input", what);
-    else if (t->kind == TOK_IDENT || t->kind == TOK_NUMBER)
-        snprintf(msg, sizeof msg, "expected %s before '%.*s'", what,
-                 (int)(t->len > 40 ? 40 : t->len), t->text);
-    else if (t->kind == TOK_STRING)
-        snprintf(msg, sizeof msg, "expected %s before a string", what);
-    else
-        snprintf(msg, sizeof msg, "expected %s before %s", what, lex_tok_name(t->kind));
-    error_at(p, t->span, "%s", msg);
+    if (report_expected(p, what) && check(p, TOK_EOF) && p->nopen) {
+        const Open *o = &p->open[p->nopen - 1];
+        diag_at(p->L, LANG_NOTE, o->span, "this %s is never closed", closer_name(o->closer));
+    }
 }
 
 static void expect(Parser *p, TokKind k, const char *what)
@@ -145,17 +243,33 @@ static void expect(Parser *p, TokKind k, const char *what)
         error_expected(p, what);
 }
 
-/* Expects the closer of a delimiter opened at `open`; adds a note at the opener. */
-static void expect_close(Parser *p, TokKind k, Span open)
+/* Expects the closer k of the delimiter opened at `open` (what: how to name what may come,
+ * e.g. "',' or ')'"); a missing closer gets a note at its opener. */
+static void expect_close(Parser *p, TokKind k, Span open, const char *what)
 {
-    if (match(p, k))
+    if (!match(p, k)) {
+        char buf[80];
+        if (!what) {
+            snprintf(buf, sizeof buf, "%s", lex_tok_name(k));
+            what = buf;
+        }
+        if (report_expected(p, what) && !check(p, k))
+            diag_at(p->L, LANG_NOTE, open, "to match this %s", closer_name(k));
+    }
+    open_pop(p, open);
+}
+
+/* Expects the ';' that ends a statement.  When the next token starts a new line (or closes
+ * the block), parsing goes on as if the ';' were there: the next line is not lost. */
+static void expect_semi(Parser *p, const char *what)
+{
+    if (match(p, TOK_SEMI))
         return;
     bool was = p->panic;
-    error_expected(p, lex_tok_name(k));
-    if (!was && !p->L->stop_parsing)
-        diag_at(p->L, LANG_NOTE, open, "to match this %s",
-                lex_tok_name(k == TOK_RPAREN ? TOK_LPAREN
-                             : k == TOK_RBRACKET ? TOK_LBRACKET : TOK_LBRACE));
+    error_expected(p, what);
+    if (!was && p->panic && !p->L->stop_parsing &&
+        (check(p, TOK_EOF) || check(p, TOK_RBRACE) || p->cur.span.line > p->prev.span.line))
+        p->panic = false;
 }
 
 static const Atom *intern_tok(Parser *p, const Token *t)
@@ -181,18 +295,22 @@ static Expr *new_expr(Parser *p, ExprKind k, Span sp)
     return e;
 }
 
+/* Counts one level of nesting; past MAX_NESTING the parse stops with one error. */
+static void enter(Parser *p)
+{
+    if (++p->nesting > MAX_NESTING && !p->L->stop_parsing) {
+        char msg[120];
+        snprintf(msg, sizeof msg, "nested more than %d levels deep (brackets, parentheses, "
+                 "blocks or operators)", MAX_NESTING);
+        error_at(p, p->cur.span, "%s", msg);  /* quiet if an error is being recovered */
+        p->L->stop_parsing = true;
+    }
+}
+
 /* ---- expressions ------------------------------------------------------------------------- */
 
 static Expr *expr(Parser *p);
 static Expr *element(Parser *p);
-
-static void enter(Parser *p)
-{
-    if (++p->nesting > MAX_NESTING) {
-        error_at(p, p->cur.span, "%s", "expression nested too deeply");
-        p->L->stop_parsing = true;
-    }
-}
 
 /* args = [ arg { "," arg } ] ; the caller has consumed "(" and expects ")" after. */
 static ArgList args(Parser *p, bool allow_semi_end)
@@ -204,7 +322,7 @@ static ArgList args(Parser *p, bool allow_semi_end)
     for (;;) {
         Arg a = {0};
         a.span = p->cur.span;
-        if ((check(p, TOK_IDENT)) ) {
+        if (check(p, TOK_IDENT)) {
             Lexer save = p->lx;
             Token t = p->cur, pv = p->prev;
             advance(p);
@@ -220,17 +338,21 @@ static ArgList args(Parser *p, bool allow_semi_end)
         a.expr = expr(p);
         a.span = span_to(a.span, p->prev.span);
         PUSH(p, l.items, l.count, cap, a);
-        if (!match(p, TOK_COMMA))
+        if (!match(p, TOK_COMMA) || p->L->stop_parsing)
             break;
-        if (p->L->stop_parsing)
+        if (check(p, TOK_RPAREN)) {  /* OpenSCAD takes no trailing ',' in arguments */
+            error_expected(p, "an argument after ','");
             break;
+        }
     }
     return l;
 }
 
-/* params = [ param { "," param } [","] ] */
-static ParamList params(Parser *p)
+/* params = [ param { "," param } [","] ] ; then the caller expects ")", and *what is how
+ * to name what else could have come. */
+static ParamList params(Parser *p, const char **what)
 {
+    *what = "a parameter name or ')'";
     ParamList l = {0};
     size_t cap = 0;
     while (check(p, TOK_IDENT)) {
@@ -241,8 +363,10 @@ static ParamList params(Parser *p)
         if (match(p, TOK_ASSIGN))
             q.def = expr(p);
         PUSH(p, l.items, l.count, cap, q);
-        if (!match(p, TOK_COMMA))
-            break;
+        if (!match(p, TOK_COMMA)) {
+            *what = "',' or ')'";
+            return l;
+        }
     }
     return l;
 }
@@ -259,16 +383,23 @@ static bool starts_expr(TokKind k)
     }
 }
 
-/* "(" args ")" after let/assert/echo/for */
-static ArgList paren_args(Parser *p)
+/* "(" args ")" after let/assert/echo; after names the keyword for messages. */
+static ArgList paren_args(Parser *p, const char *after)
 {
     Span open = p->cur.span;
-    expect(p, TOK_LPAREN, "'('");
+    char what[40];
+    snprintf(what, sizeof what, "'(' after '%s'", after);
+    if (!match(p, TOK_LPAREN)) {
+        error_expected(p, what);
+        return (ArgList){0};
+    }
+    open_push(p, TOK_RPAREN, open);
     ArgList a = args(p, false);
-    expect_close(p, TOK_RPAREN, open);
+    expect_close(p, TOK_RPAREN, open, "',' or ')'");
     return a;
 }
 
+/* The rest of a vector or range literal after "[". */
 static Expr *vector(Parser *p)
 {
     Span open = p->prev.span;
@@ -277,6 +408,7 @@ static Expr *vector(Parser *p)
         e->span = span_to(open, p->prev.span);
         return e;
     }
+    open_push(p, TOK_RBRACKET, open);
     Expr *first = element(p);
     if (first->kind < EX_LC_FOR && match(p, TOK_COLON)) {
         Expr *r = new_expr(p, EX_RANGE, open);
@@ -288,7 +420,7 @@ static Expr *vector(Parser *p)
         } else {
             r->u.range.end = second;
         }
-        expect_close(p, TOK_RBRACKET, open);
+        expect_close(p, TOK_RBRACKET, open, "']' after the range");
         r->span = span_to(open, p->prev.span);
         return r;
     }
@@ -301,8 +433,48 @@ static Expr *vector(Parser *p)
     for (size_t i = 0; i < e->u.vec.count; i++)
         if (e->u.vec.items[i]->kind >= EX_LC_FOR)
             e->u.vec.has_lc = true;
-    expect_close(p, TOK_RBRACKET, open);
+    expect_close(p, TOK_RBRACKET, open, "',' or ']'");
     e->span = span_to(open, p->prev.span);
+    return e;
+}
+
+/* "(" after for/if in a list comprehension; false (and an error) if it is missing. */
+static bool lc_open(Parser *p, const char *after, Span *open)
+{
+    *open = p->cur.span;
+    if (match(p, TOK_LPAREN)) {
+        open_push(p, TOK_RPAREN, *open);
+        return true;
+    }
+    char what[40];
+    snprintf(what, sizeof what, "'(' after '%s'", after);
+    error_expected(p, what);
+    return false;
+}
+
+static Expr *lc_for(Parser *p, Span sp)
+{
+    Span open;
+    if (!lc_open(p, "for", &open))
+        return new_expr(p, EX_UNDEF, sp);
+    Expr *e;
+    ArgList init = args(p, true);
+    if (match(p, TOK_SEMI)) {
+        e = new_expr(p, EX_LC_CFOR, sp);
+        e->u.cfor.init = init;
+        e->u.cfor.cond = expr(p);
+        expect(p, TOK_SEMI, "';' after the condition of a C-style for");
+        e->u.cfor.update = args(p, false);
+    } else {
+        e = new_expr(p, EX_LC_FOR, sp);
+        e->u.let.args = init;
+    }
+    expect_close(p, TOK_RPAREN, open, e->kind == EX_LC_CFOR ? "',' or ')'" : "',', ';' or ')'");
+    Expr *body = element(p);
+    if (e->kind == EX_LC_CFOR)
+        e->u.cfor.body = body;
+    else
+        e->u.let.body = body;
     return e;
 }
 
@@ -310,46 +482,32 @@ static Expr *vector(Parser *p)
 static Expr *element(Parser *p)
 {
     Span sp = p->cur.span;
+    if (!check(p, TOK_FOR) && !check(p, TOK_IF) && !check(p, TOK_LET) && !check(p, TOK_EACH))
+        return expr(p);
     enter(p);
     Expr *e;
     if (match(p, TOK_FOR)) {
-        Span open = p->cur.span;
-        expect(p, TOK_LPAREN, "'('");
-        ArgList init = args(p, true);
-        if (match(p, TOK_SEMI)) {
-            e = new_expr(p, EX_LC_CFOR, sp);
-            e->u.cfor.init = init;
-            e->u.cfor.cond = expr(p);
-            expect(p, TOK_SEMI, "';'");
-            e->u.cfor.update = args(p, false);
-        } else {
-            e = new_expr(p, EX_LC_FOR, sp);
-            e->u.let.args = init;
-        }
-        expect_close(p, TOK_RPAREN, open);
-        Expr *body = element(p);
-        if (e->kind == EX_LC_CFOR)
-            e->u.cfor.body = body;
-        else
-            e->u.let.body = body;
+        e = lc_for(p, sp);
     } else if (match(p, TOK_IF)) {
         e = new_expr(p, EX_LC_IF, sp);
-        Span open = p->cur.span;
-        expect(p, TOK_LPAREN, "'('");
-        e->u.tern.cond = expr(p);
-        expect_close(p, TOK_RPAREN, open);
+        Span open;
+        if (lc_open(p, "if", &open)) {
+            e->u.tern.cond = expr(p);
+            expect_close(p, TOK_RPAREN, open, NULL);
+        } else {
+            e->u.tern.cond = new_expr(p, EX_UNDEF, sp);
+        }
         e->u.tern.then = element(p);
         if (match(p, TOK_ELSE))
             e->u.tern.els = element(p);
     } else if (match(p, TOK_LET)) {
         e = new_expr(p, EX_LC_LET, sp);
-        e->u.let.args = paren_args(p);
+        e->u.let.args = paren_args(p, "let");
         e->u.let.body = element(p);
-    } else if (match(p, TOK_EACH)) {
+    } else {
+        advance(p);  /* each */
         e = new_expr(p, EX_LC_EACH, sp);
         e->u.op.a = element(p);
-    } else {
-        e = expr(p);
     }
     p->nesting--;
     return e;
@@ -387,12 +545,24 @@ static Expr *primary(Parser *p)
         return e;
     case TOK_LPAREN:
         advance(p);
+        open_push(p, TOK_RPAREN, t.span);
         e = expr(p);
-        expect_close(p, TOK_RPAREN, t.span);
+        expect_close(p, TOK_RPAREN, t.span, NULL);
         return e;
     case TOK_LBRACKET:
         advance(p);
         return vector(p);
+    case TOK_LET:
+    case TOK_ASSERT:
+    case TOK_ECHO:
+    case TOK_FUNCTION: {
+        /* OpenSCAD's grammar puts these below every operator: `1 + let (...) x` is wrong */
+        char what[120];
+        snprintf(what, sizeof what, "an expression (put %s (...) ... in parentheses to use "
+                 "it inside an operation)", lex_tok_name(t.kind));
+        error_expected(p, what);
+        return new_expr(p, EX_UNDEF, t.span);
+    }
     default:
         error_expected(p, "an expression");
         return new_expr(p, EX_UNDEF, t.span);
@@ -405,19 +575,21 @@ static Expr *postfix(Parser *p)
     for (;;) {
         Span sp = p->cur.span;
         if (match(p, TOK_LPAREN)) {
+            open_push(p, TOK_RPAREN, sp);
             Expr *c = new_expr(p, EX_CALL, e->span);
             c->u.call.callee = e;
             if (e->kind == EX_VAR)
                 c->u.call.name = e->u.var;
             c->u.call.args = args(p, false);
-            expect_close(p, TOK_RPAREN, sp);
+            expect_close(p, TOK_RPAREN, sp, "',' or ')'");
             c->span = span_to(e->span, p->prev.span);
             e = c;
         } else if (match(p, TOK_LBRACKET)) {
+            open_push(p, TOK_RBRACKET, sp);
             Expr *x = new_expr(p, EX_INDEX, e->span);
             x->u.index.obj = e;
             x->u.index.idx = expr(p);
-            expect_close(p, TOK_RBRACKET, sp);
+            expect_close(p, TOK_RBRACKET, sp, NULL);
             x->span = span_to(e->span, p->prev.span);
             e = x;
         } else if (match(p, TOK_DOT)) {
@@ -452,8 +624,11 @@ static Expr *binary(Parser *p, TokKind op, Expr *a, Expr *b, ExprKind k)
 static Expr *power(Parser *p)
 {
     Expr *e = postfix(p);
-    if (match(p, TOK_CARET))
+    if (match(p, TOK_CARET)) {
+        enter(p);
         e = binary(p, TOK_CARET, e, unary(p), EX_BINARY);
+        p->nesting--;
+    }
     return e;
 }
 
@@ -506,14 +681,19 @@ static Expr *expr(Parser *p)
     if (match(p, TOK_FUNCTION)) {
         e = new_expr(p, EX_FUNC, sp);
         Span open = p->cur.span;
-        expect(p, TOK_LPAREN, "'('");
-        e->u.func.params = params(p);
-        expect_close(p, TOK_RPAREN, open);
+        if (match(p, TOK_LPAREN)) {
+            open_push(p, TOK_RPAREN, open);
+            const char *what;
+            e->u.func.params = params(p, &what);
+            expect_close(p, TOK_RPAREN, open, what);
+        } else {
+            error_expected(p, "'(' after 'function'");
+        }
         e->u.func.body = expr(p);
     } else if (match(p, TOK_LET) || match(p, TOK_ASSERT) || match(p, TOK_ECHO)) {
         TokKind k = p->prev.kind;
         e = new_expr(p, k == TOK_LET ? EX_LET : k == TOK_ASSERT ? EX_ASSERT : EX_ECHO, sp);
-        e->u.let.args = paren_args(p);
+        e->u.let.args = paren_args(p, k == TOK_LET ? "let" : k == TOK_ASSERT ? "assert" : "echo");
         if (k == TOK_LET || starts_expr(p->cur.kind))
             e->u.let.body = expr(p);
     } else {
@@ -522,7 +702,7 @@ static Expr *expr(Parser *p)
             Expr *t = new_expr(p, EX_TERNARY, e->span);
             t->u.tern.cond = e;
             t->u.tern.then = expr(p);
-            expect(p, TOK_COLON, "':' in a conditional expression");
+            expect(p, TOK_COLON, "':' of the conditional 'a ? b : c'");
             t->u.tern.els = expr(p);
             e = t;
         }
@@ -537,7 +717,8 @@ static Expr *expr(Parser *p)
 static void statement(Parser *p, RawBlock *rb);
 static Block *finish_block(Parser *p, RawBlock *rb);
 
-/* Skips to a statement boundary after an error: past a ';' or before a '}' at this depth. */
+/* Skips to a statement boundary after an error: past a ';' or before a '}' at this depth,
+ * or before 'module'/'function'.  A '}' that nothing opened is part of the error: skipped. */
 static void synchronize(Parser *p)
 {
     int depth = 0;
@@ -548,11 +729,12 @@ static void synchronize(Parser *p)
             return;
         }
         if (check(p, TOK_RBRACE)) {
-            if (depth == 0)
+            if (depth == 0 && is_open(p, TOK_RBRACE))
                 return;
-            depth--;
+            if (depth > 0)
+                depth--;
             advance(p);
-            if (depth == 0)
+            if (depth == 0 && is_open(p, TOK_RBRACE))
                 return;
             continue;
         }
@@ -567,15 +749,29 @@ static void synchronize(Parser *p)
 /* "{" { statement } "}" ; the caller saw "{". Statements go into rb. */
 static void brace_body(Parser *p, RawBlock *rb, Span open)
 {
-    enter(p);
+    open_push(p, TOK_RBRACE, open);
     while (!check(p, TOK_RBRACE) && !check(p, TOK_EOF) && !p->L->stop_parsing)
         statement(p, rb);
-    expect_close(p, TOK_RBRACE, open);
-    p->nesting--;
+    expect_close(p, TOK_RBRACE, open, NULL);
 }
 
-/* child = ";" | "{" { statement } "}" | instantiation ; returns NULL for ";" */
-static Block *child(Parser *p, bool *empty)
+static bool is_modname(TokKind k)
+{
+    return k == TOK_IDENT || k == TOK_FOR || k == TOK_LET || k == TOK_ECHO ||
+           k == TOK_ASSERT || k == TOK_EACH;
+}
+
+/* Whether k can start the child of a module call or of an if: a statement that is an
+ * instantiation, ';' or a block. */
+static bool starts_child(TokKind k)
+{
+    return is_modname(k) || k == TOK_SEMI || k == TOK_LBRACE || k == TOK_IF ||
+           k == TOK_BANG || k == TOK_HASH || k == TOK_PERCENT || k == TOK_STAR;
+}
+
+/* child = ";" | "{" { statement } "}" | instantiation ; returns NULL for ";".
+ * what names the missing piece for the error, e.g. "';' after 'cube(...)'". */
+static Block *child(Parser *p, bool *empty, const char *what)
 {
     RawBlock rb = {0};
     *empty = false;
@@ -583,20 +779,16 @@ static Block *child(Parser *p, bool *empty)
         *empty = true;
         return NULL;
     }
-    if (match(p, TOK_LBRACE)) {
-        brace_body(p, &rb, p->prev.span);
-    } else {
-        enter(p);
-        statement(p, &rb);
-        p->nesting--;
+    if (!starts_child(p->cur.kind)) {
+        error_expected(p, what);
+        *empty = true;
+        return NULL;
     }
+    if (match(p, TOK_LBRACE))
+        brace_body(p, &rb, p->prev.span);
+    else
+        statement(p, &rb);
     return finish_block(p, &rb);
-}
-
-static bool is_modname(TokKind k)
-{
-    return k == TOK_IDENT || k == TOK_FOR || k == TOK_LET || k == TOK_ECHO ||
-           k == TOK_ASSERT || k == TOK_EACH;
 }
 
 static void instantiation(Parser *p, RawBlock *rb)
@@ -616,37 +808,95 @@ static void instantiation(Parser *p, RawBlock *rb)
     if (match(p, TOK_IF)) {
         in->kind = INST_IF;
         Span open = p->cur.span;
-        expect(p, TOK_LPAREN, "'(' after 'if'");
+        if (!match(p, TOK_LPAREN)) {
+            error_expected(p, "'(' after 'if'");
+            return;
+        }
+        open_push(p, TOK_RPAREN, open);
         in->cond = expr(p);
-        expect_close(p, TOK_RPAREN, open);
-        in->children = child(p, &empty);
+        expect_close(p, TOK_RPAREN, open, NULL);
+        if (p->panic)
+            return;
+        in->children = child(p, &empty, "a statement after 'if (...)'");
         if (match(p, TOK_ELSE))
-            in->els = child(p, &empty);
+            in->els = child(p, &empty, "a statement after 'else'");
     } else if (is_modname(p->cur.kind)) {
         in->kind = INST_CALL;
         in->name = intern_tok(p, &p->cur);
         advance(p);
         Span open = p->cur.span;
         if (!match(p, TOK_LPAREN)) {
-            error_expected(p, p->prev.kind == TOK_IDENT ? "'=' or '('" : "'('");
+            char what[200];
+            if (p->prev.kind == TOK_IDENT && !mods)
+                snprintf(what, sizeof what, "'=' or '(' after '%s'", in->name->name);
+            else
+                snprintf(what, sizeof what, "'(' after '%s'", in->name->name);
+            error_expected(p, what);
             return;
         }
+        open_push(p, TOK_RPAREN, open);
         in->args = args(p, false);
-        expect_close(p, TOK_RPAREN, open);
+        expect_close(p, TOK_RPAREN, open, "',' or ')'");
         if (p->panic)
             return;
-        in->children = child(p, &empty);
+        char what[200];
+        snprintf(what, sizeof what, "';' after '%.100s(...)'", in->name->name);
+        in->children = child(p, &empty, what);
+    } else if (check(p, TOK_ELSE)) {
+        error_at(p, p->cur.span, "%s", "'else' without an 'if' before it");
+        return;
     } else {
-        error_expected(p, mods ? "a module call after a modifier" : "a statement");
+        error_expected(p, mods ? "a module call after the modifier" : "a statement");
         return;
     }
     PUSH(p, rb->insts, rb->ninsts, rb->capinsts, in);
 }
 
+/* The canonical path of a file, in buf; false if it cannot be resolved. */
+static bool canonical(const char *path, char *buf)
+{
+    return strcmp(path, "<stdin>") != 0 && realpath(path, buf) != NULL;
+}
+
+/* Whether path is the file being parsed or one that includes it. */
+static bool includes_itself(Parser *p, const char *path, bool *direct)
+{
+    char want[PATH_MAX], have[PATH_MAX];
+    if (!canonical(path, want))
+        return false;
+    uint32_t f = p->file;
+    for (int n = 0; n <= MAX_INCLUDE_DEPTH && f < p->L->nsources; n++) {
+        const Source *s = p->L->sources[f];
+        if (canonical(s->path, have) && strcmp(have, want) == 0) {
+            *direct = n == 0;
+            return true;
+        }
+        if (!s->included_from)
+            break;
+        f = s->included_from - 1;
+    }
+    return false;
+}
+
+static void parse_statements(Parser *p, RawBlock *rb);
+
 static void include_file(Parser *p, RawBlock *rb, const Token *t)
 {
     Lang *L = p->L;
     char *path = source_find(L, p->file, t->text);
+    bool direct = false;
+    if (path && includes_itself(p, path, &direct)) {
+        error_at(p, t->span, direct ? "'%s' includes itself" :
+                 "'%s' is already being included (an include cycle)", t->text);
+        return;
+    }
+    if (path && p->include_depth >= MAX_INCLUDE_DEPTH) {
+        char msg[120];
+        snprintf(msg, sizeof msg, "includes nested more than %d files deep",
+                 MAX_INCLUDE_DEPTH);
+        error_at(p, t->span, "%s", msg);
+        return;
+    }
     size_t len;
     const char *err = NULL;
     char *text = path ? source_read(L, path, &len, &err) : NULL;
@@ -654,22 +904,16 @@ static void include_file(Parser *p, RawBlock *rb, const Token *t)
         warn(L, t->span, "Can't open include file '%s'.", t->text);
         return;
     }
-    if (p->include_depth >= MAX_INCLUDE_DEPTH) {
-        csg_mem_free(L->mem, text, len + 1);
-        error_at(p, t->span, "%s", "include nested too deeply (is a file including itself?)");
-        return;
-    }
     uint32_t f = source_add(L, path, t->text, text, len);
     L->sources[f]->included_from = p->file + 1;
     L->sources[f]->included_at = t->span;
-    Parser sub = *p;
+    Parser sub = {0};
+    sub.L = L;
     sub.file = f;
     sub.include_depth = p->include_depth + 1;
-    sub.panic = false;
+    sub.nesting = p->nesting;
     lex_init(&sub.lx, text, len, f, &L->parse);
-    advance(&sub);
-    while (!check(&sub, TOK_EOF) && !L->stop_parsing)
-        statement(&sub, rb);
+    parse_statements(&sub, rb);
 }
 
 static void funcdef(Parser *p, RawBlock *rb)
@@ -677,18 +921,23 @@ static void funcdef(Parser *p, RawBlock *rb)
     FuncDef *f = palloc(p, sizeof *f);
     f->span = p->cur.span;
     if (!check(p, TOK_IDENT)) {
-        error_expected(p, "a function name");
+        error_expected(p, "a function name after 'function'");
         return;
     }
     f->name = intern_tok(p, &p->cur);
     advance(p);
     Span open = p->cur.span;
-    expect(p, TOK_LPAREN, "'(' after the function name");
-    f->params = params(p);
-    expect_close(p, TOK_RPAREN, open);
-    expect(p, TOK_ASSIGN, "'=' after the parameters");
+    if (!match(p, TOK_LPAREN)) {
+        error_expected(p, "'(' after the function name");
+        return;
+    }
+    open_push(p, TOK_RPAREN, open);
+    const char *what;
+    f->params = params(p, &what);
+    expect_close(p, TOK_RPAREN, open, what);
+    expect(p, TOK_ASSIGN, "'=' after the parameters of a function");
     f->body = expr(p);
-    expect(p, TOK_SEMI, "';' after the function definition");
+    expect_semi(p, "';' after the function definition");
     PUSH(p, rb->funcs, rb->nfuncs, rb->capfuncs, f);
 }
 
@@ -697,15 +946,20 @@ static void moddef(Parser *p, RawBlock *rb)
     ModDef *m = palloc(p, sizeof *m);
     m->span = p->cur.span;
     if (!is_modname(p->cur.kind)) {
-        error_expected(p, "a module name");
+        error_expected(p, "a module name after 'module'");
         return;
     }
     m->name = intern_tok(p, &p->cur);
     advance(p);
     Span open = p->cur.span;
-    expect(p, TOK_LPAREN, "'(' after the module name");
-    m->params = params(p);
-    expect_close(p, TOK_RPAREN, open);
+    if (!match(p, TOK_LPAREN)) {
+        error_expected(p, "'(' after the module name");
+        return;
+    }
+    open_push(p, TOK_RPAREN, open);
+    const char *what;
+    m->params = params(p, &what);
+    expect_close(p, TOK_RPAREN, open, what);
     if (p->panic)
         return;
     RawBlock body = {0};
@@ -717,13 +971,28 @@ static void moddef(Parser *p, RawBlock *rb)
     PUSH(p, rb->mods, rb->nmods, rb->capmods, m);
 }
 
+/* name "=" expr ";" ; the name is consumed, cur is "=". */
+static void assignment(Parser *p, RawBlock *rb, const Token *name)
+{
+    advance(p);
+    Assign a = {0};
+    a.name = intern_tok(p, name);
+    a.span = name->span;
+    a.expr = expr(p);
+    a.expr_span = name->span;
+    expect_semi(p, "';' after the assignment");
+    PUSH(p, rb->assigns, rb->nassigns, rb->capassigns, a);
+}
+
 static void statement(Parser *p, RawBlock *rb)
 {
     Token t = p->cur;
+    size_t nopen = p->nopen;
+    enter(p);
     switch (t.kind) {
     case TOK_SEMI:
         advance(p);
-        return;
+        break;
     case TOK_LBRACE:
         advance(p);
         brace_body(p, rb, t.span);  /* a bare block opens no scope */
@@ -756,14 +1025,13 @@ static void statement(Parser *p, RawBlock *rb)
         Lexer save = p->lx;
         Token pv = p->prev;
         advance(p);
-        if (match(p, TOK_ASSIGN)) {
-            Assign a = {0};
-            a.name = intern_tok(p, &t);
-            a.span = t.span;
-            a.expr = expr(p);
-            a.expr_span = t.span;
-            expect(p, TOK_SEMI, "';' after the assignment");
-            PUSH(p, rb->assigns, rb->nassigns, rb->capassigns, a);
+        if (check(p, TOK_ASSIGN)) {
+            assignment(p, rb, &t);
+            break;
+        }
+        bool inc = t.len == 7 && !memcmp(t.text, "include", 7);
+        if ((inc || (t.len == 3 && !memcmp(t.text, "use", 3))) && !check(p, TOK_LPAREN)) {
+            error_expected(p, inc ? "'<file>' after 'include'" : "'<file>' after 'use'");
             break;
         }
         p->lx = save;
@@ -776,8 +1044,65 @@ static void statement(Parser *p, RawBlock *rb)
         instantiation(p, rb);
         break;
     }
+    p->nesting--;
+    p->nopen = nopen;
     if (p->panic)
         synchronize(p);
+}
+
+/* Whether text looks like binary data rather than a script: many NUL or control bytes, or
+ * bytes that are not UTF-8, near its start.  *at receives the offset of the first one. */
+static bool looks_binary(const char *text, size_t len, size_t *at)
+{
+    size_t n = len < BINARY_SCAN ? len : BINARY_SCAN, bad = 0;
+    *at = 0;
+    for (size_t i = 0; i < n;) {
+        unsigned char c = (unsigned char)text[i];
+        unsigned long cp;
+        size_t k = c < 0x80 ? 1 : lex_utf8_len(text + i, text + len, &cp);
+        bool ok = k > 0 && (c >= 0x20 || c == '\t' || c == '\n' || c == '\r' || c == '\f' ||
+                            c == '\v');
+        if (!ok && bad++ == 0)
+            *at = i;
+        i += k ? k : 1;
+    }
+    return bad >= 8 && bad * 10 >= n;
+}
+
+/* Parses the statements of the parser's file up to its end into rb.  A binary file gets
+ * one error instead of a screenful; a '}' that nothing opened is reported once. */
+static void parse_statements(Parser *p, RawBlock *rb)
+{
+    Lang *L = p->L;
+    const Source *s = L->sources[p->file];
+    size_t at;
+    if (looks_binary(s->text, s->len, &at)) {
+        Span sp = {p->file, 1, 1, 0, 1};
+        for (size_t i = 0; i < at; i++) {
+            sp.col++;
+            if (s->text[i] == '\n') {
+                sp.line++;
+                sp.col = 1;
+            }
+        }
+        sp.off = (uint32_t)at;
+        char msg[200];
+        snprintf(msg, sizeof msg, "this is not a script: it holds binary data (byte 0x%02x)",
+                 (unsigned char)s->text[at]);
+        error_at(p, sp, "%s", msg);
+        return;
+    }
+    advance(p);
+    while (!check(p, TOK_EOF) && !L->stop_parsing) {
+        if (check(p, TOK_RBRACE)) {
+            error_at(p, p->cur.span, "%s", "unmatched '}' (nothing opened it)");
+            while (check(p, TOK_RBRACE))
+                advance(p);
+            p->panic = false;
+            continue;
+        }
+        statement(p, rb);
+    }
 }
 
 /* Sorts a scope's statements into a Block: one assignment per name, at its first position,
@@ -833,22 +1158,13 @@ static Block *finish_block(Parser *p, RawBlock *rb)
 
 Block *parse_file(Lang *L, uint32_t file)
 {
-    Source *s = L->sources[file];
     Parser p = {0};
     p.L = L;
     p.file = file;
+    Source *s = L->sources[file];
     lex_init(&p.lx, s->text, s->len, file, &L->parse);
-    advance(&p);
     RawBlock rb = {0};
-    while (!check(&p, TOK_EOF) && !L->stop_parsing) {
-        if (check(&p, TOK_RBRACE)) {
-            error_at(&p, p.cur.span, "%s", "unmatched '}'");
-            advance(&p);
-            p.panic = false;
-            continue;
-        }
-        statement(&p, &rb);
-    }
+    parse_statements(&p, &rb);
     return finish_block(&p, &rb);
 }
 
@@ -862,7 +1178,6 @@ Expr *parse_expression(Lang *L, uint32_t file)
     advance(&p);
     Expr *e = expr(&p);
     if (!check(&p, TOK_EOF))
-        error_expected(&p, "end of the expression");
+        error_expected(&p, "the end of the -D value");
     return e;
 }
-
