@@ -26,14 +26,38 @@ struct CsgPrim {
 
 typedef enum { WN_UNION, WN_INTERSECTION, WN_DIFFERENCE, WN_PRIM } WNodeKind;
 
+/* A bounding volume hierarchy over the kids of a large union: nodes[0] is the root; a node
+ * with count > 0 is a leaf holding items[first .. first+count), otherwise its children are
+ * nodes[first] and nodes[first+1]. */
+typedef struct BvhNode {
+    CsgBox box;
+    uint32_t first, count;
+} BvhNode;
+typedef struct Bvh {
+    BvhNode *nodes;
+    uint32_t *items;   /* kid indices */
+    uint32_t nnodes;
+    uint32_t *loose;   /* unbounded kids, tested on every ray */
+    uint32_t nloose;
+} Bvh;
+
 typedef struct WNode WNode;
 struct WNode {
     WNodeKind kind;
     uint32_t count;
     WNode **kids;                      /* operations */
     const CsgPrim *prim;               /* WN_PRIM */
+    const Bvh *bvh;                    /* WN_UNION with many kids, else NULL */
     CsgBox box;
 };
+
+enum { BVH_MIN_KIDS = 8 };  /* unions with fewer kids are scanned in order */
+
+/* ---- bvh.c ------------------------------------------------------------------------------- */
+
+/* Builds a BVH over n boxes with the surface-area heuristic, in arena a; NULL when out of
+ * memory. */
+Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n);
 
 struct CsgWorld {
     CsgArena arena;

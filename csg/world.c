@@ -34,6 +34,19 @@ static WNode *op_node(Build *b, WNodeKind k, WNode **kids, size_t count)
     w->kind = k;
     w->kids = copy;
     w->count = (uint32_t)count;
+    if (k == WN_UNION && count >= BVH_MIN_KIDS) {
+        const CsgBox **boxes = csg_mem_realloc(b->w->arena.mem, NULL, 0, count * sizeof *boxes);
+        if (!boxes) {
+            b->oom = true;
+            return NULL;
+        }
+        for (size_t i = 0; i < count; i++)
+            boxes[i] = &kids[i]->box;
+        w->bvh = bvh_build(&b->w->arena, boxes, (uint32_t)count);
+        csg_mem_free(b->w->arena.mem, boxes, count * sizeof *boxes);
+        if (!w->bvh)
+            b->oom = true;
+    }
     /* bounds: union of the kids; intersection: their overlap; difference: the first kid */
     w->box = k == WN_UNION ? box_empty() : kids[0]->box;
     for (size_t i = 0; i < count; i++) {
@@ -277,6 +290,68 @@ static CsgSpans view(const CsgScratch *s, List l)
     return v;
 }
 
+static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *out);
+
+/* acc op= k, where k lies right after acc at the top of the scratch and acc starts at base. */
+static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k)
+{
+    if (k.count == 0) {
+        if (kind == WN_INTERSECTION)
+            acc->count = 0;
+        s->top = acc->off + acc->count;
+        return 0;
+    }
+    if (reserve(s, acc->count + k.count + 1))
+        return -1;
+    CsgSpans a = view(s, *acc), b = view(s, k);
+    CsgInterval *res = s->buf + s->top;
+    size_t m = kind == WN_UNION ? spans_union(&a, &b, res)
+               : kind == WN_INTERSECTION ? spans_intersection(&a, &b, res)
+               : spans_difference(&a, &b, res);
+    memmove(s->buf + base, res, m * sizeof *res);
+    acc->off = base;
+    acc->count = m;
+    s->top = base + m;
+    return 0;
+}
+
+enum { BVH_STACK = 128 };
+
+/* A large union: only the kids whose boxes the ray crosses, found through the BVH. */
+static int eval_bvh(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *acc)
+{
+    const Bvh *bvh = n->bvh;
+    size_t base = s->top;
+    acc->off = base;
+    acc->count = 0;
+    List k;
+    for (uint32_t i = 0; i < bvh->nloose; i++)
+        if (eval(n->kids[bvh->loose[i]], r, s, st, &k) || combine(s, WN_UNION, base, acc, k))
+            return -1;
+    if (!bvh->nnodes)
+        return 0;
+    uint32_t stack[BVH_STACK];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const BvhNode *b = &bvh->nodes[stack[--top]];
+        double t0, t1;
+        st->box_tests++;
+        if (!box_hit(&b->box, r, &t0, &t1))
+            continue;
+        if (b->count == 0) {
+            stack[top++] = b->first;
+            stack[top++] = b->first + 1;
+            continue;
+        }
+        for (uint32_t i = 0; i < b->count; i++)
+            if (eval(n->kids[bvh->items[b->first + i]], r, s, st, &k) ||
+                combine(s, WN_UNION, base, acc, k))
+                return -1;
+    }
+    return 0;
+}
+
 /* Evaluates n on r into a list at the top of the scratch; -1 when out of memory. */
 static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *out)
 {
@@ -295,6 +370,8 @@ static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, Li
         return 0;
     }
     st->csg_evals++;
+    if (n->bvh)
+        return eval_bvh(n, r, s, st, out);
     size_t base = s->top;
     List acc;
     if (eval(n->kids[0], r, s, st, &acc))
@@ -303,27 +380,8 @@ static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, Li
         if (acc.count == 0 && n->kind != WN_UNION)
             break;  /* nothing left to intersect with or subtract from */
         List k;
-        if (eval(n->kids[i], r, s, st, &k))
+        if (eval(n->kids[i], r, s, st, &k) || combine(s, n->kind, base, &acc, k))
             return -1;
-        if (k.count == 0 && n->kind == WN_INTERSECTION) {
-            acc.count = 0;
-            break;
-        }
-        if (k.count == 0) {
-            s->top = acc.off + acc.count;
-            continue;
-        }
-        if (reserve(s, acc.count + k.count + 1))
-            return -1;
-        CsgSpans a = view(s, acc), b = view(s, k);
-        CsgInterval *res = s->buf + s->top;
-        size_t m = n->kind == WN_UNION ? spans_union(&a, &b, res)
-                   : n->kind == WN_INTERSECTION ? spans_intersection(&a, &b, res)
-                   : spans_difference(&a, &b, res);
-        memmove(s->buf + base, res, m * sizeof *res);
-        acc.off = base;
-        acc.count = m;
-        s->top = base + m;
     }
     *out = acc;
     s->top = acc.off + acc.count;

@@ -371,3 +371,107 @@ Test(kernel, self_booleans)
     }
     csg_scratch_fini(&s);
 }
+
+/* ---- the BVH, re-shooting, De Morgan --------------------------------------------------- */
+
+/* n random spheres: as one flat union (built with a BVH), and as a chain of two-kid unions
+ * (scanned without one).  Both must give the same intervals to the bit. */
+Test(kernel, bvh_matches_brute_force)
+{
+    unsigned seed = 99;
+    enum { N = 600 };
+    CsgNode *flat[N];
+    for (int i = 0; i < N; i++)
+        flat[i] = translate(20 * rnd(&seed) - 10, 20 * rnd(&seed) - 10, 20 * rnd(&seed) - 10,
+                            sphere(0.2 + 0.5 * rnd(&seed)));
+    set_root(node(CSG_UNION, N, flat));
+    CsgWorld *wb = world();
+    CsgNode *chain = flat[0];
+    for (int i = 1; i < N; i++)
+        chain = op2(CSG_UNION, flat[i], chain);
+    set_root(chain);
+    CsgWorld *wc = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    CsgStats sb = {0}, sc = {0};
+    for (int k = 0; k < 2000; k++) {
+        CsgRay r;
+        for (int i = 0; i < 3; i++) {
+            r.o[i] = 30 * rnd(&seed) - 15;
+            r.d[i] = 2 * rnd(&seed) - 1;
+        }
+        CsgSpans a, b;
+        cr_assert_eq(csg_world_spans(wb, &r, &s, &sb, &a), 0);
+        double ends[4 * N];
+        size_t na = a.count;
+        for (size_t i = 0; i < na; i++) {
+            ends[2 * i] = a.items[i].in.t;
+            ends[2 * i + 1] = a.items[i].out.t;
+        }
+        cr_assert_eq(csg_world_spans(wc, &r, &s, &sc, &b), 0);
+        cr_assert_eq(b.count, na, "ray %d", k);
+        for (size_t i = 0; i < na; i++) {
+            cr_assert_eq(b.items[i].in.t, ends[2 * i]);
+            cr_assert_eq(b.items[i].out.t, ends[2 * i + 1]);
+        }
+    }
+    cr_assert_eq(sb.prim_tests, sc.prim_tests, "both test exactly the primitives whose boxes the ray meets");
+    cr_assert_lt(sb.box_tests * 5, sc.box_tests, "the BVH tests far fewer boxes");
+    csg_scratch_fini(&s);
+    csg_world_free(wb);
+    csg_world_free(wc);
+}
+
+Test(kernel, reshot_ray_does_not_hit_the_same_surface)
+{
+    unsigned seed = 4242;
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    int checked = 0;
+    for (int tree = 0; tree < 150; tree++) {
+        set_root(random_tree(&seed, 3));
+        CsgWorld *w = world();
+        for (int k = 0; k < 40; k++) {
+            CsgRay r;
+            random_ray(&seed, &r);
+            CsgEnd h;
+            if (!csg_world_first_hit(w, &r, 0.0, &s, NULL, &h))
+                continue;
+            CsgEnd first = h;
+            CsgRay r2 = r;
+            for (int i = 0; i < 3; i++)
+                r2.o[i] = r.o[i] + first.t * r.d[i];
+            double eps = 1e-7;
+            if (csg_world_first_hit(w, &r2, eps, &s, NULL, &h))
+                cr_assert(!(h.prim == first.prim && h.surface == first.surface && h.t < 1e-6),
+                          "re-hit the same surface at t=%g", h.t);
+            checked++;
+        }
+        csg_world_free(w);
+    }
+    cr_assert_gt(checked, 500);
+    csg_scratch_fini(&s);
+}
+
+Test(kernel, de_morgan_by_points)
+{
+    unsigned seed = 31337;
+    for (int tree = 0; tree < 100; tree++) {
+        CsgNode *a = random_tree(&seed, 2), *b = random_tree(&seed, 2);
+        CsgNode *lhs[2] = {op2(CSG_INTERSECTION, a, b), op2(CSG_UNION, a, b)};
+        CsgNode *rhs[2] = {op2(CSG_DIFFERENCE, a, op2(CSG_DIFFERENCE, a, b)),
+                           op2(CSG_UNION, op2(CSG_DIFFERENCE, a, b), b)};
+        for (int j = 0; j < 2; j++) {
+            set_root(lhs[j]);
+            CsgWorld *wl = world();
+            set_root(rhs[j]);
+            CsgWorld *wr = world();
+            for (int k = 0; k < 200; k++) {
+                double p[3] = {4 * rnd(&seed) - 2, 4 * rnd(&seed) - 2, 4 * rnd(&seed) - 2};
+                cr_assert_eq(csg_world_inside(wl, p), csg_world_inside(wr, p));
+            }
+            csg_world_free(wl);
+            csg_world_free(wr);
+        }
+    }
+}
