@@ -236,6 +236,12 @@ void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 
+/* The volume of the world's solids (world units^3).  Exact when the world is one primitive
+ * with a closed form; otherwise a Monte Carlo estimate from `samples` points of the bounding
+ * box drawn with `seed`, with its standard error in *err (0 when exact).  Returns NaN for an
+ * unbounded world. */
+double csg_world_volume(const CsgWorld *w, uint64_t samples, uint64_t seed, double *err);
+
 /* Roots of a t^2 + 2 b t + c = 0 (note the half b) without cancellation, ascending.
  * Returns how many (0, 1 or 2); a linear equation gives one root. */
 int csg_solve_quadratic(double a, double b, double c, double t[2]);

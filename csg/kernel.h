@@ -21,6 +21,7 @@ struct CsgPrim {
                                           (an open cylinder's caps); bit 0: the quadric */
     const CsgMaterial *material;       /* innermost material, or NULL */
     CsgBox box;
+    double volume;                     /* exact, world units^3; NaN if unbounded */
     uint32_t id;                       /* index in the world, for object-id images */
 };
 

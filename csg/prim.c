@@ -15,6 +15,7 @@ typedef struct Local {
     double plane[PRIM_MAX_PLANES][4];
     unsigned invisible;
     double lo[3], hi[3];   /* local bounds; infinite where unbounded */
+    double volume;         /* local volume in closed form; NaN where there is none */
     bool ellipsoid;        /* Q is diag(1/a^2, 1/b^2, 1/c^2, -1): exact world bounds */
     double radii[3];
 } Local;
@@ -59,6 +60,7 @@ static bool local_cube(const CsgNode *n, Local *l)
         l->lo[i] = lo;
         l->hi[i] = hi;
     }
+    l->volume = s[0] * s[1] * s[2];
     return true;
 }
 
@@ -82,6 +84,7 @@ static bool local_ellipsoid(const double r[3], Local *l)
         l->radii[i] = r[i];
     }
     l->ellipsoid = true;
+    l->volume = 4.0 / 3.0 * M_PI * r[0] * r[1] * r[2];
     return true;
 }
 
@@ -103,6 +106,7 @@ static bool local_cylinder(const CsgNode *n, Local *l)
     if (n->u.cylinder.open)
         l->invisible = ((1u << l->nplanes) - 1) << 1;  /* the caps: planes 0.. */
     set_xy(l, r1 > r2 ? r1 : r2);
+    l->volume = M_PI * h * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0;  /* a frustum */
     return true;
 }
 
@@ -120,6 +124,7 @@ static bool local_paraboloid(const CsgNode *n, Local *l)
         set_xy(l, r);
         l->lo[2] = 0;
         l->hi[2] = h;
+        l->volume = M_PI * r * r * h / 2.0;
     }
     return true;
 }
@@ -144,6 +149,11 @@ static bool local_hyperboloid(const CsgNode *n, Local *l)
         double e = h / 2 / c;
         double rmax = two ? r * sqrt(e * e > 1 ? e * e - 1 : 0) : r * sqrt(1 + e * e);
         set_xy(l, rmax);
+        /* the integral of pi rho(z)^2 over the slab */
+        double hh = h / 2;
+        l->volume = two ? (hh > c ? 2 * M_PI * r * r * (hh * hh * hh / (3 * c * c) - hh + 2 * c / 3)
+                                  : 0.0)
+                        : M_PI * r * r * (h + h * h * h / (12 * c * c));
     }
     return true;
 }
@@ -162,6 +172,7 @@ static bool local_quadric(const double *q, Local *l)
 static bool local_of(const CsgNode *n, Local *l, const char **err)
 {
     memset(l, 0, sizeof *l);
+    l->volume = (double)NAN;
     for (int i = 0; i < 3; i++) {
         l->lo[i] = -CSG_INF;
         l->hi[i] = CSG_INF;
@@ -289,6 +300,11 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
                              inv[2][j] * l.plane[k][2] + inv[3][j] * l.plane[k][3];
     p->invisible = l.invisible;
     world_box(&l, m, &p->box);
+    const double (*a)[4] = m->m;
+    double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                 a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                 a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    p->volume = l.volume * fabs(det);
     return true;
 }
 

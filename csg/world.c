@@ -465,3 +465,44 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     }
     return false;
 }
+
+/* ---- volume ------------------------------------------------------------------------------ */
+
+static uint64_t xorshift(uint64_t *s)
+{
+    uint64_t x = *s;
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    *s = x;
+    return x * 2685821657736338717ull;
+}
+
+double csg_world_volume(const CsgWorld *w, uint64_t samples, uint64_t seed, double *err)
+{
+    *err = 0.0;
+    if (!w->root)
+        return 0.0;
+    if (w->root->kind == WN_PRIM && !isnan(w->root->prim->volume))
+        return w->root->prim->volume;
+    CsgBox b = w->root->box;
+    double bv = 1.0;
+    for (int i = 0; i < 3; i++) {
+        double e = b.hi[i] - b.lo[i];
+        if (!isfinite(e))
+            return (double)NAN;
+        bv *= e;
+    }
+    if (samples == 0 || !(bv > 0))
+        return 0.0;
+    uint64_t st = seed * 0x9E3779B97F4A7C15ull + 1, hits = 0;
+    for (uint64_t k = 0; k < samples; k++) {
+        double p[3];
+        for (int i = 0; i < 3; i++)
+            p[i] = b.lo[i] + (b.hi[i] - b.lo[i]) * (double)(xorshift(&st) >> 11) * 0x1p-53;
+        hits += csg_world_inside(w, p);
+    }
+    double f = (double)hits / (double)samples;
+    *err = bv * sqrt(f * (1 - f) / (double)samples);
+    return bv * f;
+}

@@ -475,3 +475,48 @@ Test(kernel, de_morgan_by_points)
         }
     }
 }
+
+/* ---- volume ---------------------------------------------------------------------------- */
+
+/* The closed form of each primitive against a Monte Carlo count of its inside test (the
+ * intersection with a large cube forces the estimate): they agree within 4 standard errors. */
+Test(kernel, volume_closed_forms_match_sampling)
+{
+    CsgNode *prims[6];
+    prims[0] = sphere(1.5);
+    prims[1] = cube(1, 2, 3, false);
+    prims[2] = node(CSG_CYLINDER, 0, NULL);
+    prims[2]->u.cylinder.h = 2;
+    prims[2]->u.cylinder.r1 = 1;
+    prims[2]->u.cylinder.r2 = 0.25;
+    prims[3] = node(CSG_PARABOLOID, 0, NULL);
+    prims[3]->u.paraboloid.r = 1;
+    prims[3]->u.paraboloid.h = 2;
+    prims[3]->u.paraboloid.bounded = true;
+    for (int k = 4; k < 6; k++) {
+        prims[k] = node(CSG_HYPERBOLOID, 0, NULL);
+        prims[k]->u.hyperboloid.r = 0.7;
+        prims[k]->u.hyperboloid.c = 0.5;
+        prims[k]->u.hyperboloid.h = 3;
+        prims[k]->u.hyperboloid.sheets = k - 3;
+        prims[k]->u.hyperboloid.center = true;
+        prims[k]->u.hyperboloid.bounded = true;
+    }
+    const double m[3][4] = {{2, 0.3, 0, 1}, {0, 1, 0, 0}, {0, 0, -0.5, 0}};
+    for (int k = 0; k < 6; k++) {
+        CsgNode *p = xform(m, prims[k]);
+        set_root(p);
+        CsgWorld *w = world();
+        double err, exact = csg_world_volume(w, 0, 0, &err);
+        cr_assert_eq(err, 0.0, "closed form for primitive %d", k);
+        cr_assert_gt(exact, 0.0);
+        csg_world_free(w);
+        set_root(op2(CSG_INTERSECTION, p, cube(100, 100, 100, true)));
+        w = world();
+        double est = csg_world_volume(w, 400000, 7, &err);
+        cr_assert_gt(err, 0.0);
+        cr_assert(fabs(est - exact) < 4 * err, "primitive %d: exact %g, estimate %g +- %g", k,
+                  exact, est, err);
+        csg_world_free(w);
+    }
+}
