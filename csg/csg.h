@@ -236,6 +236,17 @@ void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 
+/* True if a visible surface crosses r strictly between tmin and tmax (a shadow ray). */
+bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
+                        CsgScratch *s, CsgStats *st);
+/* The material of the primitive at an interval end (the innermost material around it in the
+ * scene), or NULL for the default. */
+const CsgMaterial *csg_end_material(const CsgEnd *e);
+/* A number for the primitive at an end: 1 + its index in the world; 0 at an infinite end. */
+uint32_t csg_end_object(const CsgEnd *e);
+/* Whether an end is a surface that can be seen (an open cylinder's caps are not). */
+bool csg_end_visible(const CsgEnd *e);
+
 /* The volume of the world's solids (world units^3).  Exact when the world is one primitive
  * with a closed form; otherwise a Monte Carlo estimate from `samples` points of the bounding
  * box drawn with `seed`, with its standard error in *err (0 when exact).  Returns NaN for an

@@ -441,9 +441,36 @@ bool csg_world_inside(const CsgWorld *w, const double p[3])
     return w->root && inside(w->root, p);
 }
 
-static bool visible(const CsgEnd *e)
+bool csg_end_visible(const CsgEnd *e)
 {
     return e->prim && !(e->prim->invisible & (1u << e->surface));
+}
+
+const CsgMaterial *csg_end_material(const CsgEnd *e)
+{
+    return e->prim ? e->prim->material : NULL;
+}
+
+uint32_t csg_end_object(const CsgEnd *e)
+{
+    return e->prim ? e->prim->id + 1 : 0;
+}
+
+bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
+                        CsgScratch *s, CsgStats *st)
+{
+    CsgSpans sp;
+    if (csg_world_spans(w, r, s, st, &sp))
+        return false;
+    for (size_t i = 0; i < sp.count; i++) {
+        const CsgEnd *e[2] = {&sp.items[i].in, &sp.items[i].out};
+        for (int k = 0; k < 2; k++)
+            if (e[k]->t > tmin && e[k]->t < tmax && csg_end_visible(e[k]))
+                return true;
+        if (sp.items[i].in.t >= tmax)
+            break;
+    }
+    return false;
 }
 
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
@@ -454,11 +481,11 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
         return false;
     for (size_t i = 0; i < sp.count; i++) {
         const CsgInterval *iv = &sp.items[i];
-        if (iv->in.t > tmin && visible(&iv->in)) {
+        if (iv->in.t > tmin && csg_end_visible(&iv->in)) {
             *hit = iv->in;
             return true;
         }
-        if (iv->out.t > tmin && visible(&iv->out)) {
+        if (iv->out.t > tmin && csg_end_visible(&iv->out)) {
             *hit = iv->out;
             return true;
         }
