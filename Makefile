@@ -20,7 +20,7 @@ WARN := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing
         -Wdouble-promotion -Wundef -Wwrite-strings -Werror
 CPPFLAGS_ALL := -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
 CFLAGS_ALL := $(WARN) $(OPT) $(SAN) $(CPPFLAGS_ALL) -MMD -MP $(CFLAGS)
-LDLIBS_ALL := -lm -lpthread $(LDLIBS)
+LDLIBS_ALL := -lpng -lm -lpthread $(LDLIBS)
 
 INC_csg    := -Icsg
 INC_lang   := -Ilang -Icsg
