@@ -1,9 +1,11 @@
-/* builtins.c - OpenSCAD 2021.01's builtin functions (src/func.cc): maths in degrees with exact
- * values at multiples of 30 and 45 degrees, vectors, strings, search, lookup, rands with
- * the same random sequence as OpenSCAD (mt19937 into a uniform real distribution), and the
- * type tests. */
+/* builtins.c - OpenSCAD 2021.01's builtin functions: maths in degrees with exact values at
+ * multiples of 30 and 45 degrees, vectors, strings, search, lookup, rands with the same
+ * random sequence as OpenSCAD (mt19937 into a uniform real distribution), and the type
+ * tests.  Each function checks its arguments in OpenSCAD's order and warns in its words;
+ * a bad call gives undef.  Arguments are taken by position, whatever their names. */
 #include "interp.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
@@ -93,6 +95,19 @@ static double deg_tan(double x)
 
 /* ---- argument helpers -------------------------------------------------------------------- */
 
+/* OpenSCAD's two stock complaints about a call; both give undef. */
+static Value bad_count(Lang *L, const CallArgs *a, const char *name)
+{
+    warn(L, a->call, "%s() number of parameters does not match", name);
+    return val_undef();
+}
+
+static Value bad_arg(Lang *L, const CallArgs *a, const char *name)
+{
+    warn(L, a->call, "%s() parameter could not be converted", name);
+    return val_undef();
+}
+
 static bool num_arg(const CallArgs *a, size_t i, double *out)
 {
     if (i >= a->count || a->vals[i].type != VAL_NUM)
@@ -101,21 +116,81 @@ static bool num_arg(const CallArgs *a, size_t i, double *out)
     return true;
 }
 
-typedef double (*Fn1)(double);
+/* An argument as OpenSCAD's toDouble() reads it: a number, or 0 for anything else. */
+static double to_double(Value v) { return v.type == VAL_NUM ? v.u.n : 0.0; }
 
-static Value math1(const CallArgs *a, Fn1 f)
+/* d cut to a signed 32-bit integer as a plain C conversion does it on x86-64: truncated,
+ * and INT32_MIN for nan, infinities and values out of range. */
+static int32_t to_int32(double d)
 {
-    double x;
-    if (a->count == 1 && num_arg(a, 0, &x))
-        return val_num(f(x));
-    return val_undef();
+    return d > -2147483649.0 && d < 2147483648.0 ? (int32_t)d : INT32_MIN;
 }
+
+/* d cut to unsigned 32 bits the same way: through a 64-bit truncation, so -1 gives
+ * 4294967295, and nan, infinities and huge values give 0. */
+static uint32_t to_uint32(double d)
+{
+    int64_t w = d > -9.2e18 && d < 9.2e18 ? (int64_t)d : INT64_MIN;
+    return (uint32_t)(uint64_t)w;
+}
+
+/* The text of v as echo prints it, for a message. */
+static void echo_text(Lang *L, Value v, char *out, size_t n)
+{
+    Buf b;
+    buf_init(&b, L);
+    val_print(&b, v, true);
+    snprintf(out, n, "%s", b.p ? b.p : "");
+    buf_fini(&b);
+}
+
+/* ---- numbers ----------------------------------------------------------------------------- */
+
+typedef double (*Fn1)(double);
+typedef double (*Fn2)(double, double);
 
 static double f_abs(double x) { return fabs(x); }
 static double f_sign(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }
 static double f_asin(double x) { return rad2deg(asin(x)); }
 static double f_acos(double x) { return rad2deg(acos(x)); }
 static double f_atan(double x) { return rad2deg(atan(x)); }
+static double f_atan2(double y, double x) { return rad2deg(atan2(y, x)); }
+
+/* A function of one number. */
+static Value math1(Lang *L, const CallArgs *a, const char *name, Fn1 f)
+{
+    if (a->count != 1)
+        return bad_count(L, a, name);
+    if (a->vals[0].type != VAL_NUM)
+        return bad_arg(L, a, name);
+    return val_num(f(a->vals[0].u.n));
+}
+
+/* A function of two numbers. */
+static Value math2(Lang *L, const CallArgs *a, const char *name, Fn2 f)
+{
+    if (a->count != 2)
+        return bad_count(L, a, name);
+    double x, y;
+    if (!num_arg(a, 0, &x) || !num_arg(a, 1, &y))
+        return bad_arg(L, a, name);
+    return val_num(f(x, y));
+}
+
+/* log(x) is base 10; log(b, x) base b. */
+static Value f_log(Lang *L, const CallArgs *a)
+{
+    if (a->count != 1 && a->count != 2)
+        return bad_count(L, a, "log");
+    double b, x;
+    if (a->count == 1)
+        return num_arg(a, 0, &x) ? val_num(log10(x)) : bad_arg(L, a, "log");
+    if (!num_arg(a, 0, &b) || !num_arg(a, 1, &x))
+        return bad_arg(L, a, "log");
+    return val_num(log(x) / log(b));
+}
+
+/* ---- rands -------------------------------------------------------------------------------- */
 
 /* ---- rands: std::mt19937 and libstdc++'s uniform_real_distribution --------------------- */
 
@@ -155,28 +230,71 @@ static double mt_canonical(Mt *m)
     return r >= 1.0 ? nextafter(1.0, 0.0) : r;
 }
 
+/* The generator seed OpenSCAD makes of a number: the value as a rational modulo the prime
+ * 2^31 - 1 (so 0.5 maps to 2^30, the inverse of 2), negated for a negative number and cut
+ * to 32 bits; inf gives 314159 and nan 0. */
+static uint32_t seed_of(double v)
+{
+    const uint64_t p = 2147483647u;
+    if (isnan(v))
+        return 0;
+    if (isinf(v))
+        return v > 0 ? 314159u : 0u - 314159u;
+    int e;
+    double m = frexp(fabs(v), &e);                  /* |v| = m * 2^e, 0.5 <= m < 1 */
+    uint64_t mant = (uint64_t)ldexp(m, 53) % p;     /* |v| = mant * 2^(e - 53) (mod p) */
+    int k = (e - 53) % 31;                          /* 2^31 = 1 (mod p) */
+    if (k < 0)
+        k += 31;
+    uint32_t h = (uint32_t)((mant << k) % p);
+    return v < 0 ? 0u - h : h;
+}
+
+/* A bound that is not finite is replaced by half the largest double, with OpenSCAD's two
+ * warnings (the second without a place). */
+static double finite_bound(Lang *L, const CallArgs *a, double x, bool is_max)
+{
+    if (isfinite(x))
+        return x;
+    warn(L, a->call, "rands() range %s cannot be infinite", is_max ? "max" : "min");
+    x = is_max ? DBL_MAX / 2 : -DBL_MAX / 2;
+    warn(L, (Span){0}, "resetting to %f", x);
+    return x;
+}
+
 static Value f_rands(Lang *L, const CallArgs *a)
 {
+    if (a->count != 3 && a->count != 4)
+        return bad_count(L, a, "rands");
     double lo, hi, n, seed = 0;
-    if (a->count < 3 || a->count > 4 || !num_arg(a, 0, &lo) || !num_arg(a, 1, &hi) ||
-        !num_arg(a, 2, &n) || (a->count == 4 && !num_arg(a, 3, &seed))) {
-        warn(L, a->call, "rands() expects min, max, count and an optional seed, all numbers");
+    if (!num_arg(a, 0, &lo))
         return val_undef();
-    }
-    if (!(n >= 0))
-        n = 0;
+    lo = finite_bound(L, a, lo, false);
+    if (!num_arg(a, 1, &hi))
+        return val_undef();
+    hi = finite_bound(L, a, hi, true);
     if (hi < lo) {  /* OpenSCAD orders the bounds */
         double t = lo;
         lo = hi;
         hi = t;
     }
-    if (n > 1e8) {
+    if (!num_arg(a, 2, &n))
+        return val_undef();
+    n = fabs(n);
+    if (!isfinite(n)) {
+        warn(L, a->call, "rands() cannot create an infinite number of results");
+        warn(L, (Span){0}, "resetting number of results to 1");
+        n = 1;
+    }
+    if (a->count == 4 && !num_arg(a, 3, &seed))
+        return val_undef();
+    if (n > 1e8) {  /* qcsg's own limit: OpenSCAD would try and run out of memory */
         warn(L, a->call, "rands() count %.0f is too large", n);
         return val_undef();
     }
     Mt m;
     if (a->count == 4) {
-        mt_seed(&m, (uint32_t)(long long)seed);
+        mt_seed(&m, seed_of(seed));
     } else {
         L->rand_state = L->rand_state * 6364136223846793005ull + 1442695040888963407ull;
         mt_seed(&m, (uint32_t)(L->rand_state >> 32) ^ (uint32_t)time(NULL));
@@ -184,46 +302,62 @@ static Value f_rands(Lang *L, const CallArgs *a)
     size_t count = (size_t)n;
     Value r = val_vec(L, count);
     for (size_t i = 0; i < count; i++)
-        vec_push(L, r.u.v, val_num((hi - lo) * mt_canonical(&m) + lo));
+        vec_push(L, r.u.v, val_num(mt_canonical(&m) * (hi - lo) + lo));
     return r;
 }
 
 /* ---- min and max ------------------------------------------------------------------------- */
 
+/* x < y as min() and max() compare the elements of one vector: numbers, strings, bools,
+ * and vectors element by element; values of different types are never less. */
+static bool value_less(Value x, Value y)
+{
+    if (x.type != y.type)
+        return false;
+    switch (x.type) {
+    case VAL_NUM: return x.u.n < y.u.n;
+    case VAL_BOOL: return x.u.b < y.u.b;
+    case VAL_STR: return strcmp(x.u.s->s, y.u.s->s) < 0;
+    case VAL_VEC: {
+        const Vec *p = x.u.v, *q = y.u.v;
+        for (size_t i = 0; i < p->count && i < q->count; i++) {
+            if (value_less(p->items[i], q->items[i]))
+                return true;
+            if (value_less(q->items[i], p->items[i]))
+                return false;
+        }
+        return p->count < q->count;
+    }
+    default: return false;
+    }
+}
+
+/* min(v) / max(v) of one vector's elements, or of several numbers. */
 static Value f_minmax(Lang *L, const CallArgs *a, bool is_max)
 {
     const char *name = is_max ? "max" : "min";
-    if (a->count == 0) {
-        warn(L, a->call, "%s() number of parameters does not match", name);
-        return val_undef();
+    if (a->count == 0)
+        return bad_count(L, a, name);
+    Value v0 = a->vals[0];
+    if (a->count == 1 && v0.type == VAL_VEC) {
+        const Vec *v = v0.u.v;
+        if (!v->count)
+            return bad_arg(L, a, name);
+        Value best = v->items[0];
+        for (size_t i = 1; i < v->count; i++)
+            if (is_max ? value_less(best, v->items[i]) : value_less(v->items[i], best))
+                best = v->items[i];
+        return val_retain(best);
     }
-    double best = (double)NAN;
-    bool any = false;
-    if (a->count == 1 && a->vals[0].type == VAL_VEC) {
-        const Vec *v = a->vals[0].u.v;
-        for (size_t i = 0; i < v->count; i++) {
-            if (v->items[i].type != VAL_NUM)
-                continue;
-            double x = v->items[i].u.n;
-            if (!any || (is_max ? x > best : x < best))
-                best = x;
-            any = true;
-        }
-        if (!any) {
-            warn(L, a->call, "%s() parameter could not be converted", name);
-            return val_undef();
-        }
-        return val_num(best);
-    }
-    for (size_t i = 0; i < a->count; i++) {
-        if (a->vals[i].type != VAL_NUM) {
-            warn(L, a->call, "%s() parameter could not be converted", name);
-            return val_undef();
-        }
+    if (v0.type != VAL_NUM)
+        return bad_arg(L, a, name);
+    double best = v0.u.n;
+    for (size_t i = 1; i < a->count; i++) {
+        if (a->vals[i].type != VAL_NUM)
+            return bad_arg(L, a, name);
         double x = a->vals[i].u.n;
-        if (!any || (is_max ? x > best : x < best))
+        if (is_max ? x > best : x < best)
             best = x;
-        any = true;
     }
     return val_num(best);
 }
@@ -232,7 +366,9 @@ static Value f_minmax(Lang *L, const CallArgs *a, bool is_max)
 
 static Value f_norm(Lang *L, const CallArgs *a)
 {
-    if (a->count != 1 || a->vals[0].type != VAL_VEC) {
+    if (a->count != 1)
+        return bad_count(L, a, "norm");
+    if (a->vals[0].type != VAL_VEC) {
         warn(L, a->call, "Incorrect arguments to norm()");
         return val_undef();
     }
@@ -246,29 +382,42 @@ static Value f_norm(Lang *L, const CallArgs *a)
     return val_num(sqrt(s));
 }
 
+/* Checks one element of a cross() operand: a finite number. */
+static bool cross_elem(Lang *L, const CallArgs *a, Value v, double *out)
+{
+    const char *why = v.type != VAL_NUM ? "" : isnan(v.u.n) ? " (NaN)"
+                      : isinf(v.u.n) ? " (INF)" : NULL;
+    if (why) {
+        warn(L, a->call, "Invalid value%s in parameter vector for cross()", why);
+        return false;
+    }
+    *out = v.u.n;
+    return true;
+}
+
+/* cross(a, b): 3D vectors give a vector, 2D ones the z of the product. */
 static Value f_cross(Lang *L, const CallArgs *a)
 {
-    if (a->count != 2 || a->vals[0].type != VAL_VEC || a->vals[1].type != VAL_VEC) {
+    if (a->count != 2) {
+        warn(L, a->call, "Invalid number of parameters for cross()");
+        return val_undef();
+    }
+    if (a->vals[0].type != VAL_VEC || a->vals[1].type != VAL_VEC) {
         warn(L, a->call, "Invalid type of parameters for cross()");
         return val_undef();
     }
     const Vec *x = a->vals[0].u.v, *y = a->vals[1].u.v;
-    if (x->count != y->count || (x->count != 2 && x->count != 3)) {
+    if (x->count == 2 && y->count == 2)  /* OpenSCAD reads these without checks */
+        return val_num(to_double(x->items[0]) * to_double(y->items[1]) -
+                       to_double(x->items[1]) * to_double(y->items[0]));
+    if (x->count != 3 || y->count != 3) {
         warn(L, a->call, "Invalid vector size of parameter for cross()");
         return val_undef();
     }
-    double p[3] = {0, 0, 0}, q[3] = {0, 0, 0};
-    for (size_t i = 0; i < x->count; i++) {
-        if (x->items[i].type != VAL_NUM || y->items[i].type != VAL_NUM ||
-            !isfinite(x->items[i].u.n) || !isfinite(y->items[i].u.n)) {
-            warn(L, a->call, "Invalid value in parameter vector for cross()");
+    double p[3], q[3];
+    for (size_t i = 0; i < 3; i++)
+        if (!cross_elem(L, a, x->items[i], &p[i]) || !cross_elem(L, a, y->items[i], &q[i]))
             return val_undef();
-        }
-        p[i] = x->items[i].u.n;
-        q[i] = y->items[i].u.n;
-    }
-    if (x->count == 2)
-        return val_num(p[0] * q[1] - p[1] * q[0]);
     Value r = val_vec(L, 3);
     vec_push(L, r.u.v, val_num(p[1] * q[2] - p[2] * q[1]));
     vec_push(L, r.u.v, val_num(p[2] * q[0] - p[0] * q[2]));
@@ -278,17 +427,17 @@ static Value f_cross(Lang *L, const CallArgs *a)
 
 static Value f_len(Lang *L, const CallArgs *a)
 {
-    if (a->count == 1) {
-        Value v = a->vals[0];
-        if (v.type == VAL_VEC)
-            return val_num((double)v.u.v->count);
-        if (v.type == VAL_STR)
-            return val_num((double)utf8_count(v.u.s->s, v.u.s->len));
-    }
-    warn(L, a->call, "len() parameter could not be converted");
-    return val_undef();
+    if (a->count != 1)
+        return bad_count(L, a, "len");
+    Value v = a->vals[0];
+    if (v.type == VAL_VEC)
+        return val_num((double)v.u.v->count);
+    if (v.type == VAL_STR)
+        return val_num((double)utf8_count(v.u.s->s, v.u.s->len));
+    return bad_arg(L, a, "len");
 }
 
+/* concat(...): vectors are spliced, anything else is appended as one element. */
 static Value f_concat(Lang *L, const CallArgs *a)
 {
     size_t n = 0;
@@ -306,140 +455,233 @@ static Value f_concat(Lang *L, const CallArgs *a)
     return r;
 }
 
-/* lookup(key, [[k, v], ...]): linear interpolation, clamped at the ends. */
+/* Is e a [key, value] pair of numbers? */
+static bool num_pair(Value e, double *k, double *v)
+{
+    if (e.type != VAL_VEC || e.u.v->count != 2 || e.u.v->items[0].type != VAL_NUM ||
+        e.u.v->items[1].type != VAL_NUM)
+        return false;
+    *k = e.u.v->items[0].u.n;
+    *v = e.u.v->items[1].u.n;
+    return true;
+}
+
+/* lookup(key, [[k, v], ...]): linear interpolation between the nearest keys below and
+ * above, clamped at the ends.  The first pair must be valid; later bad entries are passed
+ * over.  Ties and the blend follow OpenSCAD, down to the rounding. */
 static Value f_lookup(Lang *L, const CallArgs *a)
 {
+    if (a->count != 2)
+        return bad_count(L, a, "lookup");
     double key;
-    if (a->count != 2 || !num_arg(a, 0, &key) || a->vals[1].type != VAL_VEC) {
-        warn(L, a->call, "lookup() expects a number and a vector of [key, value] pairs");
+    if (!num_arg(a, 0, &key) || !isfinite(key)) {
+        char t[200];
+        echo_text(L, a->vals[0], t, sizeof t);
+        warn(L, a->call, "lookup(%s, ...) first argument is not a number", t);
         return val_undef();
     }
-    const Vec *t = a->vals[1].u.v;
-    double lo_k = 0, lo_v = 0, hi_k = 0, hi_v = 0;
-    bool have_lo = false, have_hi = false;
-    for (size_t i = 0; i < t->count; i++) {
-        Value e = t->items[i];
-        if (e.type != VAL_VEC || e.u.v->count < 2 || e.u.v->items[0].type != VAL_NUM ||
-            e.u.v->items[1].type != VAL_NUM)
+    Value tab = a->vals[1];
+    double lo_k, lo_v, hi_k, hi_v, k, v;
+    if (tab.type != VAL_VEC || !tab.u.v->count || !num_pair(tab.u.v->items[0], &lo_k, &lo_v))
+        return val_undef();
+    hi_k = lo_k;
+    hi_v = lo_v;
+    for (size_t i = 1; i < tab.u.v->count; i++) {
+        if (!num_pair(tab.u.v->items[i], &k, &v))
             continue;
-        double k = e.u.v->items[0].u.n, v = e.u.v->items[1].u.n;
-        if (k <= key && (!have_lo || k > lo_k)) {
-            lo_k = k; lo_v = v; have_lo = true;
+        if (k <= key && (k > lo_k || lo_k > key)) {
+            lo_k = k;
+            lo_v = v;
         }
-        if (k >= key && (!have_hi || k < hi_k)) {
-            hi_k = k; hi_v = v; have_hi = true;
+        if (k >= key && (k < hi_k || hi_k < key)) {
+            hi_k = k;
+            hi_v = v;
         }
     }
-    if (!have_lo && !have_hi)
-        return val_undef();
-    if (!have_lo)
+    if (key <= lo_k)
         return val_num(hi_v);
-    if (!have_hi)
+    if (key >= hi_k)
         return val_num(lo_v);
-    if (hi_k == lo_k)
-        return val_num(lo_v);
-    return val_num(lo_v + (key - lo_k) / (hi_k - lo_k) * (hi_v - lo_v));
+    double t = (key - lo_k) / (hi_k - lo_k);
+    return val_num((1 - t) * lo_v + t * hi_v);
 }
 
-/* ---- search ------------------------------------------------------------------------------ */
+/* ---- search ------------------------------------------------------------------------------
+ * search(needle, haystack, num_returns = 1, index_col = 0) returns indices into haystack.
+ * num_returns 0 means all matches; with 1, each found match is returned bare.  The forms
+ * differ in detail (OpenSCAD 2021.01's rules, reproduced case by case):
+ *   number:            a flat list of the matching indices;
+ *   string in string:  per character, matches of that character;
+ *   string in vector:  per character, entries whose column index_col starts with it
+ *                      (every entry must have that column, else a warning and []);
+ *   vector:            per element, entries equal to it (or whose column equals it). */
 
-/* Does haystack entry e match needle n (comparing column col of a vector entry)? */
-static bool search_hit(Value e, Value n, size_t col)
+/* The number of entries of a haystack: a vector's elements, none for anything else. */
+static size_t vec_len_of(Value v) { return v.type == VAL_VEC ? v.u.v->count : 0; }
+
+typedef struct Hits { Vec *out; uint32_t max; size_t found; } Hits;
+
+/* Records match j; returns true when the caller should stop looking. */
+static bool hit(Lang *L, Hits *h, Vec *list, size_t j)
 {
-    if (e.type == VAL_VEC) {
-        if (col >= e.u.v->count)
-            return false;
-        e = e.u.v->items[col];
+    h->found++;
+    if (h->max == 1) {
+        vec_push(L, h->out, val_num((double)j));
+        return true;
     }
-    return val_equal(e, n);
+    vec_push(L, list, val_num((double)j));
+    return h->max > 1 && h->found >= h->max;
 }
 
-/* Indices of up to max (0: all) entries of hay matching needle. */
-static Value search_one(Lang *L, Value needle, Value hay, size_t max, size_t col)
+/* Does haystack entry e match v (by column col of a vector entry, or whole at col 0)? */
+static bool entry_matches(Value e, Value v, uint32_t col)
+{
+    if (col == 0 && val_equal(e, v))
+        return true;
+    return e.type == VAL_VEC && col < e.u.v->count && val_equal(e.u.v->items[col], v);
+}
+
+/* The byte length of the UTF-8 character at s (at least 1). */
+static size_t char_len(const char *s, size_t n)
+{
+    size_t j = 1;
+    while (j < n && ((unsigned char)s[j] & 0xC0) == 0x80)
+        j++;
+    return j;
+}
+
+/* The first code point of s, 0 for "". */
+static unsigned long first_cp(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    unsigned long cp = p[0];
+    int extra = cp >= 0xF0 ? 3 : cp >= 0xE0 ? 2 : cp >= 0xC0 ? 1 : 0;
+    if (extra)
+        cp &= 0x3Fu >> extra;
+    for (int i = 1; i <= extra && p[i]; i++)
+        cp = (cp << 6) | (p[i] & 0x3F);
+    return cp;
+}
+
+static Value search_number(Lang *L, Value needle, Value hay, uint32_t max, uint32_t col)
 {
     Value r = val_vec(L, 0);
-    if (hay.type == VAL_VEC) {
-        for (size_t i = 0; i < hay.u.v->count; i++)
-            if (search_hit(hay.u.v->items[i], needle, col)) {
-                vec_push(L, r.u.v, val_num((double)i));
-                if (max && r.u.v->count >= max)
-                    break;
-            }
-    } else if (hay.type == VAL_STR && needle.type == VAL_STR) {
-        size_t k = 0;
-        for (size_t i = 0; i < hay.u.s->len; k++) {
-            size_t j = i + 1;
-            while (j < hay.u.s->len && ((unsigned char)hay.u.s->s[j] & 0xC0) == 0x80)
-                j++;
-            if (j - i == needle.u.s->len && !memcmp(hay.u.s->s + i, needle.u.s->s, j - i)) {
-                vec_push(L, r.u.v, val_num((double)k));
-                if (max && r.u.v->count >= max)
-                    break;
-            }
-            i = j;
+    size_t n = vec_len_of(hay), found = 0;
+    for (size_t j = 0; j < n; j++)
+        if (entry_matches(hay.u.v->items[j], needle, col)) {
+            vec_push(L, r.u.v, val_num((double)j));
+            if (max && ++found >= max)
+                break;
         }
+    return r;
+}
+
+/* Each character of needle among the characters of hay. */
+static Value search_string_string(Lang *L, const Str *needle, const Str *hay, uint32_t max)
+{
+    Value r = val_vec(L, 0);
+    for (size_t i = 0; i < needle->len; i += char_len(needle->s + i, needle->len - i)) {
+        size_t cl = char_len(needle->s + i, needle->len - i);
+        Hits h = {r.u.v, max, 0};
+        Value list = val_vec(L, 0);
+        size_t j = 0;
+        for (size_t k = 0; k < hay->len; j++) {
+            size_t hl = char_len(hay->s + k, hay->len - k);
+            if (hl == cl && !memcmp(hay->s + k, needle->s + i, cl) && hit(L, &h, list.u.v, j))
+                break;
+            k += hl;
+        }
+        if (max != 1)
+            vec_push(L, r.u.v, list);
+        else
+            val_release(L, list);
     }
     return r;
 }
 
-static void search_add(Lang *L, Vec *out, Value hits, size_t max, bool flatten_single)
+/* Each character of needle against the first character of column col of each entry. */
+static Value search_string_table(Lang *L, const Str *needle, Value hay, uint32_t max,
+                                 uint32_t col, Span sp)
 {
-    if (max == 1 && flatten_single) {
-        if (hits.u.v->count)
-            vec_push(L, out, val_retain(hits.u.v->items[0]));
-        val_release(L, hits);
-        return;
+    Value r = val_vec(L, 0);
+    size_t n = vec_len_of(hay);
+    for (size_t i = 0; i < needle->len; i += char_len(needle->s + i, needle->len - i)) {
+        Hits h = {r.u.v, max, 0};
+        Value list = val_vec(L, 0);
+        unsigned long want = first_cp(needle->s + i);
+        for (size_t j = 0; j < n; j++) {
+            Value e = hay.u.v->items[j];
+            if (e.type != VAL_VEC || e.u.v->count <= col) {
+                char t[200];
+                echo_text(L, e, t, sizeof t);
+                warn(L, sp, "Invalid entry in search vector at index %zu, required number of "
+                     "values in the entry: %u. Invalid entry: %s", j, col + 1u, t);
+                val_release(L, list);
+                val_release(L, r);
+                return val_vec(L, 0);
+            }
+            Buf b;
+            buf_init(&b, L);
+            buf_add(&b, "", 0);
+            val_print(&b, e.u.v->items[col], false);
+            bool same = b.len && first_cp(b.p) == want;
+            buf_fini(&b);
+            if (same && hit(L, &h, list.u.v, j))
+                break;
+        }
+        if (!h.found) {
+            char t[8];
+            size_t cl = char_len(needle->s + i, needle->len - i);
+            snprintf(t, sizeof t, "%.*s", (int)cl, needle->s + i);
+            warn(L, sp, "search term not found: \"%s\"", t);
+        }
+        if (max != 1)
+            vec_push(L, r.u.v, list);
+        else
+            val_release(L, list);
     }
-    vec_push(L, out, hits);
+    return r;
+}
+
+/* Each element of needle as a whole value; a term not found gives [] with num_returns 1. */
+static Value search_vector(Lang *L, const Vec *needle, Value hay, uint32_t max, uint32_t col)
+{
+    Value r = val_vec(L, needle->count);
+    size_t n = vec_len_of(hay);
+    for (size_t i = 0; i < needle->count; i++) {
+        Hits h = {r.u.v, max, 0};
+        Value list = val_vec(L, 0);
+        for (size_t j = 0; j < n; j++)
+            if (entry_matches(hay.u.v->items[j], needle->items[i], col) &&
+                hit(L, &h, list.u.v, j))
+                break;
+        if (max != 1 || !h.found)
+            vec_push(L, r.u.v, list);
+        else
+            val_release(L, list);
+    }
+    return r;
 }
 
 static Value f_search(Lang *L, const CallArgs *a)
 {
-    if (a->count < 2) {
-        warn(L, a->call, "search() expects at least 2 arguments");
+    if (a->count < 2)  /* extra arguments are ignored */
+        return bad_count(L, a, "search");
+    Value needle = a->vals[0], hay = a->vals[1];
+    uint32_t max = a->count > 2 ? to_uint32(to_double(a->vals[2])) : 1;
+    uint32_t col = a->count > 3 ? to_uint32(to_double(a->vals[3])) : 0;
+    switch (needle.type) {
+    case VAL_NUM:
+        return search_number(L, needle, hay, max, col);
+    case VAL_STR:
+        if (hay.type == VAL_STR)
+            return search_string_string(L, needle.u.s, hay.u.s, max);
+        return search_string_table(L, needle.u.s, hay, max, col, a->call);
+    case VAL_VEC:
+        return search_vector(L, needle.u.v, hay, max, col);
+    default:
         return val_undef();
     }
-    Value needle = a->vals[0], hay = a->vals[1];
-    double nr = 1, col = 0;
-    if (a->count > 2 && !num_arg(a, 2, &nr))
-        nr = 1;
-    if (a->count > 3 && !num_arg(a, 3, &col))
-        col = 0;
-    size_t max = nr >= 0 ? (size_t)nr : 1;
-    size_t c = col >= 0 ? (size_t)col : 0;
-    if (needle.type == VAL_NUM || needle.type == VAL_BOOL || needle.type == VAL_UNDEF) {
-        return search_one(L, needle, hay, max, c);
-    }
-    Value r = val_vec(L, 0);
-    if (needle.type == VAL_STR) {
-        /* each character is searched for on its own */
-        for (size_t i = 0; i < needle.u.s->len;) {
-            size_t j = i + 1;
-            while (j < needle.u.s->len && ((unsigned char)needle.u.s->s[j] & 0xC0) == 0x80)
-                j++;
-            Value ch = val_str(L, needle.u.s->s + i, j - i);
-            Value hits = search_one(L, ch, hay, max, c);
-            search_add(L, r.u.v, hits, max, true);
-            val_release(L, ch);
-            i = j;
-        }
-    } else if (needle.type == VAL_VEC) {
-        for (size_t i = 0; i < needle.u.v->count; i++) {
-            Value n = needle.u.v->items[i];
-            Value hits = search_one(L, n, hay, max, c);
-            if (max == 1) {
-                if (hits.u.v->count) {
-                    vec_push(L, r.u.v, val_retain(hits.u.v->items[0]));
-                    val_release(L, hits);
-                } else {
-                    vec_push(L, r.u.v, hits);  /* an empty list marks a term not found */
-                }
-            } else {
-                vec_push(L, r.u.v, hits);
-            }
-        }
-    }
-    return r;
 }
 
 /* ---- strings ----------------------------------------------------------------------------- */
@@ -456,38 +698,52 @@ static Value f_str(Lang *L, const CallArgs *a)
     return r;
 }
 
-static void chr_add(Buf *b, Value v)
+/* Appends code point cp as UTF-8; nothing for 0, surrogates and values past U+10FFFF. */
+static void put_cp(Buf *b, double d)
+{
+    if (!(d >= 1 && d < 0x110000) || (d >= 0xD800 && d < 0xE000))
+        return;
+    unsigned long cp = (unsigned long)d;
+    char t[4];
+    size_t n = 0;
+    if (cp < 0x80) {
+        t[n++] = (char)cp;
+    } else if (cp < 0x800) {
+        t[n++] = (char)(0xC0 | (cp >> 6));
+        t[n++] = (char)(0x80 | (cp & 0x3F));
+    } else if (cp < 0x10000) {
+        t[n++] = (char)(0xE0 | (cp >> 12));
+        t[n++] = (char)(0x80 | ((cp >> 6) & 0x3F));
+        t[n++] = (char)(0x80 | (cp & 0x3F));
+    } else {
+        t[n++] = (char)(0xF0 | (cp >> 18));
+        t[n++] = (char)(0x80 | ((cp >> 12) & 0x3F));
+        t[n++] = (char)(0x80 | ((cp >> 6) & 0x3F));
+        t[n++] = (char)(0x80 | (cp & 0x3F));
+    }
+    buf_add(b, t, n);
+}
+
+enum { CHR_MAX_RANGE = 10000 };  /* OpenSCAD: chr() of a range takes at most 9,999 */
+
+/* chr of numbers, of vectors (recursively) and of ranges; other values give nothing. */
+static void chr_add(Lang *L, Buf *b, Value v)
 {
     if (v.type == VAL_NUM) {
-        double d = v.u.n;
-        if (!(d >= 1 && d <= 0x10FFFF) || (d >= 0xD800 && d <= 0xDFFF))
-            return;
-        unsigned long cp = (unsigned long)d;
-        char t[4];
-        size_t n = 0;
-        if (cp < 0x80) {
-            t[n++] = (char)cp;
-        } else if (cp < 0x800) {
-            t[n++] = (char)(0xC0 | (cp >> 6));
-            t[n++] = (char)(0x80 | (cp & 0x3F));
-        } else if (cp < 0x10000) {
-            t[n++] = (char)(0xE0 | (cp >> 12));
-            t[n++] = (char)(0x80 | ((cp >> 6) & 0x3F));
-            t[n++] = (char)(0x80 | (cp & 0x3F));
-        } else {
-            t[n++] = (char)(0xF0 | (cp >> 18));
-            t[n++] = (char)(0x80 | ((cp >> 12) & 0x3F));
-            t[n++] = (char)(0x80 | ((cp >> 6) & 0x3F));
-            t[n++] = (char)(0x80 | (cp & 0x3F));
-        }
-        buf_add(b, t, n);
+        put_cp(b, v.u.n);
     } else if (v.type == VAL_VEC) {
         for (size_t i = 0; i < v.u.v->count; i++)
-            chr_add(b, v.u.v->items[i]);
+            chr_add(L, b, v.u.v->items[i]);
     } else if (v.type == VAL_RANGE) {
-        size_t n = range_count(v.u.r);
-        for (size_t i = 0; n != SIZE_MAX && i < n && i < 1000000; i++)
-            chr_add(b, val_num(v.u.r->begin + (double)i * v.u.r->step));
+        const Range *r = v.u.r;
+        size_t n = range_count(r);
+        if (n == SIZE_MAX || n >= CHR_MAX_RANGE) {
+            warn(L, (Span){0}, "Bad range parameter in for statement: too many elements (%zu).",
+                 n == SIZE_MAX ? (size_t)UINT32_MAX : n);
+            return;
+        }
+        for (size_t i = 0; i < n; i++)
+            put_cp(b, i ? r->begin + (double)i * r->step : r->begin);
     }
 }
 
@@ -497,63 +753,62 @@ static Value f_chr(Lang *L, const CallArgs *a)
     buf_init(&b, L);
     buf_add(&b, "", 0);
     for (size_t i = 0; i < a->count; i++)
-        chr_add(&b, a->vals[i]);
+        chr_add(L, &b, a->vals[i]);
     Value r = val_str(L, b.p, b.len);
     buf_fini(&b);
     return r;
 }
 
+/* ord(s): the code point of the first character; OpenSCAD is silent for ord(). */
 static Value f_ord(Lang *L, const CallArgs *a)
 {
-    if (a->count != 1) {
+    if (a->count == 0)
+        return val_undef();
+    if (a->count > 1) {
         warn(L, a->call, "ord() called with %zu arguments, only 1 argument expected", a->count);
         return val_undef();
     }
     Value v = a->vals[0];
     if (v.type != VAL_STR) {
-        Buf b;
-        buf_init(&b, L);
-        val_print(&b, v, true);
-        warn(L, a->call, "ord() argument %s is not of type string", b.p);
-        buf_fini(&b);
+        char t[200];
+        echo_text(L, v, t, sizeof t);
+        warn(L, a->call, "ord() argument %s is not of type string", t);
         return val_undef();
     }
     if (v.u.s->len == 0)
         return val_undef();
-    const unsigned char *s = (const unsigned char *)v.u.s->s;
-    unsigned long cp = s[0];
-    int extra = cp >= 0xF0 ? 3 : cp >= 0xE0 ? 2 : cp >= 0xC0 ? 1 : 0;
-    if (extra)
-        cp &= 0x3Fu >> extra;
-    for (int i = 1; i <= extra && (size_t)i < v.u.s->len; i++)
-        cp = (cp << 6) | (s[i] & 0x3F);
-    return val_num((double)cp);
+    return val_num((double)first_cp(v.u.s->s));
 }
 
-/* ---- modules on the stack ---------------------------------------------------------------- */
+/* ---- the module stack and the version ---------------------------------------------------- */
 
+/* parent_module(n = 1): the name of the user module n levels up the call stack (0: the
+ * current one).  The index is cut to an int as OpenSCAD does, so nan and inf are
+ * INT_MIN; a non-number gives undef without a word. */
 static Value f_parent_module(Lang *L, const CallArgs *a, Env *env)
 {
-    double n = 0;
-    if (a->count > 0 && !num_arg(a, 0, &n)) {
-        warn(L, a->call, "Parent module index is not a number");
+    if (a->count > 1)
+        return bad_count(L, a, "parent_module");
+    int32_t n = 1;
+    if (a->count == 1) {
+        if (a->vals[0].type != VAL_NUM)
+            return val_undef();
+        n = to_int32(a->vals[0].u.n);
+    }
+    if (n < 0) {
+        warn(L, a->call, "Negative parent module index (%d) not allowed", (int)n);
         return val_undef();
     }
-    size_t want = n >= 0 ? (size_t)n : 0, k = 0;
+    int32_t k = 0;
     for (Env *e = env; e; e = e->dyn)
-        if (e->is_module && k++ == want)
+        if (e->is_module && k++ == n)
             return val_str(L, e->module_name->name, e->module_name->len);
-    char t[40];
-    if (n < 0)
-        warn(L, a->call, "Negative parent module index (%s) not allowed",
-             lang_format_number(n, t));
-    else
-        warn(L, a->call, "Parent module index (%s) greater than the number of modules on the "
-             "stack", lang_format_number(n, t));
+    warn(L, a->call, "Parent module index (%d) greater than the number of modules on the "
+         "stack", (int)n);
     return val_undef();
 }
 
-static Value version(Lang *L)
+static Value f_version(Lang *L)
 {
     Value r = val_vec(L, 3);
     vec_push(L, r.u.v, val_num(2021));
@@ -562,83 +817,85 @@ static Value version(Lang *L)
     return r;
 }
 
+/* ---- type tests -------------------------------------------------------------------------- */
+
+/* is_<type>(x): exactly one argument; is_num is false for nan. */
+static Value type_test(Lang *L, const CallArgs *a, const char *name, ValType t)
+{
+    if (a->count != 1)
+        return bad_count(L, a, name);
+    Value v = a->vals[0];
+    return val_bool(v.type == t && !(t == VAL_NUM && isnan(v.u.n)));
+}
+
 /* ---- dispatch ---------------------------------------------------------------------------- */
 
-static bool is_type(const CallArgs *a, ValType t)
+typedef enum {
+    B_MATH1, B_MATH2, B_LOG, B_RANDS, B_MIN, B_MAX, B_NORM, B_CROSS, B_LEN, B_CONCAT,
+    B_LOOKUP, B_SEARCH, B_STR, B_CHR, B_ORD, B_VERSION, B_VERSION_NUM, B_PARENT, B_IS
+} BuiltinKind;
+
+static const struct Builtin {
+    const char *name;
+    BuiltinKind kind;
+    Fn1 f1;
+    Fn2 f2;
+    ValType type;         /* B_IS */
+} builtins[] = {
+    {"abs", B_MATH1, f_abs, NULL, 0}, {"sign", B_MATH1, f_sign, NULL, 0},
+    {"sin", B_MATH1, deg_sin, NULL, 0}, {"cos", B_MATH1, deg_cos, NULL, 0},
+    {"tan", B_MATH1, deg_tan, NULL, 0}, {"asin", B_MATH1, f_asin, NULL, 0},
+    {"acos", B_MATH1, f_acos, NULL, 0}, {"atan", B_MATH1, f_atan, NULL, 0},
+    {"floor", B_MATH1, floor, NULL, 0}, {"ceil", B_MATH1, ceil, NULL, 0},
+    {"round", B_MATH1, round, NULL, 0}, {"sqrt", B_MATH1, sqrt, NULL, 0},
+    {"exp", B_MATH1, exp, NULL, 0}, {"ln", B_MATH1, log, NULL, 0},
+    {"atan2", B_MATH2, NULL, f_atan2, 0}, {"pow", B_MATH2, NULL, pow, 0},
+    {"log", B_LOG, NULL, NULL, 0}, {"rands", B_RANDS, NULL, NULL, 0},
+    {"min", B_MIN, NULL, NULL, 0}, {"max", B_MAX, NULL, NULL, 0},
+    {"norm", B_NORM, NULL, NULL, 0}, {"cross", B_CROSS, NULL, NULL, 0},
+    {"len", B_LEN, NULL, NULL, 0}, {"concat", B_CONCAT, NULL, NULL, 0},
+    {"lookup", B_LOOKUP, NULL, NULL, 0}, {"search", B_SEARCH, NULL, NULL, 0},
+    {"str", B_STR, NULL, NULL, 0}, {"chr", B_CHR, NULL, NULL, 0},
+    {"ord", B_ORD, NULL, NULL, 0}, {"version", B_VERSION, NULL, NULL, 0},
+    {"version_num", B_VERSION_NUM, NULL, NULL, 0},
+    {"parent_module", B_PARENT, NULL, NULL, 0},
+    {"is_undef", B_IS, NULL, NULL, VAL_UNDEF}, {"is_bool", B_IS, NULL, NULL, VAL_BOOL},
+    {"is_num", B_IS, NULL, NULL, VAL_NUM}, {"is_string", B_IS, NULL, NULL, VAL_STR},
+    {"is_list", B_IS, NULL, NULL, VAL_VEC}, {"is_function", B_IS, NULL, NULL, VAL_FUNC},
+};
+
+static Value call_builtin(Lang *L, const struct Builtin *f, CallArgs *a, Env *env)
 {
-    return a->count >= 1 && a->vals[0].type == t;
+    switch (f->kind) {
+    case B_MATH1: return math1(L, a, f->name, f->f1);
+    case B_MATH2: return math2(L, a, f->name, f->f2);
+    case B_LOG: return f_log(L, a);
+    case B_RANDS: return f_rands(L, a);
+    case B_MIN: return f_minmax(L, a, false);
+    case B_MAX: return f_minmax(L, a, true);
+    case B_NORM: return f_norm(L, a);
+    case B_CROSS: return f_cross(L, a);
+    case B_LEN: return f_len(L, a);
+    case B_CONCAT: return f_concat(L, a);
+    case B_LOOKUP: return f_lookup(L, a);
+    case B_SEARCH: return f_search(L, a);
+    case B_STR: return f_str(L, a);
+    case B_CHR: return f_chr(L, a);
+    case B_ORD: return f_ord(L, a);
+    case B_VERSION: return f_version(L);
+    case B_VERSION_NUM: return a->count ? val_undef() : val_num(20210100);
+    case B_PARENT: return f_parent_module(L, a, env);
+    case B_IS: return type_test(L, a, f->name, f->type);
+    }
+    return val_undef();
 }
 
 bool builtin_call(Lang *L, const Atom *name, CallArgs *a, Env *env, Value *out)
 {
-    const char *n = name->name;
-    double x, y;
-    static const struct { const char *name; Fn1 f; } m1[] = {
-        {"abs", f_abs}, {"sign", f_sign}, {"sin", deg_sin}, {"cos", deg_cos},
-        {"tan", deg_tan}, {"asin", f_asin}, {"acos", f_acos}, {"atan", f_atan},
-        {"floor", floor}, {"ceil", ceil}, {"round", round}, {"sqrt", sqrt}, {"exp", exp},
-        {"ln", log},
-    };
-    for (size_t i = 0; i < sizeof m1 / sizeof m1[0]; i++)
-        if (!strcmp(n, m1[i].name)) {
-            *out = math1(a, m1[i].f);
+    for (size_t i = 0; i < sizeof builtins / sizeof builtins[0]; i++)
+        if (!strcmp(name->name, builtins[i].name)) {
+            *out = call_builtin(L, &builtins[i], a, env);
             return true;
         }
-    if (!strcmp(n, "atan2")) {
-        *out = a->count == 2 && num_arg(a, 0, &y) && num_arg(a, 1, &x)
-                   ? val_num(rad2deg(atan2(y, x))) : val_undef();
-    } else if (!strcmp(n, "pow")) {
-        *out = a->count == 2 && num_arg(a, 0, &x) && num_arg(a, 1, &y) ? val_num(pow(x, y))
-                                                                         : val_undef();
-    } else if (!strcmp(n, "log")) {
-        if (a->count == 1 && num_arg(a, 0, &x))
-            *out = val_num(log10(x));
-        else if (a->count == 2 && num_arg(a, 0, &y) && num_arg(a, 1, &x))
-            *out = val_num(log(x) / log(y));
-        else
-            *out = val_undef();
-    } else if (!strcmp(n, "rands")) {
-        *out = f_rands(L, a);
-    } else if (!strcmp(n, "min") || !strcmp(n, "max")) {
-        *out = f_minmax(L, a, n[1] == 'a');
-    } else if (!strcmp(n, "norm")) {
-        *out = f_norm(L, a);
-    } else if (!strcmp(n, "cross")) {
-        *out = f_cross(L, a);
-    } else if (!strcmp(n, "len")) {
-        *out = f_len(L, a);
-    } else if (!strcmp(n, "concat")) {
-        *out = f_concat(L, a);
-    } else if (!strcmp(n, "lookup")) {
-        *out = f_lookup(L, a);
-    } else if (!strcmp(n, "search")) {
-        *out = f_search(L, a);
-    } else if (!strcmp(n, "str")) {
-        *out = f_str(L, a);
-    } else if (!strcmp(n, "chr")) {
-        *out = f_chr(L, a);
-    } else if (!strcmp(n, "ord")) {
-        *out = f_ord(L, a);
-    } else if (!strcmp(n, "version")) {
-        *out = version(L);
-    } else if (!strcmp(n, "version_num")) {
-        *out = val_num(20210100);
-    } else if (!strcmp(n, "parent_module")) {
-        *out = f_parent_module(L, a, env);
-    } else if (!strcmp(n, "is_undef")) {
-        *out = val_bool(a->count >= 1 && a->vals[0].type == VAL_UNDEF);
-    } else if (!strcmp(n, "is_bool")) {
-        *out = val_bool(is_type(a, VAL_BOOL));
-    } else if (!strcmp(n, "is_num")) {
-        *out = val_bool(is_type(a, VAL_NUM));
-    } else if (!strcmp(n, "is_string")) {
-        *out = val_bool(is_type(a, VAL_STR));
-    } else if (!strcmp(n, "is_list")) {
-        *out = val_bool(is_type(a, VAL_VEC));
-    } else if (!strcmp(n, "is_function")) {
-        *out = val_bool(is_type(a, VAL_FUNC));
-    } else {
-        return false;
-    }
-    return true;
+    return false;
 }

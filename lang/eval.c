@@ -35,23 +35,15 @@ static const char *op_text(TokKind k)
     }
 }
 
-static bool all_numbers(const Vec *v)
-{
-    for (size_t i = 0; i < v->count; i++)
-        if (v->items[i].type != VAL_NUM)
-            return false;
-    return true;
-}
-
-static bool all_vectors(const Vec *v)
-{
-    for (size_t i = 0; i < v->count; i++)
-        if (v->items[i].type != VAL_VEC)
-            return false;
-    return v->count > 0;
-}
-
 static Value arith(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet);
+
+static Value undefined_op(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet)
+{
+    if (!quiet)
+        warn(L, sp, "undefined operation (%s %s %s)", val_type_name(a.type), op_text(op),
+             val_type_name(b.type));
+    return val_undef();
+}
 
 /* Element-wise a op b over the shorter vector (either side may be a scalar). */
 static Value elementwise(Lang *L, TokKind op, Value a, Value b, Span sp)
@@ -68,29 +60,168 @@ static Value elementwise(Lang *L, TokKind op, Value a, Value b, Span sp)
     return r;
 }
 
-static double dot(const Vec *a, const Vec *b)
+/* ---- vector and matrix products ---------------------------------------------------------
+ * vector * vector is dispatched on the types of the two first elements, as OpenSCAD does:
+ * numbers and numbers make a dot product, number and vector vector*matrix, vector and
+ * number matrix*vector, vectors and vectors matrix*matrix.  Each check fails with
+ * OpenSCAD's own message and in OpenSCAD's order; vector*matrix reports the failures of its
+ * inner product twice (once bare, once with the place), as 2021.01 does. */
+
+typedef struct MatErr { char text[200]; } MatErr;
+
+static size_t vec_len(Value v) { return v.type == VAL_VEC ? v.u.v->count : 0; }
+
+static Value row_of(const Vec *m, size_t r) { return m->items[r]; }
+
+/* The dot product of two equally long vectors whose elements must all be numbers, or false
+ * with OpenSCAD's message about the first non-number of v. */
+static bool dot_checked(const Vec *row, const Vec *v, double *out, MatErr *err)
 {
     double s = 0.0;
-    for (size_t i = 0; i < a->count; i++)
-        s += a->items[i].u.n * b->items[i].u.n;
-    return s;
+    for (size_t i = 0; i < v->count; i++) {
+        if (v->items[i].type != VAL_NUM) {
+            snprintf(err->text, sizeof err->text,
+                     "Vector must contain only numbers. Problem at index %zu", i);
+            return false;
+        }
+        s += row->items[i].u.n * v->items[i].u.n;
+    }
+    *out = s;
+    return true;
 }
 
-/* vector * matrix: r[j] = sum_i a[i] * m[i][j]; undef unless the shapes agree. */
-static Value vec_mat(Lang *L, const Vec *a, const Vec *m)
+/* Is row r of m a vector of cols numbers?  On failure err holds OpenSCAD's message. */
+static bool matrix_row_ok(const Vec *m, size_t r, size_t cols, bool numbers, MatErr *err)
 {
-    if (a->count != m->count || !all_numbers(a))
+    Value row = row_of(m, r);
+    if (row.type != VAL_VEC || row.u.v->count != cols) {
+        snprintf(err->text, sizeof err->text, "Matrix must be rectangular. Problem at row %zu",
+                 r);
+        return false;
+    }
+    for (size_t c = 0; numbers && c < cols; c++)
+        if (row.u.v->items[c].type != VAL_NUM) {
+            snprintf(err->text, sizeof err->text,
+                     "Matrix must contain only numbers. Problem at row %zu, col %zu", r, c);
+            return false;
+        }
+    return true;
+}
+
+/* x * y for two vectors of numbers (the first elements are numbers). */
+static Value dot_product(Lang *L, const Vec *x, const Vec *y, Span sp)
+{
+    if (x->count != y->count) {
+        warn(L, sp, "vector*vector requires matching lengths (%zu != %zu)", x->count,
+             y->count);
         return val_undef();
-    size_t cols = m->items[0].u.v->count;
+    }
+    double s = 0.0;
+    for (size_t i = 0; i < x->count; i++) {
+        Value a = x->items[i], b = y->items[i];
+        if (a.type != VAL_NUM || b.type != VAL_NUM)
+            return undefined_op(L, TOK_STAR, a, b, sp, false);
+        s += a.u.n * b.u.n;
+    }
+    return val_num(s);
+}
+
+/* matrix * vector: each row is checked, then multiplied, in turn. */
+static Value matrix_vector(Lang *L, const Vec *m, const Vec *v, Span sp)
+{
+    size_t cols = vec_len(m->items[0]);
+    if (cols != v->count) {
+        warn(L, sp, "matrix*vector requires matrix column count to match vector length "
+             "(%zu != %zu)", cols, v->count);
+        return val_undef();
+    }
+    Value r = val_vec(L, m->count);
+    for (size_t i = 0; i < m->count; i++) {
+        MatErr err;
+        double d;
+        if (!matrix_row_ok(m, i, cols, true, &err) ||
+            !dot_checked(m->items[i].u.v, v, &d, &err)) {
+            warn(L, sp, "%s", err.text);
+            val_release(L, r);
+            return val_undef();
+        }
+        vec_push(L, r.u.v, val_num(d));
+    }
+    return r;
+}
+
+/* v * m without the length check and without printing: column by column, after checking
+ * that m is rectangular.  Returns undef with err set on failure. */
+static Value vector_matrix_core(Lang *L, const Vec *v, const Vec *m, MatErr *err)
+{
+    size_t cols = vec_len(m->items[0]);
     for (size_t i = 0; i < m->count; i++)
-        if (m->items[i].u.v->count != cols || !all_numbers(m->items[i].u.v))
+        if (!matrix_row_ok(m, i, cols, false, err))
             return val_undef();
     Value r = val_vec(L, cols);
     for (size_t j = 0; j < cols; j++) {
         double s = 0.0;
-        for (size_t i = 0; i < a->count; i++)
-            s += a->items[i].u.n * m->items[i].u.v->items[j].u.n;
+        for (size_t i = 0; i < v->count; i++) {
+            Value x = v->items[i], y = m->items[i].u.v->items[j];
+            if (x.type != VAL_NUM)
+                snprintf(err->text, sizeof err->text,
+                         "Vector must contain only numbers. Problem at index %zu", i);
+            else if (y.type != VAL_NUM)
+                snprintf(err->text, sizeof err->text,
+                         "Matrix must contain only numbers. Problem at row %zu, col %zu", i, j);
+            if (x.type != VAL_NUM || y.type != VAL_NUM) {
+                val_release(L, r);
+                return val_undef();
+            }
+            s += x.u.n * y.u.n;
+        }
         vec_push(L, r.u.v, val_num(s));
+    }
+    return r;
+}
+
+static Value vector_matrix(Lang *L, const Vec *v, const Vec *m, Span sp)
+{
+    if (v->count != m->count) {
+        warn(L, sp, "vector*matrix requires vector length to match matrix row count "
+             "(%zu != %zu)", v->count, m->count);
+        return val_undef();
+    }
+    MatErr err;
+    Value r = vector_matrix_core(L, v, m, &err);
+    if (r.type == VAL_UNDEF) {
+        warn(L, (Span){0}, "%s", err.text);
+        warn(L, sp, "%s", err.text);
+    }
+    return r;
+}
+
+/* a * b, row by row of a. */
+static Value matrix_matrix(Lang *L, const Vec *a, const Vec *b, Span sp)
+{
+    size_t cols = vec_len(a->items[0]);
+    if (cols != b->count) {
+        warn(L, sp, "matrix*matrix requires left operand column count to match right operand "
+             "row count (%zu != %zu)", cols, b->count);
+        return val_undef();
+    }
+    Value r = val_vec(L, a->count);
+    for (size_t i = 0; i < a->count; i++) {
+        Value row = a->items[i];
+        Value p = val_undef();
+        MatErr err;
+        if (vec_len(row) != b->count)
+            warn(L, sp, "matrix*matrix left operand row length does not match right operand "
+                 "row count (%zu != %zu) at row %zu", vec_len(row), b->count, i);
+        else if ((p = vector_matrix_core(L, row.u.v, b, &err)).type == VAL_UNDEF) {
+            warn(L, (Span){0}, "%s", err.text);
+            warn(L, sp, "%s\n\twhile processing left operand at row %zu", err.text, i);
+        }
+        if (p.type == VAL_UNDEF) {
+            val_release(L, r);
+            return val_undef();
+        }
+        vec_push(L, r.u.v, p);
     }
     return r;
 }
@@ -98,87 +229,115 @@ static Value vec_mat(Lang *L, const Vec *a, const Vec *m)
 static Value multiply_vectors(Lang *L, Value a, Value b, Span sp)
 {
     const Vec *x = a.u.v, *y = b.u.v;
-    if (all_numbers(x) && all_numbers(y)) {
-        if (x->count != y->count) {
-            warn(L, sp, "vector*vector requires matching lengths (%zu != %zu)", x->count,
-                 y->count);
-            return val_undef();
-        }
-        return val_num(dot(x, y));
+    if (!x->count || !y->count) {
+        warn(L, sp, "Multiplication is undefined on empty vectors");
+        return val_undef();
     }
-    if (all_numbers(x) && all_vectors(y))
-        return vec_mat(L, x, y);
-    if (all_vectors(x) && all_numbers(y)) {
-        Value r = val_vec(L, x->count);
-        for (size_t i = 0; i < x->count; i++) {
-            const Vec *row = x->items[i].u.v;
-            if (row->count != y->count || !all_numbers(row)) {
-                val_release(L, r);
-                return val_undef();
-            }
-            vec_push(L, r.u.v, val_num(dot(row, y)));
-        }
-        return r;
-    }
-    if (all_vectors(x) && all_vectors(y)) {
-        Value r = val_vec(L, x->count);
-        for (size_t i = 0; i < x->count; i++) {
-            Value row = vec_mat(L, x->items[i].u.v, y);
-            if (row.type == VAL_UNDEF) {
-                val_release(L, r);
-                return val_undef();
-            }
-            vec_push(L, r.u.v, row);
-        }
-        return r;
-    }
+    ValType tx = x->items[0].type, ty = y->items[0].type;
+    if (tx == VAL_NUM && ty == VAL_NUM)
+        return dot_product(L, x, y, sp);
+    if (tx == VAL_NUM && ty == VAL_VEC)
+        return vector_matrix(L, x, y, sp);
+    if (tx == VAL_VEC && ty == VAL_NUM)
+        return matrix_vector(L, x, y, sp);
+    if (tx == VAL_VEC && ty == VAL_VEC)
+        return matrix_matrix(L, x, y, sp);
+    warn(L, sp, "undefined vector*vector multiplication where first elements are types %s "
+         "and %s", val_type_name(tx), val_type_name(ty));
     return val_undef();
 }
 
-/* Three-way comparison for < <= > >=; returns false for an undefined operation. */
-static bool compare(Value a, Value b, int *out)
+/* ---- ordering ---------------------------------------------------------------------------
+ * Numbers compare as IEEE doubles.  Strings, bools and ranges (begin, step, end) are
+ * ordered; vectors lexicographically, with < tried both ways on each element pair, so equal
+ * and unordered (nan) pairs are passed over.  For vectors OpenSCAD derives > <= >= from <:
+ * a > b is b < a, a <= b is !(b < a).  Anything else is an undefined operation. */
+
+typedef enum { ORD_FALSE, ORD_TRUE, ORD_UNDEF } Ord;
+
+static Ord ord_of(bool b) { return b ? ORD_TRUE : ORD_FALSE; }
+
+/* Appends to msg why x OP y is undefined, as OpenSCAD words it. */
+static void undefined_text(Buf *msg, Value x, const char *op, Value y)
 {
-    if (a.type != b.type)
-        return false;
-    switch (a.type) {
-    case VAL_NUM:
-        if (isnan(a.u.n) || isnan(b.u.n)) {
-            *out = 2;  /* unordered: every comparison false */
-            return true;
-        }
-        *out = (a.u.n > b.u.n) - (a.u.n < b.u.n);
-        return true;
-    case VAL_BOOL:
-        *out = (int)a.u.b - (int)b.u.b;
-        return true;
-    case VAL_STR: {
-        size_t n = a.u.s->len < b.u.s->len ? a.u.s->len : b.u.s->len;
-        int c = memcmp(a.u.s->s, b.u.s->s, n);
-        *out = c ? (c > 0) - (c < 0) : (a.u.s->len > b.u.s->len) - (a.u.s->len < b.u.s->len);
-        return true;
-    }
-    case VAL_VEC: {
-        size_t n = a.u.v->count < b.u.v->count ? a.u.v->count : b.u.v->count;
-        for (size_t i = 0; i < n; i++) {
-            Value x = a.u.v->items[i], y = b.u.v->items[i];
-            if (val_equal(x, y))
-                continue;
-            return compare(x, y, out);
-        }
-        *out = (a.u.v->count > b.u.v->count) - (a.u.v->count < b.u.v->count);
-        return true;
-    }
-    default:
-        return false;
-    }
+    char t[120];
+    if (x.type == VAL_UNDEF && y.type == VAL_UNDEF)
+        snprintf(t, sizeof t, "operation undefined (undefined %s undefined)", op);
+    else
+        snprintf(t, sizeof t, "undefined operation (%s %s %s)", val_type_name(x.type), op,
+                 val_type_name(y.type));
+    buf_puts(msg, t);
 }
 
-static Value undefined_op(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet)
+static Ord less(Value x, Value y, Buf *msg);
+
+static Ord vector_less(const Vec *a, const Vec *b, Buf *msg)
 {
-    if (!quiet)
-        warn(L, sp, "undefined operation (%s %s %s)", val_type_name(a.type), op_text(op),
-             val_type_name(b.type));
-    return val_undef();
+    size_t n = a->count < b->count ? a->count : b->count;
+    for (size_t i = 0; i < n; i++) {
+        Ord o = less(a->items[i], b->items[i], msg);
+        if (o == ORD_FALSE)
+            o = less(b->items[i], a->items[i], msg) == ORD_TRUE ? ORD_FALSE
+                : msg->len ? ORD_UNDEF : (Ord)3;  /* 3: equal or unordered, go on */
+        if (o == ORD_UNDEF) {
+            char t[64];
+            snprintf(t, sizeof t, "\n\tin vector comparison at index %zu", i);
+            buf_puts(msg, t);
+        }
+        if (o != (Ord)3)
+            return o;
+    }
+    return ord_of(a->count < b->count);
+}
+
+/* x < y; ORD_UNDEF with the reason in msg when the types cannot be ordered. */
+static Ord less(Value x, Value y, Buf *msg)
+{
+    if (x.type == y.type)
+        switch (x.type) {
+        case VAL_NUM: return ord_of(x.u.n < y.u.n);
+        case VAL_BOOL: return ord_of(x.u.b < y.u.b);
+        case VAL_STR: return ord_of(strcmp(x.u.s->s, y.u.s->s) < 0);
+        case VAL_VEC: return vector_less(x.u.v, y.u.v, msg);
+        case VAL_RANGE: {
+            const Range *p = x.u.r, *q = y.u.r;
+            double u[3] = {p->begin, p->step, p->end}, w[3] = {q->begin, q->step, q->end};
+            for (int i = 0; i < 3; i++)
+                if (u[i] < w[i] || w[i] < u[i])
+                    return ord_of(u[i] < w[i]);
+            return ORD_FALSE;
+        }
+        default: break;
+        }
+    undefined_text(msg, x, "<", y);
+    return ORD_UNDEF;
+}
+
+/* a OP b for < <= > >=. */
+static Value ordering(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet)
+{
+    if (a.type == VAL_NUM && b.type == VAL_NUM) {
+        double x = a.u.n, y = b.u.n;
+        return val_bool(op == TOK_LT ? x < y : op == TOK_LE ? x <= y : op == TOK_GT ? x > y
+                                                                     : x >= y);
+    }
+    Buf msg;
+    buf_init(&msg, L);
+    Ord o;
+    if (a.type != b.type || a.type == VAL_UNDEF || a.type == VAL_FUNC) {
+        undefined_text(&msg, a, op_text(op), b);
+        o = ORD_UNDEF;
+    } else if (op == TOK_LT || op == TOK_GE) {
+        o = less(a, b, &msg);
+    } else {
+        o = less(b, a, &msg);
+    }
+    if (o != ORD_UNDEF && (op == TOK_LE || op == TOK_GE))
+        o = o == ORD_TRUE ? ORD_FALSE : ORD_TRUE;
+    if (o == ORD_UNDEF && !quiet)
+        warn(L, sp, "%s", msg.p);
+    buf_fini(&msg);
+    return o == ORD_UNDEF ? val_undef() : val_bool(o == ORD_TRUE);
 }
 
 /* a op b for the arithmetic and ordering operators.  quiet: inside a vector operation,
@@ -197,17 +356,11 @@ static Value arith(Lang *L, TokKind op, Value a, Value b, Span sp, bool quiet)
         default: break;
         }
     }
-    int c;
     switch (op) {
     case TOK_EQ: return val_bool(val_equal(a, b));
     case TOK_NE: return val_bool(!val_equal(a, b));
     case TOK_LT: case TOK_LE: case TOK_GT: case TOK_GE:
-        if (!compare(a, b, &c))
-            return undefined_op(L, op, a, b, sp, quiet);
-        if (c == 2)
-            return val_bool(false);
-        return val_bool(op == TOK_LT ? c < 0 : op == TOK_LE ? c <= 0 : op == TOK_GT ? c > 0
-                                                                     : c >= 0);
+        return ordering(L, op, a, b, sp, quiet);
     case TOK_PLUS: case TOK_MINUS:
         if (a.type == VAL_VEC && b.type == VAL_VEC)
             return elementwise(L, op, a, b, sp);
@@ -263,18 +416,36 @@ static long utf8_offset(const Str *s, size_t idx, size_t *clen)
     return -1;
 }
 
-/* Number of elements of a range, or SIZE_MAX for a bad one (OpenSCAD's rules). */
+/* Number of elements of a range as OpenSCAD 2021.01 counts them: none when a part is nan
+ * or the step points away from the end, one when begin == end or the step is infinite, and
+ * SIZE_MAX (OpenSCAD's 4294967295, "too many") for a zero step or an infinite end.  The
+ * step count is nudged up by one ulp, so [0:0.1:0.3] has its four elements, and is then
+ * wrapped to 32 bits the way a plain C conversion on x86-64 does it, so that even the
+ * counts OpenSCAD gets for absurd ranges ([0:1:1e10]) come out the same. */
 size_t range_count(const Range *r)
 {
     double b = r->begin, s = r->step, e = r->end;
-    if (isnan(b) || isnan(s) || isnan(e) || s == 0.0)
-        return SIZE_MAX;
+    if (isnan(b) || isnan(s) || isnan(e))
+        return 0;
+    if (s == 0.0)
+        return b == e ? 0 : SIZE_MAX;
     if ((s > 0 && b > e) || (s < 0 && b < e))
         return 0;
-    double n = floor((e - b) / s) + 1.0;
-    if (!(n < 4e18))
+    if (b == e || isinf(s))
+        return 1;
+    if (isinf(b) || isinf(e))
         return SIZE_MAX;
-    return (size_t)n;
+    double q = nextafter((e - b) / s, 4294967295.0);
+    int64_t whole = fabs(q) < 9.2e18 ? (int64_t)q : INT64_MIN;  /* cvttsd2si */
+    uint32_t steps = (uint32_t)(uint64_t)whole;
+    return steps == UINT32_MAX ? SIZE_MAX : (size_t)steps + 1;
+}
+
+/* Element i of a range: begin + i * step, and begin itself first, so an infinite step
+ * still yields its begin. */
+static double range_at(const Range *r, size_t i)
+{
+    return i ? r->begin + (double)i * r->step : r->begin;
 }
 
 static Value index_value(Lang *L, Value obj, Value idx)
@@ -298,7 +469,7 @@ static Value index_value(Lang *L, Value obj, Value idx)
         size_t n = range_count(obj.u.r);
         if (n == SIZE_MAX || fi >= (double)n)
             return val_undef();
-        return val_num(obj.u.r->begin + fi * obj.u.r->step);
+        return val_num(range_at(obj.u.r, (size_t)fi));
     }
     return val_undef();
 }
@@ -331,6 +502,10 @@ static Value eval_range(Lang *L, const Expr *e, Env *env)
     Value r = val_undef();
     if (b.type == VAL_NUM && s.type == VAL_NUM && en.type == VAL_NUM) {
         double bb = b.u.n, ee = en.u.n;
+        bool finite = isfinite(bb) && isfinite(s.u.n) && isfinite(ee);
+        if (e->u.range.step && finite && ((s.u.n > 0 && bb > ee) || (s.u.n < 0 && bb < ee)))
+            warn(L, e->span, s.u.n > 0 ? "begin is greater than the end, but step is positive"
+                                       : "begin is smaller than the end, but step is negative");
         if (!e->u.range.step && bb > ee) {
             diag_at(L, LANG_DEPRECATED, e->span,
                     "Using ranges of the form [begin:end] with begin value greater than the "
@@ -347,16 +522,12 @@ static Value eval_range(Lang *L, const Expr *e, Env *env)
     return r;
 }
 
-/* Checks a range before iterating it; returns its element count, 0 (with OpenSCAD's
- * warning) when it yields nothing. */
+/* Checks a range before iterating it; returns its element count, or 0 (with OpenSCAD's
+ * warning when it has limit elements or more).  A wrong-way step was reported when the
+ * range was made. */
 size_t range_iterations(Lang *L, const Range *r, size_t limit, Span sp)
 {
     size_t n = range_count(r);
-    if (n == 0) {
-        warn(L, sp, r->step > 0 ? "begin is greater than the end, but step is positive"
-                                : "begin is smaller than the end, but step is negative");
-        return 0;
-    }
     if (n == SIZE_MAX || n >= limit) {
         warn(L, sp, "Bad range parameter in for statement: too many elements (%.0f)",
              n == SIZE_MAX ? 4294967295.0 : (double)n);
@@ -377,7 +548,7 @@ void iterate_value(Lang *L, Value v, size_t limit, Span sp, IterFn fn, void *ctx
     case VAL_RANGE: {
         size_t n = range_iterations(L, v.u.r, limit, sp);
         for (size_t i = 0; i < n; i++)
-            fn(L, val_num(v.u.r->begin + (double)i * v.u.r->step), ctx);
+            fn(L, val_num(range_at(v.u.r, i)), ctx);
         return;
     }
     case VAL_VEC:

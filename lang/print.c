@@ -45,6 +45,25 @@ static void print_string(Buf *b, const char *s, size_t n)
     buf_add(b, "\"", 1);
 }
 
+/* A comprehension for() from binding k on: OpenSCAD keeps one binding per for, so
+ * for(x = a, y = b) e prints as for(x = a) (for(y = b) (e)). */
+static void print_lc_for(Buf *b, const Expr *e, size_t k)
+{
+    const Arg *a = &e->u.let.args.items[k];
+    buf_puts(b, "for(");
+    if (a->name) {
+        buf_puts(b, a->name->name);
+        buf_puts(b, " = ");
+    }
+    expr_print(b, a->expr);
+    buf_puts(b, ") (");
+    if (k + 1 < e->u.let.args.count)
+        print_lc_for(b, e, k + 1);
+    else
+        expr_print(b, e->u.let.body);
+    buf_puts(b, ")");
+}
+
 void expr_print(Buf *b, const Expr *e)
 {
     char num[40];
@@ -75,7 +94,8 @@ void expr_print(Buf *b, const Expr *e)
         buf_puts(b, "]");
         break;
     case EX_UNARY:
-        buf_puts(b, op_str(e->u.op.op));
+        if (e->u.op.op != TOK_PLUS)  /* OpenSCAD drops a unary plus when parsing */
+            buf_puts(b, op_str(e->u.op.op));
         expr_print(b, e->u.op.a);
         break;
     case EX_BINARY: case EX_AND: case EX_OR:
@@ -97,7 +117,13 @@ void expr_print(Buf *b, const Expr *e)
         buf_puts(b, ")");
         break;
     case EX_CALL:
-        expr_print(b, e->u.call.callee);
+        if (e->u.call.callee->kind == EX_VAR) {
+            expr_print(b, e->u.call.callee);
+        } else {  /* any other callee is parenthesised */
+            buf_puts(b, "(");
+            expr_print(b, e->u.call.callee);
+            buf_puts(b, ")");
+        }
         buf_puts(b, "(");
         print_args(b, &e->u.call.args, ", ");
         buf_puts(b, ")");
@@ -128,9 +154,11 @@ void expr_print(Buf *b, const Expr *e)
         buf_puts(b, ") ");
         expr_print(b, e->u.func.body);
         break;
-    case EX_LET: case EX_ASSERT: case EX_ECHO: case EX_LC_LET: case EX_LC_FOR:
-        buf_puts(b, e->kind == EX_ASSERT ? "assert(" : e->kind == EX_ECHO ? "echo("
-                    : e->kind == EX_LC_FOR ? "for(" : "let(");
+    case EX_LC_FOR:
+        print_lc_for(b, e, 0);
+        break;
+    case EX_LET: case EX_ASSERT: case EX_ECHO: case EX_LC_LET:
+        buf_puts(b, e->kind == EX_ASSERT ? "assert(" : e->kind == EX_ECHO ? "echo(" : "let(");
         print_args(b, &e->u.let.args, ", ");
         buf_puts(b, ")");
         if (e->u.let.body) {
@@ -149,7 +177,7 @@ void expr_print(Buf *b, const Expr *e)
         expr_print(b, e->u.cfor.body);
         break;
     case EX_LC_IF:
-        buf_puts(b, "(if(");
+        buf_puts(b, "if(");
         expr_print(b, e->u.tern.cond);
         buf_puts(b, ") (");
         expr_print(b, e->u.tern.then);
@@ -159,7 +187,6 @@ void expr_print(Buf *b, const Expr *e)
             expr_print(b, e->u.tern.els);
             buf_puts(b, ")");
         }
-        buf_puts(b, ")");
         break;
     case EX_LC_EACH:
         buf_puts(b, "each (");

@@ -268,6 +268,27 @@ void buf_fini(Buf *b)
     b->len = b->cap = 0;
 }
 
+/* x as "%.5e" would print it, but with an exact tie rounded away from zero, as OpenSCAD
+ * does (100000.5 prints 100001, where printf's ties-to-even gives 100000).  printf rounds
+ * every other case correctly; a tie is only possible when the 17-digit form shows a 5 and
+ * zeros after the sixth digit, and only then is the exact expansion printed to decide. */
+static void six_digits(double x, char *out, size_t n)
+{
+    char wide[40];
+    snprintf(wide, sizeof wide, "%.16e", fabs(x));  /* d.dddddd5000000000e+X */
+    if (strncmp(wide + 7, "5000000000", 10) == 0) {
+        char exact[1100];  /* a double's exact expansion has at most 767 digits */
+        snprintf(exact, sizeof exact, "%.1000e", fabs(x));
+        const char *tail = exact + 8;  /* the digits after the 5 */
+        if (tail[strspn(tail, "0")] == 'e') {
+            /* an exact tie: nudge the magnitude up so printf rounds away from zero */
+            snprintf(out, n, "%.5e", copysign(nextafter(fabs(x), (double)INFINITY), x));
+            return;
+        }
+    }
+    snprintf(out, n, "%.5e", x);
+}
+
 /* OpenSCAD's number text: rounded to 6 significant digits, trailing zeros dropped; the
  * exponent form d.ddddde±X when the rounded value is >= 1e6 or < 1e-5. */
 char *lang_format_number(double x, char *buf)
@@ -279,7 +300,7 @@ char *lang_format_number(double x, char *buf)
     if (x == 0.0)
         return strcpy(buf, "0");
     char tmp[40];
-    snprintf(tmp, sizeof tmp, "%.5e", x);
+    six_digits(x, tmp, sizeof tmp);
     const char *p = tmp;
     bool neg = *p == '-';
     if (neg)
