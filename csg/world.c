@@ -456,39 +456,170 @@ uint32_t csg_end_object(const CsgEnd *e)
     return e->prim ? e->prim->id + 1 : 0;
 }
 
-bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
-                        CsgScratch *s, CsgStats *st)
+/* The first visible end of a list with tmin < t < tmax, or NULL. */
+static const CsgEnd *first_visible(CsgSpans sp, double tmin, double tmax)
 {
-    CsgSpans sp;
-    if (csg_world_spans(w, r, s, st, &sp))
-        return false;
     for (size_t i = 0; i < sp.count; i++) {
-        const CsgEnd *e[2] = {&sp.items[i].in, &sp.items[i].out};
-        for (int k = 0; k < 2; k++)
-            if (e[k]->t > tmin && e[k]->t < tmax && csg_end_visible(e[k]))
-                return true;
-        if (sp.items[i].in.t >= tmax)
+        const CsgInterval *iv = &sp.items[i];
+        if (iv->in.t >= tmax)
             break;
+        if (iv->in.t > tmin && csg_end_visible(&iv->in))
+            return &iv->in;
+        if (iv->out.t > tmin && iv->out.t < tmax && csg_end_visible(&iv->out))
+            return &iv->out;
     }
-    return false;
+    return NULL;
+}
+
+/* Does the line of r cross box b within (tmin, tmax)?  Its entry goes to *t0. */
+static bool box_window(const CsgBox *b, const CsgRay *r, double tmin, double tmax, double *t0)
+{
+    double a, c;
+    if (!box_hit(b, r, &a, &c) || c < tmin || a > tmax)
+        return false;
+    *t0 = a;
+    return true;
+}
+
+typedef struct Pending { uint32_t node; double t0; } Pending;
+
+/* The first hit through a BVH union at the root, front to back: a kid whose box the ray
+ * enters after the best end so far cannot change that end (it cannot cover it), and a kid
+ * wholly behind tmin cannot either, so both are skipped. */
+static bool first_hit_bvh(const WNode *n, const CsgRay *r, double tmin, CsgScratch *s,
+                          CsgStats *st, CsgEnd *hit)
+{
+    const Bvh *bvh = n->bvh;
+    List acc = {0, 0}, k;
+    double cut = CSG_INF;
+    for (uint32_t i = 0; i < bvh->nloose; i++)
+        if (eval(n->kids[bvh->loose[i]], r, s, st, &k) || combine(s, WN_UNION, 0, &acc, k))
+            return false;
+    const CsgEnd *best = first_visible(view(s, acc), tmin, CSG_INF);
+    if (best)
+        cut = best->t;
+    Pending stack[BVH_STACK];
+    int top = 0;
+    double t0;
+    st->box_tests++;
+    if (bvh->nnodes && box_window(&bvh->nodes[0].box, r, tmin, cut, &t0))
+        stack[top++] = (Pending){0, t0};
+    while (top > 0) {
+        Pending p = stack[--top];
+        if (p.t0 > cut)
+            continue;
+        const BvhNode *b = &bvh->nodes[p.node];
+        if (b->count == 0) {
+            Pending c[2];
+            int nc = 0;
+            for (uint32_t j = 0; j < 2; j++) {
+                st->box_tests++;
+                if (box_window(&bvh->nodes[b->first + j].box, r, tmin, cut, &t0))
+                    c[nc++] = (Pending){b->first + j, t0};
+            }
+            if (nc == 2 && c[0].t0 < c[1].t0) {  /* the nearer child is popped first */
+                Pending t = c[0];
+                c[0] = c[1];
+                c[1] = t;
+            }
+            for (int j = 0; j < nc; j++)
+                stack[top++] = c[j];
+            continue;
+        }
+        for (uint32_t i = 0; i < b->count; i++) {
+            const WNode *kid = n->kids[bvh->items[b->first + i]];
+            st->box_tests++;
+            if (!box_window(&kid->box, r, tmin, cut, &t0))
+                continue;
+            if (eval(kid, r, s, st, &k) || combine(s, WN_UNION, 0, &acc, k))
+                return false;
+            best = first_visible(view(s, acc), tmin, CSG_INF);
+            if (best)
+                cut = best->t;
+        }
+    }
+    best = first_visible(view(s, acc), tmin, CSG_INF);
+    if (best)
+        *hit = *best;
+    return best != NULL;
 }
 
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)
 {
+    CsgStats dummy;
+    if (!st)
+        st = &dummy;
+    if (w->root && w->root->bvh) {
+        st->rays++;
+        s->top = 0;
+        return first_hit_bvh(w->root, r, tmin, s, st, hit);
+    }
     CsgSpans sp;
     if (csg_world_spans(w, r, s, st, &sp))
         return false;
-    for (size_t i = 0; i < sp.count; i++) {
-        const CsgInterval *iv = &sp.items[i];
-        if (iv->in.t > tmin && csg_end_visible(&iv->in)) {
-            *hit = iv->in;
+    const CsgEnd *e = first_visible(sp, tmin, CSG_INF);
+    if (e)
+        *hit = *e;
+    return e != NULL;
+}
+
+/* A shadow ray stops at the first solid of a top-level union with a visible surface in the
+ * window: POV-Ray's union keeps every child's surfaces, so any of them blocks. */
+static bool occluded_kid(const WNode *kid, const CsgRay *r, double tmin, double tmax,
+                         CsgScratch *s, CsgStats *st)
+{
+    double t0;
+    st->box_tests++;
+    if (!box_window(&kid->box, r, tmin, tmax, &t0))
+        return false;
+    s->top = 0;
+    List k;
+    if (eval(kid, r, s, st, &k))
+        return false;
+    return first_visible(view(s, k), tmin, tmax) != NULL;
+}
+
+bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
+                        CsgScratch *s, CsgStats *st)
+{
+    CsgStats dummy;
+    if (!st)
+        st = &dummy;
+    st->rays++;
+    const WNode *n = w->root;
+    if (!n)
+        return false;
+    if (n->kind != WN_UNION)
+        return occluded_kid(n, r, tmin, tmax, s, st);
+    if (!n->bvh) {
+        for (uint32_t i = 0; i < n->count; i++)
+            if (occluded_kid(n->kids[i], r, tmin, tmax, s, st))
+                return true;
+        return false;
+    }
+    const Bvh *bvh = n->bvh;
+    for (uint32_t i = 0; i < bvh->nloose; i++)
+        if (occluded_kid(n->kids[bvh->loose[i]], r, tmin, tmax, s, st))
             return true;
+    uint32_t stack[BVH_STACK];
+    int top = 0;
+    double t0;
+    if (bvh->nnodes)
+        stack[top++] = 0;
+    while (top > 0) {
+        const BvhNode *b = &bvh->nodes[stack[--top]];
+        st->box_tests++;
+        if (!box_window(&b->box, r, tmin, tmax, &t0))
+            continue;
+        if (b->count == 0) {
+            stack[top++] = b->first;
+            stack[top++] = b->first + 1;
+            continue;
         }
-        if (iv->out.t > tmin && csg_end_visible(&iv->out)) {
-            *hit = iv->out;
-            return true;
-        }
+        for (uint32_t i = 0; i < b->count; i++)
+            if (occluded_kid(n->kids[bvh->items[b->first + i]], r, tmin, tmax, s, st))
+                return true;
     }
     return false;
 }

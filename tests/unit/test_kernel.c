@@ -247,28 +247,37 @@ Test(kernel, half_space_is_unbounded)
 
 static double rnd(unsigned *seed) { return (double)rand_r(seed) / RAND_MAX; }
 
+/* Random draws are made one statement at a time: the order in which C evaluates function
+ * arguments and initialisers is unspecified, and gcc and clang differ. */
 static CsgNode *random_prim(unsigned *seed)
 {
     CsgNode *n;
-    switch (rand_r(seed) % 4) {
-    case 0: n = sphere(0.3 + rnd(seed)); break;
-    case 1: n = cube(0.3 + rnd(seed), 0.3 + rnd(seed), 0.3 + rnd(seed), rand_r(seed) % 2); break;
+    double u[5];
+    int kind = rand_r(seed) % 4, flag = rand_r(seed) % 2;
+    for (int i = 0; i < 5; i++)
+        u[i] = rnd(seed);
+    switch (kind) {
+    case 0: n = sphere(0.3 + u[0]); break;
+    case 1: n = cube(0.3 + u[0], 0.3 + u[1], 0.3 + u[2], flag); break;
     case 2:
         n = node(CSG_CYLINDER, 0, NULL);
-        n->u.cylinder.h = 0.5 + rnd(seed);
-        n->u.cylinder.r1 = 0.2 + rnd(seed);
-        n->u.cylinder.r2 = rnd(seed);
+        n->u.cylinder.h = 0.5 + u[0];
+        n->u.cylinder.r1 = 0.2 + u[1];
+        n->u.cylinder.r2 = u[2];
         n->u.cylinder.center = true;
         break;
     default:
         n = node(CSG_ELLIPSOID, 0, NULL);
         for (int i = 0; i < 3; i++)
-            n->u.ellipsoid.r[i] = 0.2 + rnd(seed);
+            n->u.ellipsoid.r[i] = 0.2 + u[i];
         break;
     }
-    double a = rnd(seed) * 6.283, c = cos(a), s = sin(a), k = 0.5 + rnd(seed);
-    const double m[3][4] = {{c * k, -s, 0, rnd(seed) - 0.5}, {s, c, 0, rnd(seed) - 0.5},
-                            {0, 0, rand_r(seed) % 2 ? -1 : 1, rnd(seed) - 0.5}};
+    double a = u[3] * 6.283, c = cos(a), s = sin(a), k = 0.5 + u[4];
+    double t[3];
+    for (int i = 0; i < 3; i++)
+        t[i] = rnd(seed) - 0.5;
+    int mirror = rand_r(seed) % 2;
+    const double m[3][4] = {{c * k, -s, 0, t[0]}, {s, c, 0, t[1]}, {0, 0, mirror ? -1 : 1, t[2]}};
     return xform(m, n);
 }
 
@@ -277,7 +286,10 @@ static CsgNode *random_tree(unsigned *seed, int depth)
     if (depth == 0 || rand_r(seed) % 4 == 0)
         return random_prim(seed);
     static const CsgKind ops[] = {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE};
-    return op2(ops[rand_r(seed) % 3], random_tree(seed, depth - 1), random_tree(seed, depth - 1));
+    CsgKind op = ops[rand_r(seed) % 3];
+    CsgNode *a = random_tree(seed, depth - 1);
+    CsgNode *b = random_tree(seed, depth - 1);
+    return op2(op, a, b);
 }
 
 static void random_ray(unsigned *seed, CsgRay *r)
@@ -381,9 +393,10 @@ Test(kernel, bvh_matches_brute_force)
     unsigned seed = 99;
     enum { N = 600 };
     CsgNode *flat[N];
-    for (int i = 0; i < N; i++)
-        flat[i] = translate(20 * rnd(&seed) - 10, 20 * rnd(&seed) - 10, 20 * rnd(&seed) - 10,
-                            sphere(0.2 + 0.5 * rnd(&seed)));
+    for (int i = 0; i < N; i++) {
+        double x = 20 * rnd(&seed) - 10, y = 20 * rnd(&seed) - 10, z = 20 * rnd(&seed) - 10;
+        flat[i] = translate(x, y, z, sphere(0.2 + 0.5 * rnd(&seed)));
+    }
     set_root(node(CSG_UNION, N, flat));
     CsgWorld *wb = world();
     CsgNode *chain = flat[0];
@@ -416,6 +429,34 @@ Test(kernel, bvh_matches_brute_force)
         }
     }
     cr_assert_eq(sb.prim_tests, sc.prim_tests, "both test exactly the primitives whose boxes the ray meets");
+    /* the front-to-back first hit and the early-out shadow test agree with the full lists */
+    CsgStats fb = {0}, fc = {0};
+    for (int k = 0; k < 2000; k++) {
+        CsgRay r;
+        for (int i = 0; i < 3; i++)
+            r.o[i] = 30 * rnd(&seed) - 15;
+        for (int i = 0; i < 3; i++)
+            r.d[i] = 2 * rnd(&seed) - 1;
+        double tmin = rnd(&seed), tmax = 5 + 20 * rnd(&seed);
+        CsgEnd hb, hc;
+        bool gb = csg_world_first_hit(wb, &r, tmin, &s, &fb, &hb);
+        bool gc = csg_world_first_hit(wc, &r, tmin, &s, &fc, &hc);
+        cr_assert_eq(gb, gc, "ray %d: hit or miss", k);
+        if (gb) {
+            cr_assert_eq(hb.t, hc.t);
+            /* object ids follow build order, which differs; the surfaces must not */
+            double p[3], nb[3], nc[3];
+            for (int i = 0; i < 3; i++)
+                p[i] = r.o[i] + hb.t * r.d[i];
+            csg_end_normal(&hb, p, nb);
+            csg_end_normal(&hc, p, nc);
+            for (int i = 0; i < 3; i++)
+                cr_assert_eq(nb[i], nc[i]);
+        }
+        cr_assert_eq(csg_world_occluded(wb, &r, tmin, tmax, &s, NULL),
+                     csg_world_occluded(wc, &r, tmin, tmax, &s, NULL), "ray %d: shadow", k);
+    }
+    cr_assert_lt(fb.prim_tests * 2, fc.prim_tests, "front to back tests fewer primitives");
     cr_assert_lt(sb.box_tests * 5, sc.box_tests, "the BVH tests far fewer boxes");
     csg_scratch_fini(&s);
     csg_world_free(wb);
@@ -428,7 +469,7 @@ Test(kernel, reshot_ray_does_not_hit_the_same_surface)
     CsgScratch s;
     csg_scratch_init(&s, &mem);
     int checked = 0;
-    for (int tree = 0; tree < 150; tree++) {
+    for (int tree = 0; tree < 400; tree++) {
         set_root(random_tree(&seed, 3));
         CsgWorld *w = world();
         for (int k = 0; k < 40; k++) {
@@ -449,7 +490,7 @@ Test(kernel, reshot_ray_does_not_hit_the_same_surface)
         }
         csg_world_free(w);
     }
-    cr_assert_gt(checked, 500);
+    cr_assert_gt(checked, 500, "only %d rays hit", checked);
     csg_scratch_fini(&s);
 }
 
@@ -457,7 +498,8 @@ Test(kernel, de_morgan_by_points)
 {
     unsigned seed = 31337;
     for (int tree = 0; tree < 100; tree++) {
-        CsgNode *a = random_tree(&seed, 2), *b = random_tree(&seed, 2);
+        CsgNode *a = random_tree(&seed, 2);
+        CsgNode *b = random_tree(&seed, 2);
         CsgNode *lhs[2] = {op2(CSG_INTERSECTION, a, b), op2(CSG_UNION, a, b)};
         CsgNode *rhs[2] = {op2(CSG_DIFFERENCE, a, op2(CSG_DIFFERENCE, a, b)),
                            op2(CSG_UNION, op2(CSG_DIFFERENCE, a, b), b)};
@@ -467,7 +509,9 @@ Test(kernel, de_morgan_by_points)
             set_root(rhs[j]);
             CsgWorld *wr = world();
             for (int k = 0; k < 200; k++) {
-                double p[3] = {4 * rnd(&seed) - 2, 4 * rnd(&seed) - 2, 4 * rnd(&seed) - 2};
+                double p[3];
+                for (int i = 0; i < 3; i++)
+                    p[i] = 4 * rnd(&seed) - 2;
                 cr_assert_eq(csg_world_inside(wl, p), csg_world_inside(wr, p));
             }
             csg_world_free(wl);
