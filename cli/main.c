@@ -107,7 +107,8 @@ static int char_at(const unsigned char *s, int n, int i, bool *safe)
         *safe = (c >= 0x20 && c != 0x7F) || c == '\t';
         return 1;
     }
-    int k = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    int k = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
+          : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
     if (k == 0 || i + k > n)
         return 1;
     unsigned long cp = c & (0x7Fu >> k);
@@ -118,7 +119,8 @@ static int char_at(const unsigned char *s, int n, int i, bool *safe)
     }
     if (cp < least[k] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
         return 1;
-    *safe = cp >= 0xA0 && !(cp >= 0x202A && cp <= 0x202E) && !(cp >= 0x2066 && cp <= 0x2069);
+    *safe = cp >= 0xA0 && cp != 0xFEFF && !(cp >= 0x202A && cp <= 0x202E) &&
+            !(cp >= 0x2066 && cp <= 0x2069);
     return k;
 }
 
@@ -138,7 +140,8 @@ static void put_clean(FILE *f, const char *text, int n, bool keep_newlines)
     }
 }
 
-enum { SRC_WINDOW = 100, SRC_LEAD = 40 };  /* columns of a long source line shown, and before the caret */
+/* characters of a long source line shown, and of those the ones before the caret */
+enum { SRC_WINDOW = 100, SRC_LEAD = 40 };
 
 /* The source line and a caret line under the message's span.  Columns are bytes in the
  * message; here they become characters, so the caret stands under the right glyph of a

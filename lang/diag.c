@@ -63,7 +63,8 @@ static void include_chain(Lang *L, uint32_t f)
 void diag_vat(Lang *L, LangLevel lv, Span sp, const char *fmt, va_list ap)
 {
     char text[1024];
-    vsnprintf(text, sizeof text, fmt, ap);
+    if (vsnprintf(text, sizeof text, fmt, ap) >= (int)sizeof text)
+        memcpy(text + sizeof text - 4, "...", 4);  /* a 100,000-character name, say */
     bool strict_stop = false;
     if (lv == LANG_WARNING && L->opt->strict) {
         lv = LANG_ERROR;

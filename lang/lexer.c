@@ -409,7 +409,7 @@ static Token unexpected(Lexer *lx, const char *start, uint32_t line, const char 
         return error_tok(lx, start, line, ls, "unexpected NUL byte (a script is text)");
     if (c == '\'')
         return error_tok(lx, start, line, ls,
-                         "unexpected character '\'' (strings are written in double quotes)");
+                         "unexpected single quote (strings are written in double quotes)");
     if (c >= 0x21 && c < 0x7F)
         return error_fmt(lx, start, line, ls, "unexpected character '%c'", (char)c);
     if (c < 0x80)

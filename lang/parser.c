@@ -1,7 +1,10 @@
 /* parser.c - tokens -> syntax tree: a recursive-descent parser for OpenSCAD 2021.01.
  * Second stage of the pipeline.  Recovers from errors in panic mode (resynchronising at a
  * statement boundary), reports at most 20 errors, and sorts each scope's statements into a
- * Block for the evaluator.  `include <f>` is expanded here, in place.
+ * Block for the evaluator.  `include <f>` is expanded here, in place.  Errors say what was
+ * expected and what was found; an opener left unclosed gets a note, and a missing ';' before
+ * a new line is reported without losing that line.  Nesting is bounded (MAX_NESTING), so no
+ * input can exhaust the stack.
  *
  * Grammar (EBNF; terminals quoted):
  *   file        = { statement } EOF
@@ -13,9 +16,10 @@
  *   params      = [ param { "," param } [ "," ] ]      param = name [ "=" expr ]
  *   instantiation = { "!" | "#" | "%" | "*" } ( ifstmt | call )
  *   ifstmt      = "if" "(" expr ")" child [ "else" child ]
- *   call        = modname "(" args ")" child           modname = name | for | let | echo | assert | each
+ *   call        = modname "(" args ")" child
+ *   modname     = name | "for" | "let" | "echo" | "assert" | "each"
  *   child       = ";" | "{" { statement } "}" | instantiation
- *   args        = [ arg { "," arg } ]                   arg = [ name "=" ] expr
+ *   args        = [ arg { "," arg } ]   (no trailing ",")  arg = [ name "=" ] expr
  *   expr        = "function" "(" params ")" expr | "let" "(" args ")" expr
  *               | ("assert" | "echo") "(" args ")" [ expr ] | ternary
  *   ternary     = or [ "?" expr ":" expr ]
@@ -1046,6 +1050,9 @@ static void statement(Parser *p, RawBlock *rb)
     }
     p->nesting--;
     p->nopen = nopen;
+    /* after an error, a statement that still reached its own ';' needs no skipping */
+    if (p->panic && p->prev.kind == TOK_SEMI && nopen == p->nopen)
+        p->panic = false;
     if (p->panic)
         synchronize(p);
 }
@@ -1146,7 +1153,8 @@ static Block *finish_block(Parser *p, RawBlock *rb)
             continue;
         }
         Assign *first = &b->assigns[j];
-        if (first->span.file == a->span.file && strncmp(L->sources[a->span.file]->display, "<-D", 3) != 0)
+        if (first->span.file == a->span.file &&
+            strncmp(L->sources[a->span.file]->display, "<-D", 3) != 0)
             warn(L, a->span, "%s was assigned on line %u but was overwritten", a->name->name,
                  (unsigned)first->span.line);
         first->expr = a->expr;

@@ -1,0 +1,4 @@
+// A backslash outside a string.
+// expect-error: 4:7: unexpected character '\'
+// expect-exit: 65
+x = 1 \ 2;
