@@ -1,0 +1,2 @@
+background("skyblue");
+sphere(1);

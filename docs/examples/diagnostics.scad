@@ -1,0 +1,3 @@
+width = 10;
+echo(area = width * heigth);     // a typo: heigth is unknown
+cube(width);
