@@ -22,6 +22,8 @@ typedef struct Args {
 static void args_get(Lang *L, const Inst *in, Env *env, const char *const *names, Args *a)
 {
     memset(a->given, 0, sizeof a->given);
+    for (int k = 0; k < MAX_PARAMS; k++)  /* parameters not given read as undef */
+        a->v[k] = val_undef();
     callargs_eval(L, &in->args, env, in->span, &a->call);
     a->dyn = env_new(L, env, env, NULL);
     size_t np = 0;
