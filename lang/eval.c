@@ -448,11 +448,14 @@ static double range_at(const Range *r, size_t i)
     return i ? r->begin + (double)i * r->step : r->begin;
 }
 
+/* obj[idx].  The index is truncated toward zero (so -0.5 is 0); a bad index or a
+ * non-indexable value gives undef without a warning.  A range indexes as the vector
+ * [begin, step, end], as OpenSCAD's does. */
 static Value index_value(Lang *L, Value obj, Value idx)
 {
-    if (idx.type != VAL_NUM || !(idx.u.n >= 0) || isinf(idx.u.n))
+    if (idx.type != VAL_NUM || !(idx.u.n > -1.0) || isinf(idx.u.n))
         return val_undef();
-    double fi = floor(idx.u.n);
+    double fi = trunc(idx.u.n);
     if (obj.type == VAL_VEC) {
         if (fi >= (double)obj.u.v->count)
             return val_undef();
@@ -465,11 +468,9 @@ static Value index_value(Lang *L, Value obj, Value idx)
         long off = utf8_offset(obj.u.s, (size_t)fi, &cl);
         return off < 0 ? val_undef() : val_str(L, obj.u.s->s + off, cl);
     }
-    if (obj.type == VAL_RANGE) {
-        size_t n = range_count(obj.u.r);
-        if (n == SIZE_MAX || fi >= (double)n)
-            return val_undef();
-        return val_num(range_at(obj.u.r, (size_t)fi));
+    if (obj.type == VAL_RANGE && fi < 3.0) {
+        const Range *r = obj.u.r;
+        return val_num(fi == 0.0 ? r->begin : fi == 1.0 ? r->step : r->end);
     }
     return val_undef();
 }
@@ -572,10 +573,14 @@ void iterate_value(Lang *L, Value v, size_t limit, Span sp, IterFn fn, void *ctx
     }
 }
 
+/* A comprehension for() is run level by level, one level per variable, the first
+ * outermost.  Each level has one scope for all its iterations, whose variable is updated
+ * in place, as in OpenSCAD: a function literal made in the body sees the last value. */
 typedef struct ForCtx {
     const ArgList *args;
     size_t level;
-    Env *env;           /* the scope of this level's iterations */
+    Env *env;           /* where this level's expression is evaluated */
+    Env *it;            /* this level's loop scope */
     const Expr *body;
     Vec *out;
 } ForCtx;
@@ -586,14 +591,12 @@ static void lc_for_item(Lang *L, Value item, void *vctx)
 {
     ForCtx *c = vctx;
     const Arg *a = &c->args->items[c->level];
-    Env *it = env_new(L, c->env, c->env, NULL);
     if (a->name)
-        env_set(L, it, a->name, val_retain(item));
+        env_set(L, c->it, a->name, val_retain(item));
     ForCtx next = *c;
     next.level++;
-    next.env = it;
+    next.env = c->it;
     lc_for_level(L, &next);
-    env_release(L, it);
 }
 
 static void lc_for_level(Lang *L, ForCtx *c)
@@ -604,11 +607,13 @@ static void lc_for_level(Lang *L, ForCtx *c)
     }
     const Arg *a = &c->args->items[c->level];
     Value v = eval_expr(L, a->expr, c->env);
+    c->it = env_new(L, c->env, c->env, NULL);
     iterate_value(L, v, LC_MAX_ELEMENTS, a->expr->span, lc_for_item, c);
+    env_release(L, c->it);
     val_release(L, v);
 }
 
-/* Sequential let-style bindings into env. */
+/* Sequential bindings into env, each seeing the ones before it (C-style for). */
 static void bind_sequential(Lang *L, const ArgList *args, Env *env)
 {
     for (size_t i = 0; i < args->count; i++) {
@@ -621,6 +626,40 @@ static void bind_sequential(Lang *L, const ArgList *args, Env *env)
     }
 }
 
+/* Is args[i]'s name bound by an earlier entry of the same list? */
+static bool named_before(const ArgList *args, size_t i)
+{
+    for (size_t k = 0; k < i; k++)
+        if (args->items[k].name == args->items[i].name)
+            return true;
+    return false;
+}
+
+/* let's bindings: sequential, but a name bound twice keeps its first value, with
+ * OpenSCAD's warning showing the value it ignores. */
+static void bind_let(Lang *L, const ArgList *args, Env *env)
+{
+    for (size_t i = 0; i < args->count; i++) {
+        const Arg *a = &args->items[i];
+        Value v = eval_expr(L, a->expr, env);
+        if (a->name && named_before(args, i)) {
+            Buf b;
+            buf_init(&b, L);
+            val_print(&b, v, true);
+            warn(L, a->span, "Ignoring duplicate variable assignment %s = %s", a->name->name,
+                 b.p);
+            buf_fini(&b);
+            val_release(L, v);
+        } else if (a->name) {
+            env_set(L, env, a->name, v);
+        } else {
+            val_release(L, v);
+        }
+    }
+}
+
+/* for (init; cond; update) body: one scope for the whole loop, updated in place (so
+ * closures see the final values), each update seeing the ones before it. */
 static void lc_cfor(Lang *L, const Expr *e, Env *env, Vec *out)
 {
     Env *it = env_new(L, env, env, NULL);
@@ -637,13 +676,7 @@ static void lc_cfor(Lang *L, const Expr *e, Env *env, Vec *out)
                        CFOR_MAX_ITERATIONS);
         }
         lc_expand(L, e->u.cfor.body, it, out);
-        /* the next iteration gets a fresh scope, so closures keep this one's values */
-        Env *next = env_new(L, env, env, NULL);
-        for (size_t i = 0; i < it->count; i++)
-            env_set(L, next, it->vars[i].name, val_retain(it->vars[i].v));
-        bind_sequential(L, &e->u.cfor.update, next);
-        env_release(L, it);
-        it = next;
+        bind_sequential(L, &e->u.cfor.update, it);
     }
     env_release(L, it);
 }
@@ -657,7 +690,7 @@ static void lc_expand(Lang *L, const Expr *e, Env *env, Vec *out)
 {
     switch (e->kind) {
     case EX_LC_FOR: {
-        ForCtx c = {&e->u.let.args, 0, env, e->u.let.body, out};
+        ForCtx c = {&e->u.let.args, 0, env, NULL, e->u.let.body, out};
         lc_for_level(L, &c);
         return;
     }
@@ -676,25 +709,24 @@ static void lc_expand(Lang *L, const Expr *e, Env *env, Vec *out)
     }
     case EX_LC_LET: {
         Env *le = env_new(L, env, env, NULL);
-        bind_sequential(L, &e->u.let.args, le);
+        bind_let(L, &e->u.let.args, le);
         lc_expand(L, e->u.let.body, le, out);
         env_release(L, le);
         return;
     }
     case EX_LC_EACH: {
-        const Expr *b = e->u.op.a;
-        Value v;
-        if (b->kind >= EX_LC_FOR) {
-            v = val_vec(L, 0);
-            lc_expand(L, b, env, v.u.v);
-        } else {
-            v = eval_expr(L, b, env);
+        /* each applies to every element its operand generates: vectors, ranges and
+           strings are spliced, undef vanishes, anything else is kept as it is */
+        Value tmp = val_vec(L, 0);
+        lc_expand(L, e->u.op.a, env, tmp.u.v);
+        for (size_t i = 0; i < tmp.u.v->count; i++) {
+            Value v = tmp.u.v->items[i];
+            if (v.type == VAL_VEC || v.type == VAL_RANGE || v.type == VAL_STR)
+                iterate_value(L, v, LC_MAX_ELEMENTS, e->u.op.a->span, push_each, out);
+            else if (v.type != VAL_UNDEF)
+                vec_push(L, out, val_retain(v));
         }
-        if (v.type == VAL_VEC || v.type == VAL_RANGE || v.type == VAL_STR)
-            iterate_value(L, v, LC_MAX_ELEMENTS, b->span, push_each, out);
-        else
-            vec_push(L, out, val_retain(v));
-        val_release(L, v);
+        val_release(L, tmp);
         return;
     }
     default:
@@ -758,6 +790,19 @@ void callargs_fini(Lang *L, CallArgs *a)
     a->count = 0;
 }
 
+/* Is name bound in env itself (not in an enclosing scope)? */
+static bool bound_here(const Env *env, const Atom *name)
+{
+    for (size_t i = 0; i < env->count; i++)
+        if (env->vars[i].name == name)
+            return true;
+    return false;
+}
+
+/* Binds call arguments to parameters in env: positional ones in order, then named ones
+ * (the last of a repeated name wins, with a warning).  Defaults of the parameters left
+ * over are evaluated as OpenSCAD does: normal names in the defining scope, $-names in the
+ * caller's, so neither the other parameters nor the call's own $-arguments are seen. */
 void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char *what,
                  const Atom *fname)
 {
@@ -782,19 +827,24 @@ void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char 
         size_t k = 0;
         while (k < p->count && p->items[k].name != n)
             k++;
-        if (k < p->count || n->dollar)
-            env_set(L, env, n, val_retain(a->vals[i]));
-        else
+        if (k == p->count && !n->dollar) {
             warn(L, a->spans[i], "variable %s not specified as parameter", n->name);
+            continue;
+        }
+        if (bound_here(env, n))
+            warn(L, a->call, "argument %s supplied more than once", n->name);
+        env_set(L, env, n, val_retain(a->vals[i]));
     }
+    Env *defaults = NULL;
     for (size_t k = 0; k < p->count; k++) {
         const Param *q = &p->items[k];
-        bool bound = false;
-        for (size_t i = 0; i < env->count && !bound; i++)
-            bound = env->vars[i].name == q->name;
-        if (!bound)
-            env_set(L, env, q->name, q->def ? eval_expr(L, q->def, env) : val_undef());
+        if (bound_here(env, q->name))
+            continue;
+        if (q->def && !defaults)
+            defaults = env_new(L, env->parent, env->dyn, NULL);
+        env_set(L, env, q->name, q->def ? eval_expr(L, q->def, defaults) : val_undef());
     }
+    env_release(L, defaults);
 }
 
 /* Stack and depth guard for every nested call. */
@@ -888,7 +938,7 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
         if (e->kind == EX_LET || e->kind == EX_ASSERT || e->kind == EX_ECHO) {
             if (e->kind == EX_LET) {
                 Env *le = env_new(L, cur, cur, NULL);
-                bind_sequential(L, &e->u.let.args, le);
+                bind_let(L, &e->u.let.args, le);
                 env_release(L, cur);
                 cur = le;
             } else if (e->kind == EX_ASSERT) {
@@ -899,7 +949,7 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
             e = e->u.let.body;
             continue;
         }
-        if (e->kind == EX_CALL) {
+        if (e->kind == EX_CALL && e->u.call.name) {  /* other callees would run twice */
             Callee next;
             if (resolve(L, e, cur, &next)) {
                 CallArgs na;
@@ -949,6 +999,7 @@ static Value eval_call(Lang *L, const Expr *e, Env *env)
         warn(L, e->span, "Ignoring unknown function '%s'", name->name);
         return val_undef();
     }
+    warn(L, e->span, "Can't call function on %s", val_type_name(c.hold.type));
     val_release(L, c.hold);
     return val_undef();
 }
@@ -1088,7 +1139,7 @@ Value eval_expr(Lang *L, const Expr *e, Env *env)
     case EX_FUNC: return val_closure(L, e, env);
     case EX_LET: {
         Env *le = env_new(L, env, env, NULL);
-        bind_sequential(L, &e->u.let.args, le);
+        bind_let(L, &e->u.let.args, le);
         Value r = eval_expr(L, e->u.let.body, le);
         env_release(L, le);
         return r;

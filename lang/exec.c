@@ -241,6 +241,31 @@ static void exec_for(Lang *L, const Inst *in, Env *env, NodeList *out, bool inte
 
 /* ---- the instantiation switch ---------------------------------------------------------- */
 
+/* let()'s bindings: sequential; a name bound twice keeps its first value, with
+ * OpenSCAD's warning (the expression form does the same in eval.c). */
+static void let_bindings(Lang *L, const ArgList *args, Env *le)
+{
+    for (size_t i = 0; i < args->count; i++) {
+        const Arg *g = &args->items[i];
+        Value v = eval_expr(L, g->expr, le);
+        bool dup = false;
+        for (size_t k = 0; k < i && g->name; k++)
+            dup |= args->items[k].name == g->name;
+        if (dup) {
+            Buf b;
+            buf_init(&b, L);
+            val_print(&b, v, true);
+            warn(L, g->span, "Ignoring duplicate variable assignment %s = %s", g->name->name,
+                 b.p);
+            buf_fini(&b);
+        }
+        if (g->name && !dup)
+            env_set(L, le, g->name, v);
+        else
+            val_release(L, v);
+    }
+}
+
 static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     const Atoms *a = L->a;
@@ -251,14 +276,7 @@ static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out)
         exec_children_call(L, in, env, out);
     } else if (n == a->let) {
         Env *le = env_new(L, env, env, NULL);
-        for (size_t i = 0; i < in->args.count; i++) {
-            const Arg *g = &in->args.items[i];
-            Value v = eval_expr(L, g->expr, le);
-            if (g->name)
-                env_set(L, le, g->name, v);
-            else
-                val_release(L, v);
-        }
+        let_bindings(L, &in->args, le);
         NodeList local = {0};
         exec_children(L, in->children, le, &local);
         emit_group(L, &local, in->span, out);
