@@ -39,7 +39,7 @@ LIB_OBJ := $(call obj,$(csg_SRC) $(lang_SRC) $(render_SRC))
 CLI_OBJ := $(call obj,$(cli_SRC))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
 
-.PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts
+.PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs
 all: $(BUILD)/qcsg
 
 $(BUILD)/csg/%.o: csg/%.c
@@ -81,7 +81,10 @@ test-unit: $(UNIT_BIN)
 test-scripts: $(BUILD)/qcsg
 	@QCSG=$(BUILD)/qcsg tests/run-scripts.sh tests/lang tests/ext tests/errors
 
-test: depcheck all test-unit test-scripts
+test-docs: $(BUILD)/qcsg
+	@docs/check-examples.sh $(BUILD)/qcsg
+
+test: depcheck all test-unit test-scripts test-docs
 
 check:
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \
