@@ -9,6 +9,7 @@
 enum {
     LC_MAX_ELEMENTS = 1000000,  /* OpenSCAD: a comprehension range yields at most 999,999 */
     CFOR_MAX_ITERATIONS = 100000000, /* a C-style for that never ends stops here */
+    TAIL_MAX_ITERATIONS = 1000000,   /* OpenSCAD: self tail calls loop at most this often */
 };
 
 /* ---- arithmetic -------------------------------------------------------------------------- */
@@ -911,8 +912,25 @@ static bool resolve(Lang *L, const Expr *e, Env *env, Callee *c)
 static void do_echo(Lang *L, const ArgList *args, Env *env, Span sp);
 static void do_assert(Lang *L, const ArgList *args, Env *env, Span sp);
 
+/* The nearest scope along the dynamic chain that a callee can see anything of: one with
+ * a $-variable, or a module's.  A tail call links to it rather than to the scope it
+ * replaces, so a long loop does not keep every finished scope alive. */
+static Env *dyn_anchor(Env *e)
+{
+    for (;;) {
+        bool dollar = e->is_module;
+        for (size_t i = 0; i < e->count && !dollar; i++)
+            dollar = e->vars[i].name->dollar;
+        if (dollar || !e->dyn)
+            return e;
+        e = e->dyn;
+    }
+}
+
 /* Runs a user function.  Tail positions (the branches of ?:, the bodies of let, assert and
- * echo, and a call there) loop here instead of recursing. */
+ * echo) are followed in a loop; a call there to the function itself loops too, at most
+ * TAIL_MAX_ITERATIONS times, as OpenSCAD 2021.01 does, so a tail-recursive function never
+ * grows the C stack.  A call to another function is an ordinary call. */
 static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
 {
     check_depth(L, "function", c->name, call);
@@ -924,6 +942,7 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
     callargs_fini(L, args);
     const Expr *e = c->body;
     Value result;
+    size_t loops = 0;
     for (;;) {
         if (!e) {
             result = val_undef();
@@ -954,12 +973,18 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
             if (resolve(L, e, cur, &next)) {
                 CallArgs na;
                 callargs_eval(L, &e->u.call.args, cur, e->span, &na);
-                /* the new frame replaces this one: the C stack does not grow */
-                Env *fe = env_new(L, next.def, cur, NULL);
-                val_release(L, c->hold);
-                *c = next;
-                fr.name = c->name;
-                fr.call = e->span;
+                if (next.body != c->body || next.def != c->def) {
+                    /* another function: an ordinary call, as OpenSCAD loops only on itself */
+                    result = invoke(L, &next, &na, cur, e->span);
+                    break;
+                }
+                if (++loops > TAIL_MAX_ITERATIONS)
+                    lang_raise(L, e->span, "Recursion detected calling function '%s'",
+                               c->name->name);
+                /* the new scope replaces this one: neither the C stack nor the chain of
+                   scopes grows */
+                Env *fe = env_new(L, next.def, dyn_anchor(cur), NULL);
+                val_release(L, next.hold);
                 bind_params(L, c->params, &na, fe, "function", c->name);
                 callargs_fini(L, &na);
                 env_release(L, cur);

@@ -102,8 +102,6 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, Env 
     me->module_name = in->name;
     me->children = in->children;
     me->children_env = env_retain(env);
-    Frame fr = {"module", in->name, in->span, L->frame};
-    L->frame = &fr;
     L->depth++;
     bind_params(L, &m->params, &a, me, "module", in->name);
     callargs_fini(L, &a);
@@ -115,10 +113,76 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, Env 
     nodes_fini(L, &local);
     env_release(L, me);
     L->depth--;
-    L->frame = fr.up;
 }
 
-/* children(), children(i), children([i, j]), children(range) */
+/* The text of v for a message: as echo prints it, or as str() does. */
+static void value_text(Lang *L, Value v, bool quote, char *out, size_t n)
+{
+    Buf b;
+    buf_init(&b, L);
+    val_print(&b, v, quote);
+    snprintf(out, n, "%s", b.p ? b.p : "");
+    buf_fini(&b);
+}
+
+/* A child index as OpenSCAD converts it: to an int, INT_MIN when it does not fit. */
+static int32_t child_index(double d)
+{
+    return d > -2147483649.0 && d < 2147483648.0 ? (int32_t)d : INT32_MIN;
+}
+
+/* What children() selects from the call's child block. */
+typedef struct ChildSel {
+    const Block *cb;     /* the call's child block (NULL: none) */
+    Env *ce;             /* its scope */
+    NodeList *out;
+} ChildSel;
+
+/* Instantiates child d, or warns as OpenSCAD does (these warnings carry no place). */
+static void child_at(Lang *L, ChildSel *s, double d)
+{
+    int32_t i = child_index(d);
+    size_t n = s->cb ? s->cb->ninsts : 0;
+    if (i < 0)
+        warn(L, (Span){0}, "Negative children index (%d) not allowed", (int)i);
+    else if ((size_t)i >= n)
+        warn(L, (Span){0}, "Children index (%d) out of bounds (%zu children)", (int)i, n);
+    else
+        exec_inst(L, s->cb->insts[i], s->ce, s->out);
+}
+
+/* children([i, j, ...]): each element a number, others warned about and passed over. */
+static void children_vector(Lang *L, ChildSel *s, const Vec *v)
+{
+    for (size_t k = 0; k < v->count; k++) {
+        if (v->items[k].type == VAL_NUM) {
+            child_at(L, s, v->items[k].u.n);
+            continue;
+        }
+        char t[200];
+        value_text(L, v->items[k], false, t, sizeof t);
+        warn(L, (Span){0}, "Bad parameter type (%s) for children, only accept: empty, number, "
+             "vector, range.", t);
+    }
+}
+
+/* children([b:s:e]); false (nothing made) when the range is too long. */
+static bool children_range(Lang *L, ChildSel *s, const Range *r, Span sp)
+{
+    size_t n = range_count(r);
+    if (n == SIZE_MAX || n >= FOR_MAX_ELEMENTS) {
+        warn(L, sp, "Bad range parameter for children: too many elements (%zu)",
+             n == SIZE_MAX ? (size_t)UINT32_MAX : n);
+        return false;
+    }
+    for (size_t i = 0; i < n; i++)
+        child_at(L, s, i ? r->begin + (double)i * r->step : r->begin);
+    return true;
+}
+
+/* children(), children(i), children([i, j]), children(range).  A single index gives the
+ * child itself; the other forms a group, as OpenSCAD's tree shows; a bad argument gives
+ * nothing.  Only the first argument counts, whatever its name. */
 static void exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     Env *m = env;
@@ -127,7 +191,6 @@ static void exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
     if (!m)
         return;  /* outside a module: nothing, as OpenSCAD */
     const Block *cb = m->children;
-    size_t n = cb ? cb->ninsts : 0;
     CallArgs a;
     callargs_eval(L, &in->args, env, in->span, &a);
     Env *ce = cb ? env_new(L, m->children_env, env, cb) : NULL;
@@ -135,39 +198,25 @@ static void exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
         for (size_t i = 0; i < cb->nassigns; i++)
             env_set(L, ce, cb->assigns[i].name, eval_expr(L, cb->assigns[i].expr, ce));
     NodeList local = {0};
+    ChildSel sel = {cb, ce, &local};
+    Value v = a.count ? a.vals[0] : val_undef();
     bool group = true;
     if (a.count == 0) {
-        for (size_t i = 0; i < n; i++)
+        for (size_t i = 0; cb && i < cb->ninsts; i++)
             exec_inst(L, cb->insts[i], ce, &local);
+    } else if (v.type == VAL_NUM) {
+        child_at(L, &sel, v.u.n);
+        group = false;
+    } else if (v.type == VAL_VEC) {
+        children_vector(L, &sel, v.u.v);
+    } else if (v.type == VAL_RANGE) {
+        group = children_range(L, &sel, v.u.r, in->span);
     } else {
-        Value v = a.vals[0];
-        size_t nidx = v.type == VAL_VEC ? v.u.v->count : 1;
-        group = v.type != VAL_NUM;
-        if (v.type == VAL_RANGE) {
-            nidx = range_iterations(L, v.u.r, FOR_MAX_ELEMENTS, in->span);
-        } else if (v.type != VAL_VEC && v.type != VAL_NUM) {
-            warn(L, in->span, "Bad parameter type (%s) for children, only accept: empty, "
-                 "number, vector, range.", val_type_name(v.type));
-            nidx = 0;
-        }
-        for (size_t k = 0; k < nidx; k++) {
-            Value iv = v.type == VAL_VEC ? v.u.v->items[k]
-                       : v.type == VAL_RANGE ? val_num(v.u.r->begin + (double)k * v.u.r->step)
-                       : v;
-            if (iv.type != VAL_NUM) {
-                warn(L, in->span, "Bad parameter type (%s) for children, only accept: empty, "
-                     "number, vector, range.", val_type_name(iv.type));
-                continue;
-            }
-            double d = iv.u.n;
-            if (!(d >= 0 && d < (double)n)) {
-                char t[40];
-                warn(L, in->span, "Children index (%s) out of bounds (%zu children)",
-                     lang_format_number(d, t), n);
-                continue;
-            }
-            exec_inst(L, cb->insts[(size_t)d], ce, &local);
-        }
+        char t[200];
+        value_text(L, v, true, t, sizeof t);
+        warn(L, in->span, "Bad parameter type (%s) for children, only accept: empty, number, "
+             "vector, range", t);
+        group = false;
     }
     callargs_fini(L, &a);
     if (group)
@@ -185,7 +234,7 @@ typedef struct LoopCtx {
     const Inst *in;
     size_t level;
     Env *env;
-    NodeList *out;       /* for: everything; intersection_for: one entry per iteration */
+    NodeList *out;       /* every iteration's nodes, flattened (intersection_for too) */
     bool intersect;
 } LoopCtx;
 
@@ -209,17 +258,7 @@ static void loop_level(Lang *L, LoopCtx *c)
 {
     const Inst *in = c->in;
     if (c->level == in->args.count) {
-        if (!c->intersect) {
-            exec_children(L, in->children, c->env, c->out);
-            return;
-        }
-        NodeList one = {0};
-        exec_children(L, in->children, c->env, &one);
-        if (one.count == 1)
-            nodes_push(L, c->out, one.items[0]);
-        else
-            emit_group(L, &one, in->span, c->out);
-        nodes_fini(L, &one);
+        exec_children(L, in->children, c->env, c->out);
         return;
     }
     const Arg *a = &in->args.items[c->level];
@@ -287,7 +326,7 @@ static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out)
             exec_echo(L, &in->args, env, in->span);
         else
             exec_assert(L, &in->args, env, in->span);
-        if (in->children) {
+        if (in->children && in->children->ninsts) {  /* echo() {} makes no node */
             NodeList local = {0};
             exec_children(L, in->children, env, &local);
             emit_group(L, &local, in->span, out);
@@ -299,19 +338,36 @@ static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out)
     return true;
 }
 
+/* The name an instantiation has in a trace: the module's, or "if". */
+static const Atom *inst_name(Lang *L, const Inst *in)
+{
+    if (in->kind == INST_CALL)
+        return in->name;
+    const Atom *a = atom_intern(&L->atoms, "if", 2);
+    if (!a)
+        lang_oom(L, in->span);
+    return a;
+}
+
+/* Runs one instantiation.  Every one, builtin or not, is a frame of the call trace, as
+ * OpenSCAD's traces name them ("called by 'translate'"). */
 static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     if (in->modifiers & MOD_DISABLE)
         return;
+    Frame fr = {"module", inst_name(L, in), in->span, L->frame};
+    L->frame = &fr;
     NodeList local = {0};
     if (in->kind == INST_IF) {
         Value c = eval_expr(L, in->cond, env);
         bool t = val_truthy(c);
         val_release(L, c);
-        NodeList branch = {0};
-        exec_children(L, t ? in->children : in->els, env, &branch);
-        emit_group(L, &branch, in->span, &local);
-        nodes_fini(L, &branch);
+        if (t || in->els) {  /* a false if without else makes no node */
+            NodeList branch = {0};
+            exec_children(L, t ? in->children : in->els, env, &branch);
+            emit_group(L, &branch, in->span, &local);
+            nodes_fini(L, &branch);
+        }
     } else {
         Env *def;
         const ModDef *m = env_find_module(L, env, in->name, &def);
@@ -335,4 +391,5 @@ static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out)
         nodes_push(L, out, n);
     }
     nodes_fini(L, &local);
+    L->frame = fr.up;
 }
