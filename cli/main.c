@@ -3,6 +3,7 @@
  * (and ECHO lines to stdout), and writes outputs atomically. */
 #include "csg.h"
 #include "lang.h"
+#include "render_cmd.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -476,6 +477,8 @@ static int check_stdout(int rc)
 
 int main(int argc, char **argv)
 {
+    if (cli_render_wanted(argc, argv))  /* qcsg render ..., qcsg FILE -o OUT.png */
+        return cli_render_main(argc - 1, argv + 1);
     Args g = {0};
     g.defines = calloc((size_t)argc + 1, sizeof *g.defines);
     const char **libpath = calloc(256, sizeof *libpath);

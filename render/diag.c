@@ -1,0 +1,39 @@
+/* diag.c - the renderer's messages: formatted into a bounded buffer and handed to the
+ * driver's sink (render never prints). */
+#include "render_int.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+enum { MSG_MAX = 512 };  /* a message longer than this is cut; none of ours is */
+
+static void send(RenderDiag *d, RenderLevel level, const char *fmt, va_list ap)
+{
+    char buf[MSG_MAX];
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    if (level == RENDER_ERROR)
+        d->errors++;
+    else if (level == RENDER_WARNING)
+        d->warnings++;
+    if (d->fn)
+        d->fn(d->ctx, level, buf);
+}
+
+int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (d)
+        send(d, RENDER_ERROR, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+void rdiag_warn(RenderDiag *d, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (d)
+        send(d, RENDER_WARNING, fmt, ap);
+    va_end(ap);
+}

@@ -1,0 +1,276 @@
+/* image_io.c - the end of the pipeline: linear colours encoded as POV-Ray 3.7 encodes them
+ * (reference §4.2), the auxiliary layers (depth, normals, object ids) made visible, and
+ * images written as 8-bit PNG (libpng) or binary PPM through a temporary file that is
+ * renamed into place only when complete. */
+#include "render_int.h"
+
+#include <errno.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* POV-Ray's sRGB encode is single precision (float constants, float power): a double encode
+ * lands one step off at some rounding boundaries.  Clipping comes after the encode. */
+uint8_t render_encode_srgb(double v)
+{
+    float x = (float)v;
+    float e = x <= 0.0031308f ? 12.92f * x : 1.055f * powf(x, 1.0f / 2.4f) - 0.055f;
+    if (!(e > 0.0f))
+        e = 0.0f;  /* also NaN */
+    if (e > 1.0f)
+        e = 1.0f;
+    return (uint8_t)floorf(e * 255.0f + 0.5f);
+}
+
+/* ---- layers as 8-bit rows -------------------------------------------------------------- */
+
+typedef struct Rows {
+    const RenderImage *img;
+    RenderLayer layer;
+    float dmin, dmax;   /* finite depth range, for the depth layer */
+} Rows;
+
+/* A distinct, stable colour per object id (a hash; never black, which marks misses). */
+static void id_color(uint32_t id, uint8_t out[3])
+{
+    uint32_t h = id * 2654435761u;
+    h ^= h >> 15;
+    h *= 2246822519u;
+    h ^= h >> 13;
+    for (int k = 0; k < 3; k++)
+        out[k] = (uint8_t)(64 + ((h >> (8 * k)) & 0xff) % 192);
+}
+
+static void row_of(const Rows *r, int y, uint8_t *out)
+{
+    const RenderImage *img = r->img;
+    size_t base = (size_t)y * (size_t)img->width;
+    for (int x = 0; x < img->width; x++) {
+        size_t at = base + (size_t)x;
+        uint8_t *o = out + 3 * (size_t)x;
+        switch (r->layer) {
+        case RENDER_LAYER_COLOR:
+            for (int k = 0; k < 3; k++)
+                o[k] = render_encode_srgb(img->rgb[3 * at + k]);
+            break;
+        case RENDER_LAYER_DEPTH: {
+            double dv = (double)img->depth[at], lo = (double)r->dmin, hi = (double)r->dmax;
+            double g = 0.0;  /* near white (255), far dark grey (55), misses black */
+            if (isfinite(dv))
+                g = hi > lo ? 255.0 - 200.0 * (dv - lo) / (hi - lo) : 255.0;
+            o[0] = o[1] = o[2] = (uint8_t)(g + 0.5);
+            break;
+        }
+        case RENDER_LAYER_NORMAL: {
+            const float *n = img->normal + 3 * at;
+            bool miss = n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f;
+            for (int k = 0; k < 3; k++)
+                o[k] = miss ? 0 : (uint8_t)((n[k] + 1.0f) * 127.5f + 0.5f);
+            break;
+        }
+        case RENDER_LAYER_ID:
+            if (img->id[at])
+                id_color(img->id[at], o);
+            else
+                o[0] = o[1] = o[2] = 0;
+            break;
+        }
+    }
+}
+
+/* ---- file formats ------------------------------------------------------------------------ */
+
+static int put_ppm(FILE *f, const Rows *r, uint8_t *row)
+{
+    const RenderImage *img = r->img;
+    if (fprintf(f, "P6\n%d %d\n255\n", img->width, img->height) < 0)
+        return -1;
+    for (int y = 0; y < img->height; y++) {
+        row_of(r, y, row);
+        if (fwrite(row, 3, (size_t)img->width, f) != (size_t)img->width)
+            return -1;
+    }
+    return 0;
+}
+
+static void png_fail(png_structp png, png_const_charp msg)
+{
+    (void)msg;
+    png_longjmp(png, 1);
+}
+
+static void png_warn(png_structp png, png_const_charp msg)
+{
+    (void)png;
+    (void)msg;
+}
+
+/* 8-bit RGB with the sRGB and gAMA chunks POV-Ray writes; libpng reports errors by longjmp,
+ * so nothing that changes after setjmp lives in this frame. */
+static int put_png(FILE *f, const Rows *r, uint8_t *row)
+{
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, png_fail, png_warn);
+    if (!png)
+        return -1;
+    png_infop info = png_create_info_struct(png);
+    if (!info) {
+        png_destroy_write_struct(&png, NULL);
+        return -1;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return -1;
+    }
+    const RenderImage *img = r->img;
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    if (r->layer == RENDER_LAYER_COLOR) {
+        png_set_gAMA_fixed(png, info, 45455);
+        png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    }
+    png_write_info(png, info);
+    for (int y = 0; y < img->height; y++) {
+        row_of(r, y, row);
+        png_write_row(png, row);
+    }
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return 0;
+}
+
+static bool ends_with(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a >= b && strcmp(s + a - b, suffix) == 0;
+}
+
+/* 0: PNG, 1: PPM, -1: unknown (by the name's ending, case-sensitive as OpenSCAD's). */
+static int format_of(const char *path)
+{
+    return ends_with(path, ".png") ? 0 : ends_with(path, ".ppm") ? 1 : -1;
+}
+
+/* The temporary name beside path: path + ".tmpXXXXXX" for mkstemp; NULL when out of memory. */
+static char *temp_name(const char *path)
+{
+    size_t n = strlen(path) + 12;
+    char *t = malloc(n);
+    if (t)
+        snprintf(t, n, "%s.tmpXXXXXX", path);
+    return t;
+}
+
+int render_output_check(const char *path, RenderDiag *d)
+{
+    if (format_of(path) < 0)
+        return rdiag_error(d, RENDER_EX_USAGE, "cannot tell the image format of '%s' (use "
+                           ".png or .ppm)", path);
+    char *tmp = temp_name(path);
+    if (!tmp)
+        return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory");
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        int e = errno;
+        free(tmp);
+        return rdiag_error(d, RENDER_EX_IO, "cannot write '%s': %s", path, strerror(e));
+    }
+    close(fd);
+    remove(tmp);
+    free(tmp);
+    return RENDER_OK;
+}
+
+static int layer_check(const RenderImage *img, RenderLayer layer, RenderDiag *d)
+{
+    bool have = layer == RENDER_LAYER_COLOR ? img->rgb != NULL
+                : layer == RENDER_LAYER_DEPTH ? img->depth != NULL
+                : layer == RENDER_LAYER_NORMAL ? img->normal != NULL : img->id != NULL;
+    if (!have)
+        return rdiag_error(d, RENDER_EX_USAGE, "that image layer was not rendered");
+    return RENDER_OK;
+}
+
+static void depth_range(const RenderImage *img, Rows *r)
+{
+    r->dmin = INFINITY;
+    r->dmax = -INFINITY;
+    if (r->layer != RENDER_LAYER_DEPTH)
+        return;
+    size_t n = (size_t)img->width * (size_t)img->height;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(img->depth[i])) {
+            if (img->depth[i] < r->dmin) r->dmin = img->depth[i];
+            if (img->depth[i] > r->dmax) r->dmax = img->depth[i];
+        }
+}
+
+/* Writes the image to the open temporary file fd (closed here); 0, or -1 with errno. */
+static int write_file(int fd, const Rows *r, int fmt, uint8_t *row)
+{
+    FILE *f = fdopen(fd, "wb");
+    if (!f) {
+        close(fd);
+        return -1;
+    }
+    errno = 0;
+    int rc = fmt == 0 ? put_png(f, r, row) : put_ppm(f, r, row);
+    int e = errno;
+    if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0)) {
+        rc = -1;
+        e = errno;
+    }
+    if (fclose(f) != 0 && rc == 0) {
+        rc = -1;
+        e = errno;
+    }
+    errno = e;
+    return rc;
+}
+
+int render_image_write(const RenderImage *img, RenderLayer layer, const char *path,
+                       RenderDiag *d)
+{
+    int fmt = format_of(path);
+    if (fmt < 0)
+        return rdiag_error(d, RENDER_EX_USAGE, "cannot tell the image format of '%s' (use "
+                           ".png or .ppm)", path);
+    int rc = layer_check(img, layer, d);
+    if (rc)
+        return rc;
+    Rows r = {img, layer, 0, 0};
+    depth_range(img, &r);
+    uint8_t *row = csg_mem_realloc(img->mem, NULL, 0, 3 * (size_t)img->width);
+    char *tmp = temp_name(path);
+    if (!row || !tmp) {
+        csg_mem_free(img->mem, row, 3 * (size_t)img->width);
+        free(tmp);
+        return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory writing '%s'", path);
+    }
+    int fd = mkstemp(tmp);
+    int e = errno;
+    rc = fd < 0 ? -1 : write_file(fd, &r, fmt, row);
+    if (fd >= 0)
+        e = errno;
+    /* mkstemp makes the file 0600; an image is as readable as any file the user writes */
+    if (rc == 0) {
+        mode_t um = umask(0);
+        umask(um);
+        if (chmod(tmp, 0666 & ~um) != 0 || rename(tmp, path) != 0) {
+            rc = -1;
+            e = errno;
+        }
+    }
+    if (rc != 0 && fd >= 0)
+        remove(tmp);
+    free(tmp);
+    csg_mem_free(img->mem, row, 3 * (size_t)img->width);
+    if (rc != 0)
+        return rdiag_error(d, RENDER_EX_IO, "cannot write '%s': %s", path,
+                           strerror(e ? e : EIO));
+    return RENDER_OK;
+}

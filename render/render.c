@@ -1,0 +1,449 @@
+/* render.c - the image loop: tiles handed out from an atomic counter to N pthreads, each
+ * with its own tracer (kernel scratch, counters); pixel sampling without anti-aliasing (one
+ * ray through the centre, as POV-Ray's -A), with N x N jittered supersampling, or adaptive
+ * (centres first, then N x N more where neighbours differ).  Every sample depends only on
+ * its pixel, so the image is the same for any thread count.  The driver's progress callback
+ * is called from the calling thread while workers trace. */
+#include "render_int.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+typedef struct Job Job;
+
+typedef struct Worker {
+    Job *job;
+    Tracer t;
+    CsgMem mem;                 /* this thread's own counter: CsgMem is not thread-safe */
+    atomic_uint_fast64_t rays;  /* published after each tile, for the progress line */
+    pthread_t th;
+} Worker;
+
+struct Job {
+    const Setup *s;
+    const RenderOptions *o;
+    RenderImage *img;
+    int pass;                   /* 0: every pixel; 1: adaptive refinement */
+    double *first;              /* pass 1 reads the pass-0 colours from here */
+    int tiles_x, ntiles;
+    atomic_uint next;           /* the next tile to hand out */
+    atomic_uint_fast64_t done;  /* pixels finished, over all passes */
+    uint64_t total;
+    Worker *w;
+    int nw;
+    pthread_mutex_t lock;
+    pthread_cond_t cond;
+    int finished;
+};
+
+void render_options_init(RenderOptions *o)
+{
+    memset(o, 0, sizeof *o);
+    o->width = 800;
+    o->height = 600;
+    o->aa = RENDER_AA_OFF;
+    o->aa_n = RENDER_AA_N_DEFAULT;
+    o->aa_threshold = RENDER_AA_THRESHOLD_DEFAULT;
+    o->max_trace_level = RENDER_TRACE_LEVEL_DEFAULT;
+    o->adc_bailout = RENDER_ADC_BAILOUT;
+}
+
+int render_options_check(const RenderOptions *o, RenderDiag *d)
+{
+    if (o->width < 1 || o->height < 1 || o->width > RENDER_MAX_SIDE ||
+        o->height > RENDER_MAX_SIDE)
+        return rdiag_error(d, RENDER_EX_USAGE, "image size %dx%d: each side must be 1 to %d "
+                           "pixels", o->width, o->height, RENDER_MAX_SIDE);
+    if ((uint64_t)o->width * (uint64_t)o->height > RENDER_MAX_PIXELS)
+        return rdiag_error(d, RENDER_EX_USAGE, "image size %dx%d: more than %llu pixels",
+                           o->width, o->height, (unsigned long long)RENDER_MAX_PIXELS);
+    if (o->threads < 0 || o->threads > 1024)
+        return rdiag_error(d, RENDER_EX_USAGE, "%d threads: give 1 to 1024 (0: every core)",
+                           o->threads);
+    if (o->aa != RENDER_AA_OFF && (o->aa_n < 2 || o->aa_n > RENDER_AA_N_MAX))
+        return rdiag_error(d, RENDER_EX_USAGE, "anti-aliasing with %d samples per side: give "
+                           "2 to %d", o->aa_n, RENDER_AA_N_MAX);
+    if (!(o->aa_threshold >= 0) || !isfinite(o->aa_threshold))
+        return rdiag_error(d, RENDER_EX_USAGE, "the anti-aliasing threshold must be a "
+                           "number >= 0");
+    if (o->max_trace_level < 1 || o->max_trace_level > RENDER_TRACE_LEVEL_MAX)
+        return rdiag_error(d, RENDER_EX_USAGE, "max trace level %d: give 1 to %d",
+                           o->max_trace_level, RENDER_TRACE_LEVEL_MAX);
+    if (!(o->adc_bailout >= 0) || !isfinite(o->adc_bailout))
+        return rdiag_error(d, RENDER_EX_USAGE, "adc bailout must be a number >= 0");
+    return RENDER_OK;
+}
+
+static double now(clockid_t id)
+{
+    struct timespec ts;
+    clock_gettime(id, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* ---- sampling -------------------------------------------------------------------------- */
+
+/* A fixed hash (splitmix64's finaliser) of a sample's identity: jitter is a function of the
+ * pixel and the sample alone, never of a generator's state, so threads cannot change it. */
+static double jitter(uint64_t key)
+{
+    uint64_t z = key + 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (double)(z >> 11) * 0x1p-53;
+}
+
+/* One camera ray through image position (x, y) in pixels from the top-left corner. */
+static void sample_at(Worker *w, double x, double y, Sample *out)
+{
+    const Setup *s = w->job->s;
+    CsgRay r;
+    render_camera_ray(s->cam, x / s->width - 0.5, 0.5 - y / s->height, &r);
+    trace_camera_ray(&w->t, &r, out);
+}
+
+/* The sum of n x n jittered samples of pixel (i, j) into sum; aux from the cell holding the
+ * centre. */
+static void sample_grid(Worker *w, int i, int j, double sum[3], Sample *aux)
+{
+    int n = w->job->o->aa_n;
+    uint64_t base = ((uint64_t)(uint32_t)j << 32 | (uint32_t)i) * 1024u;
+    for (int b = 0; b < n; b++)
+        for (int a = 0; a < n; a++) {
+            uint64_t key = (base + (uint64_t)(b * n + a)) * 2u;
+            Sample sm;
+            sample_at(w, i + (a + jitter(key)) / n, j + (b + jitter(key + 1)) / n, &sm);
+            for (int k = 0; k < 3; k++)
+                sum[k] += sm.rgb[k];
+            if (a == n / 2 && b == n / 2)
+                *aux = sm;
+        }
+}
+
+static void store(RenderImage *img, size_t at, const Sample *sm, const double rgb[3])
+{
+    memcpy(img->rgb + 3 * at, rgb, 3 * sizeof *rgb);
+    if (img->depth)
+        img->depth[at] = (float)sm->depth;
+    if (img->normal)
+        for (int k = 0; k < 3; k++)
+            img->normal[3 * at + k] = (float)sm->normal[k];
+    if (img->id)
+        img->id[at] = sm->id;
+}
+
+static void pixel_first(Worker *w, int i, int j)
+{
+    const Job *jb = w->job;
+    size_t at = (size_t)j * (size_t)jb->s->width + (size_t)i;
+    Sample sm;
+    if (jb->o->aa == RENDER_AA_GRID) {
+        double sum[3] = {0, 0, 0};
+        sample_grid(w, i, j, sum, &sm);
+        double nn = (double)jb->o->aa_n * jb->o->aa_n;
+        for (int k = 0; k < 3; k++)
+            sum[k] /= nn;
+        store(jb->img, at, &sm, sum);
+        return;
+    }
+    sample_at(w, i + 0.5, j + 0.5, &sm);
+    store(jb->img, at, &sm, sm.rgb);
+}
+
+/* A channel as it will be seen, 0..1, for comparing neighbours. */
+static double seen(double v)
+{
+    return render_encode_srgb(v) / 255.0;
+}
+
+static bool differs(const double *a, const double *b, double threshold)
+{
+    double s = 0;
+    for (int k = 0; k < 3; k++)
+        s += fabs(seen(a[k]) - seen(b[k]));
+    return s > threshold;
+}
+
+/* Adaptive refinement: a pixel that differs from a 4-neighbour (in the pass-0 colours) gets
+ * n x n jittered samples, averaged with its centre sample. */
+static void pixel_refine(Worker *w, int i, int j)
+{
+    const Job *jb = w->job;
+    int W = jb->s->width, H = jb->s->height;
+    size_t at = (size_t)j * (size_t)W + (size_t)i;
+    const double *c = jb->first + 3 * at;
+    double th = jb->o->aa_threshold;
+    bool edge = (i > 0 && differs(c, c - 3, th)) || (i + 1 < W && differs(c, c + 3, th)) ||
+                (j > 0 && differs(c, c - 3 * (size_t)W, th)) ||
+                (j + 1 < H && differs(c, c + 3 * (size_t)W, th));
+    if (!edge)
+        return;
+    double sum[3] = {c[0], c[1], c[2]};
+    Sample aux;
+    sample_grid(w, i, j, sum, &aux);
+    double nn = (double)jb->o->aa_n * jb->o->aa_n + 1.0;
+    for (int k = 0; k < 3; k++)
+        jb->img->rgb[3 * at + k] = sum[k] / nn;
+}
+
+/* ---- tiles and threads ----------------------------------------------------------------- */
+
+static void do_tile(Worker *w, int k)
+{
+    Job *jb = w->job;
+    int x0 = (k % jb->tiles_x) * RENDER_TILE, y0 = (k / jb->tiles_x) * RENDER_TILE;
+    int x1 = x0 + RENDER_TILE < jb->s->width ? x0 + RENDER_TILE : jb->s->width;
+    int y1 = y0 + RENDER_TILE < jb->s->height ? y0 + RENDER_TILE : jb->s->height;
+    for (int j = y0; j < y1; j++)
+        for (int i = x0; i < x1; i++) {
+            if (jb->pass == 0)
+                pixel_first(w, i, j);
+            else
+                pixel_refine(w, i, j);
+        }
+    const Tracer *t = &w->t;
+    atomic_store_explicit(&w->rays, t->camera_rays + t->shadow_rays + t->reflected_rays,
+                          memory_order_relaxed);
+    atomic_fetch_add_explicit(&jb->done, (uint64_t)(x1 - x0) * (uint64_t)(y1 - y0),
+                              memory_order_relaxed);
+}
+
+static void *work(void *arg)
+{
+    Worker *w = arg;
+    Job *jb = w->job;
+    for (;;) {
+        unsigned k = atomic_fetch_add_explicit(&jb->next, 1u, memory_order_relaxed);
+        if (k >= (unsigned)jb->ntiles)
+            break;
+        do_tile(w, (int)k);
+    }
+    pthread_mutex_lock(&jb->lock);
+    jb->finished++;
+    pthread_cond_signal(&jb->cond);
+    pthread_mutex_unlock(&jb->lock);
+    return NULL;
+}
+
+static void report(Job *jb, double t0)
+{
+    if (!jb->o->progress)
+        return;
+    RenderProgress p;
+    p.done = atomic_load_explicit(&jb->done, memory_order_relaxed);
+    p.total = jb->total;
+    p.rays = 0;
+    for (int i = 0; i < jb->nw; i++)
+        p.rays += atomic_load_explicit(&jb->w[i].rays, memory_order_relaxed);
+    p.seconds = now(CLOCK_MONOTONIC) - t0;
+    jb->o->progress(jb->o->progress_ctx, &p);
+}
+
+/* Runs one pass over every tile on the workers; the calling thread waits, reporting
+ * progress.  A thread that cannot be started leaves its share to the others. */
+static void run_pass(Job *jb, double t0)
+{
+    atomic_store(&jb->next, 0u);
+    jb->finished = 0;
+    int started = 0;
+    bool ok[1024];
+    for (int i = 0; i < jb->nw; i++) {
+        ok[i] = pthread_create(&jb->w[i].th, NULL, work, &jb->w[i]) == 0;
+        started += ok[i];
+    }
+    if (started == 0) {  /* no threads at all: trace here */
+        work(&jb->w[0]);
+        return;
+    }
+    pthread_mutex_lock(&jb->lock);
+    while (jb->finished < started) {
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        long ns = ts.tv_nsec + (long)(RENDER_PROGRESS_PERIOD * 1e9);
+        ts.tv_sec += ns / 1000000000L;
+        ts.tv_nsec = ns % 1000000000L;
+        if (pthread_cond_timedwait(&jb->cond, &jb->lock, &ts) == ETIMEDOUT) {
+            pthread_mutex_unlock(&jb->lock);
+            report(jb, t0);
+            pthread_mutex_lock(&jb->lock);
+        }
+    }
+    pthread_mutex_unlock(&jb->lock);
+    for (int i = 0; i < jb->nw; i++)
+        if (ok[i])
+            pthread_join(jb->w[i].th, NULL);
+}
+
+/* ---- the image ------------------------------------------------------------------------- */
+
+void render_image_fini(RenderImage *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height;
+    csg_mem_free(img->mem, img->rgb, 3 * n * sizeof *img->rgb);
+    csg_mem_free(img->mem, img->depth, n * sizeof *img->depth);
+    csg_mem_free(img->mem, img->normal, 3 * n * sizeof *img->normal);
+    csg_mem_free(img->mem, img->id, n * sizeof *img->id);
+    memset(img, 0, sizeof *img);
+}
+
+static int image_alloc(RenderImage *img, const RenderOptions *o)
+{
+    memset(img, 0, sizeof *img);
+    img->width = o->width;
+    img->height = o->height;
+    img->mem = o->mem;
+    size_t n = (size_t)o->width * (size_t)o->height;
+    img->rgb = csg_mem_realloc(o->mem, NULL, 0, 3 * n * sizeof *img->rgb);
+    bool ok = img->rgb != NULL;
+    if (ok && o->depth)
+        ok = (img->depth = csg_mem_realloc(o->mem, NULL, 0, n * sizeof *img->depth)) != NULL;
+    if (ok && o->normals)
+        ok = (img->normal = csg_mem_realloc(o->mem, NULL, 0, 3 * n * sizeof *img->normal));
+    if (ok && o->ids)
+        ok = (img->id = csg_mem_realloc(o->mem, NULL, 0, n * sizeof *img->id)) != NULL;
+    if (!ok) {
+        render_image_fini(img);
+        return -1;
+    }
+    return 0;
+}
+
+static int thread_count(const RenderOptions *o, int ntiles)
+{
+    long n = o->threads;
+    if (n <= 0) {
+        n = sysconf(_SC_NPROCESSORS_ONLN);
+        if (n < 1)
+            n = 1;
+    }
+    if (n > 1024)
+        n = 1024;
+    if (n > ntiles)
+        n = ntiles;
+    return (int)n;
+}
+
+/* Warnings about a scene that renders but may not show what was meant. */
+static void check_scene(const Setup *s, const CsgWorld *w, RenderDiag *d)
+{
+    CsgBox b = csg_world_bounds(w);
+    if (b.lo[0] > b.hi[0] || b.lo[1] > b.hi[1] || b.lo[2] > b.hi[2]) {
+        rdiag_warn(d, "the scene has no solids: the image shows only the background");
+        return;
+    }
+    if (csg_world_inside(w, s->cam->location))
+        rdiag_warn(d, "the camera is inside a solid: the image shows the solid from within");
+    for (size_t i = 0; i < s->nlights; i++) {
+        const Light *l = &s->lights[i];
+        if (!l->parallel && !l->shadowless && csg_world_inside(w, l->pos))
+            rdiag_warn(d, "light %zu at [%g, %g, %g] is inside a solid: it casts light only "
+                       "inside it", i + 1, l->pos[0], l->pos[1], l->pos[2]);
+    }
+}
+
+static void sum_stats(const Job *jb, RenderStats *st)
+{
+    memset(st, 0, sizeof *st);
+    st->width = jb->s->width;
+    st->height = jb->s->height;
+    st->threads = jb->nw;
+    st->pixels = (uint64_t)st->width * (uint64_t)st->height;
+    for (int i = 0; i < jb->nw; i++) {
+        const Tracer *t = &jb->w[i].t;
+        st->camera_rays += t->camera_rays;
+        st->reflected_rays += t->reflected_rays;
+        st->shadow_rays += t->shadow_rays;
+        st->shadow_blocked += t->shadow_blocked;
+        st->kernel.rays += t->kst.rays;
+        st->kernel.box_tests += t->kst.box_tests;
+        st->kernel.prim_tests += t->kst.prim_tests;
+        st->kernel.csg_evals += t->kst.csg_evals;
+    }
+    st->samples = st->camera_rays;
+}
+
+static void trace_all(Job *jb, RenderStats *st)
+{
+    double t0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+    size_t n = (size_t)jb->s->width * (size_t)jb->s->height;
+    jb->pass = 0;
+    run_pass(jb, t0);
+    if (jb->o->aa == RENDER_AA_ADAPTIVE && jb->first) {
+        memcpy(jb->first, jb->img->rgb, 3 * n * sizeof *jb->first);
+        jb->pass = 1;
+        run_pass(jb, t0);
+    }
+    report(jb, t0);
+    sum_stats(jb, st);
+    st->trace_seconds = now(CLOCK_MONOTONIC) - t0;
+    st->cpu_seconds = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+}
+
+int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
+                 const RenderOptions *o, RenderImage *out, RenderStats *stats, RenderDiag *d)
+{
+    memset(out, 0, sizeof *out);
+    int rc = render_options_check(o, d);
+    if (rc)
+        return rc;
+    size_t nl = s->nlights > 2 ? s->nlights : 2;
+    Light *lights = csg_mem_realloc(o->mem, NULL, 0, nl * sizeof *lights);
+    if (!lights)
+        return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory setting up the lights");
+    Setup su;
+    setup_scene(s, w, c, lights, &su);
+    su.max_level = o->max_trace_level;
+    su.adc = o->adc_bailout;
+    su.width = o->width;
+    su.height = o->height;
+    su.want_aux = o->depth || o->normals || o->ids;
+    check_scene(&su, w, d);
+    Job jb;
+    memset(&jb, 0, sizeof jb);
+    jb.s = &su;
+    jb.o = o;
+    jb.img = out;
+    jb.tiles_x = (o->width + RENDER_TILE - 1) / RENDER_TILE;
+    jb.ntiles = jb.tiles_x * ((o->height + RENDER_TILE - 1) / RENDER_TILE);
+    jb.nw = thread_count(o, jb.ntiles);
+    size_t n = (size_t)o->width * (size_t)o->height;
+    jb.total = (uint64_t)n * (o->aa == RENDER_AA_ADAPTIVE ? 2u : 1u);
+    jb.w = csg_mem_realloc(o->mem, NULL, 0, (size_t)jb.nw * sizeof *jb.w);
+    if (o->aa == RENDER_AA_ADAPTIVE)
+        jb.first = csg_mem_realloc(o->mem, NULL, 0, 3 * n * sizeof *jb.first);
+    if (!jb.w || (o->aa == RENDER_AA_ADAPTIVE && !jb.first) || image_alloc(out, o)) {
+        csg_mem_free(o->mem, jb.w, (size_t)jb.nw * sizeof *jb.w);
+        csg_mem_free(o->mem, jb.first, 3 * n * sizeof *jb.first);
+        csg_mem_free(o->mem, lights, nl * sizeof *lights);
+        return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory for a %dx%d image",
+                           o->width, o->height);
+    }
+    memset(jb.w, 0, (size_t)jb.nw * sizeof *jb.w);
+    for (int i = 0; i < jb.nw; i++) {
+        jb.w[i].job = &jb;
+        jb.w[i].t.s = &su;
+        csg_scratch_init(&jb.w[i].t.scratch, &jb.w[i].mem);
+        atomic_init(&jb.w[i].rays, 0);
+    }
+    atomic_init(&jb.next, 0u);
+    atomic_init(&jb.done, 0);
+    pthread_mutex_init(&jb.lock, NULL);
+    pthread_cond_init(&jb.cond, NULL);
+    RenderStats st;
+    trace_all(&jb, &st);
+    if (stats)
+        *stats = st;
+    pthread_cond_destroy(&jb.cond);
+    pthread_mutex_destroy(&jb.lock);
+    for (int i = 0; i < jb.nw; i++)
+        csg_scratch_fini(&jb.w[i].t.scratch);
+    csg_mem_free(o->mem, jb.w, (size_t)jb.nw * sizeof *jb.w);
+    csg_mem_free(o->mem, jb.first, 3 * n * sizeof *jb.first);
+    csg_mem_free(o->mem, lights, nl * sizeof *lights);
+    return RENDER_OK;
+}

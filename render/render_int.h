@@ -1,0 +1,136 @@
+/* render_int.h - private to render/: vector helpers, the resolved scene every ray reads
+ * (lights, scheme, finish defaults), the per-thread tracer, and the functions the files of
+ * render/ share.  Public declarations are in render.h. */
+#ifndef QCSG_RENDER_INT_H
+#define QCSG_RENDER_INT_H
+
+#include "render.h"
+#include "render_tol.h"
+
+#include <math.h>
+
+/* ---- small vectors (world units; double, as POV-Ray's geometry) -------------------------- */
+
+static inline double v3_dot(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+static inline double v3_len(const double a[3])
+{
+    return sqrt(v3_dot(a, a));
+}
+static inline void v3_sub(const double a[3], const double b[3], double out[3])
+{
+    out[0] = a[0] - b[0];
+    out[1] = a[1] - b[1];
+    out[2] = a[2] - b[2];
+}
+static inline void v3_scale(const double a[3], double k, double out[3])
+{
+    out[0] = a[0] * k;
+    out[1] = a[1] * k;
+    out[2] = a[2] * k;
+}
+/* out may alias a or b. */
+static inline void v3_cross(const double a[3], const double b[3], double out[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1];
+    double y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+/* Unit vector along a, dividing by the length as POV-Ray's VNormalize does; a zero vector
+ * stays zero.  out may alias a. */
+static inline void v3_norm(const double a[3], double out[3])
+{
+    double l = v3_len(a);
+    if (l > 0) {
+        out[0] = a[0] / l;
+        out[1] = a[1] / l;
+        out[2] = a[2] / l;
+    } else {
+        out[0] = out[1] = out[2] = 0.0;
+    }
+}
+
+/* A value as POV-Ray stores finish terms and colours: single precision. */
+static inline double as_float(double x)
+{
+    return (double)(float)x;
+}
+
+/* ---- diagnostics (diag.c) ------------------------------------------------------------------ */
+
+/* Sends a formatted error to d and returns code. */
+int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+void rdiag_warn(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- the resolved scene ---------------------------------------------------------------------- */
+
+/* A finish with every term present (POV-Ray's or the scheme's defaults filled in), each
+ * already rounded to single precision as POV-Ray stores it. */
+typedef struct Finish {
+    double ambient, diffuse, brilliance, phong, phong_size, specular;
+    double roughness_exp;   /* 1/roughness, the exponent of the specular term */
+    double metallic, reflection;
+} Finish;
+
+typedef struct Light {
+    bool parallel, shadowless;
+    double pos[3];          /* point light: its location */
+    double dir[3];          /* parallel light: unit vector towards the light */
+    double color[3];
+    double fade_distance, fade_power;
+} Light;
+
+/* Everything a ray needs, read-only while tracing (shared by every thread). */
+typedef struct Setup {
+    const CsgWorld *world;
+    const RenderCamera *cam;
+    const Light *lights;
+    size_t nlights;
+    double background[3];
+    double ambient_light[3];     /* POV-Ray's global ambient_light, rgb 1 */
+    double face[3], cut[3];      /* colours of surfaces without one (scheme), linear */
+    Finish finish;               /* terms a material leaves unset */
+    int max_level;
+    double adc;
+    int width, height;
+    bool want_aux;               /* keep depth, normal and id of the first hit */
+} Setup;
+
+/* One thread's state: kernel scratch and counters.  Nothing is allocated per ray. */
+typedef struct Tracer {
+    const Setup *s;
+    CsgScratch scratch;
+    CsgStats kst;
+    uint64_t camera_rays, reflected_rays, shadow_rays, shadow_blocked;
+} Tracer;
+
+/* What one camera sample sees. */
+typedef struct Sample {
+    double rgb[3];
+    double depth;            /* INFINITY on a miss */
+    double normal[3];
+    uint32_t id;
+} Sample;
+
+/* ---- functions shared inside render/ ------------------------------------------------------- */
+
+/* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
+void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
+
+/* scheme.c: the setup of scene s for rendering: lights (the scene's or the default set),
+ * background, scheme colours and finish.  lights must have room for max(s->nlights, 2). */
+void setup_scene(const CsgScene *s, const CsgWorld *w, const RenderCamera *c, Light *lights,
+                 Setup *out);
+/* The finish of a material, the setup's defaults filling unset terms. */
+void finish_of(const Setup *s, const CsgMaterial *m, Finish *out);
+
+/* trace.c: traces the camera ray r; fills out (aux fields only if the setup wants them). */
+void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out);
+
+#endif
