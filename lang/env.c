@@ -75,22 +75,40 @@ Binding *env_lookup(Env *e, const Atom *name)
 
 static Env *used_env(Lang *L, const UseRef *u);
 
+/* The function (or module) name defined in scope s itself, the last definition winning. */
+static const FuncDef *func_here(const Env *s, const Atom *name)
+{
+    for (size_t i = s->block ? s->block->nfuncs : 0; i-- > 0;)
+        if (s->block->funcs[i]->name == name)
+            return s->block->funcs[i];
+    return NULL;
+}
+
+static const ModDef *module_here(const Env *s, const Atom *name)
+{
+    for (size_t i = s->block ? s->block->nmods : 0; i-- > 0;)
+        if (s->block->mods[i]->name == name)
+            return s->block->mods[i];
+    return NULL;
+}
+
+/* Searches the lexical chain; at a file's top level, then the files it `use`s, the last
+ * use first.  use is not transitive: only a used file's own definitions are visible. */
 const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env)
 {
     for (Env *s = e; s; s = s->parent) {
-        if (s->block)
-            for (size_t i = s->block->nfuncs; i-- > 0;)
-                if (s->block->funcs[i]->name == name) {
-                    *def_env = s;
-                    return s->block->funcs[i];
-                }
-        if (s->file && s->block)
-            for (size_t u = s->block->nuses; u-- > 0;) {
-                Env *ue = used_env(L, &s->block->uses[u]);
-                const FuncDef *f = ue ? env_find_func(L, ue, name, def_env) : NULL;
-                if (f)
-                    return f;
+        const FuncDef *f = func_here(s, name);
+        if (f) {
+            *def_env = s;
+            return f;
+        }
+        for (size_t u = s->file && s->block ? s->block->nuses : 0; u-- > 0;) {
+            Env *ue = used_env(L, &s->block->uses[u]);
+            if (ue && (f = func_here(ue, name))) {
+                *def_env = ue;
+                return f;
             }
+        }
     }
     return NULL;
 }
@@ -98,19 +116,18 @@ const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env)
 const ModDef *env_find_module(Lang *L, Env *e, const Atom *name, Env **def_env)
 {
     for (Env *s = e; s; s = s->parent) {
-        if (s->block)
-            for (size_t i = s->block->nmods; i-- > 0;)
-                if (s->block->mods[i]->name == name) {
-                    *def_env = s;
-                    return s->block->mods[i];
-                }
-        if (s->file && s->block)
-            for (size_t u = s->block->nuses; u-- > 0;) {
-                Env *ue = used_env(L, &s->block->uses[u]);
-                const ModDef *m = ue ? env_find_module(L, ue, name, def_env) : NULL;
-                if (m)
-                    return m;
+        const ModDef *m = module_here(s, name);
+        if (m) {
+            *def_env = s;
+            return m;
+        }
+        for (size_t u = s->file && s->block ? s->block->nuses : 0; u-- > 0;) {
+            Env *ue = used_env(L, &s->block->uses[u]);
+            if (ue && (m = module_here(ue, name))) {
+                *def_env = ue;
+                return m;
             }
+        }
     }
     return NULL;
 }

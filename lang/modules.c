@@ -75,12 +75,22 @@ static double dyn_num(Env *env, const Atom *name, double def)
     return b && b->v.type == VAL_NUM ? b->v.u.n : def;
 }
 
-static CsgFrag frag(Lang *L, Env *env)
+/* $fn, $fa, $fs as OpenSCAD reads them for a primitive: a non-number is 0, and $fa and
+ * $fs below 0.01 are clamped to it with a warning ($fs checked first). */
+static CsgFrag frag(Lang *L, Env *env, Span sp)
 {
     CsgFrag f;
     f.fn = dyn_num(env, L->a->fn, 0.0);
-    f.fa = dyn_num(env, L->a->fa, 12.0);
-    f.fs = dyn_num(env, L->a->fs, 2.0);
+    f.fa = dyn_num(env, L->a->fa, 0.0);
+    f.fs = dyn_num(env, L->a->fs, 0.0);
+    if (f.fs < 0.01) {
+        warn(L, sp, "$fs too small - clamping to %f", 0.01);
+        f.fs = 0.01;
+    }
+    if (f.fa < 0.01) {
+        warn(L, sp, "$fa too small - clamping to %f", 0.01);
+        f.fa = 0.01;
+    }
     return f;
 }
 
@@ -166,7 +176,7 @@ static void m_sphere(Lang *L, const Inst *in, Env *env, NodeList *out)
     CsgNode *n = node_make(L, CSG_SPHERE, NULL, in->span);
     bool set;
     n->u.sphere.r = radius(L, &a, 0, 1, 1.0, in->span, &set);
-    n->u.sphere.frag = frag(L, a.dyn);
+    n->u.sphere.frag = frag(L, a.dyn, in->span);
     args_fini(L, &a);
     leaf(L, n, in, out);
 }
@@ -191,7 +201,7 @@ static void cylinder_like(Lang *L, const Inst *in, Env *env, NodeList *out, bool
     n->u.cylinder.r2 = r2;
     n->u.cylinder.center = a.given[3] && a.v[3].type == VAL_BOOL && a.v[3].u.b;
     n->u.cylinder.open = a.given[8] && val_truthy(a.v[8]);
-    n->u.cylinder.frag = frag(L, a.dyn);
+    n->u.cylinder.frag = frag(L, a.dyn, in->span);
     args_fini(L, &a);
     leaf(L, n, in, out);
 }
