@@ -91,9 +91,8 @@ check:
 	    SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" test
 
 demo: all
-	$(BUILD)/qcsg check examples/logo.scad
-	$(BUILD)/qcsg dump examples/logo.scad -o build/logo.csg
-	@echo "wrote build/logo.csg (the evaluated tree; images arrive with the renderer)"
+	$(BUILD)/qcsg render examples/logo.scad -o build/logo.png
+	@echo "wrote build/logo.png"
 
 bench: all
 	@bench/run.sh
