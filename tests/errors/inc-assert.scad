@@ -1,0 +1,2 @@
+// helper of include-runtime-error.scad
+assert(false, "from the include");

@@ -1,0 +1,2 @@
+// helper of include-chain.scad
+include <inc-chain-2.scad>

@@ -1,0 +1,2 @@
+// helper of include-chain.scad
+depth = ;

@@ -1,0 +1,2 @@
+// helper of include-cycle.scad
+include <inc-cycle-b.scad>

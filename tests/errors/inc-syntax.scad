@@ -1,0 +1,3 @@
+// helper of include-syntax-error.scad: ends inside a call
+x = 1;
+cube(

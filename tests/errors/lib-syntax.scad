@@ -1,0 +1,2 @@
+// helper of use-syntax-error.scad
+module libmod() { cube( }

@@ -1,0 +1,5 @@
+// Recursion inside an argument of echo().
+// expect-error: 4:34: Recursion detected calling function 'f'
+// expect-exit: 65
+function f(n) = n <= 0 ? 0 : 1 + f(n - 1);
+echo(str("deep: ", f(1e7)));

@@ -1,0 +1,4 @@
+// --strict on a clean script changes nothing.
+// args: --strict
+// expect-exit: 0
+cube(1);
