@@ -1,14 +1,18 @@
 /* dump.c - the evaluated scene tree in OpenSCAD's .csg format: one node per line, a tab per
- * level, numbers in OpenSCAD's 6-digit form, so `openscad` can read the file back.  qcsg's
+ * level, numbers as OpenSCAD writes them there, so `openscad` can read the file back.  qcsg's
  * extensions (quadrics, material) are written in qcsg's own syntax. */
 #include "lang.h"
 
+#include <limits.h>
 #include <stdio.h>
 
+/* Numbers are written in two ways, as OpenSCAD 2021.01 does: the parameters of primitives,
+ * colours and resize with C++ stream output at its default precision, that is printf's %g
+ * (1e+06, 1e-05, -0, -nan, ties to even), and matrices and polyhedron points in the echo
+ * format (lang_format_number: 1e+6, 0.00001). */
 static void num(FILE *f, double x)
 {
-    char b[40];
-    fputs(lang_format_number(x, b), f);
+    fprintf(f, "%g", x);
 }
 
 static void vec(FILE *f, const double *v, int n, const char *sep)
@@ -19,6 +23,16 @@ static void vec(FILE *f, const double *v, int n, const char *sep)
             fputs(sep, f);
         num(f, v[i]);
     }
+    fputc(']', f);
+}
+
+/* A vector in the echo format. */
+static void vec_echo(FILE *f, const double *v, int n)
+{
+    char b[40];
+    fputc('[', f);
+    for (int i = 0; i < n; i++)
+        fprintf(f, "%s%s", i ? ", " : "", lang_format_number(v[i], b));
     fputc(']', f);
 }
 
@@ -62,6 +76,12 @@ static void material(FILE *f, const CsgMaterial *m)
     fputc(')', f);
 }
 
+/* A convexity as OpenSCAD keeps it: an int. */
+static int convexity(double c)
+{
+    return c > -2147483649.0 && c < 2147483648.0 ? (int)c : INT_MIN;
+}
+
 static void head(FILE *f, const CsgNode *n)
 {
     switch (n->kind) {
@@ -70,7 +90,7 @@ static void head(FILE *f, const CsgNode *n)
         for (int i = 0; i < 4; i++) {
             if (i)
                 fputs(", ", f);
-            vec(f, n->u.matrix->m[i], 4, ", ");
+            vec_echo(f, n->u.matrix->m[i], 4);
         }
         fputs("])", f);
         break;
@@ -113,7 +133,7 @@ static void head(FILE *f, const CsgNode *n)
         for (size_t i = 0; i < n->u.poly.npoints; i++) {
             if (i)
                 fputs(", ", f);
-            vec(f, n->u.poly.points + 3 * i, 3, ", ");
+            vec_echo(f, n->u.poly.points + 3 * i, 3);
         }
         fputs("], faces = [", f);
         for (size_t i = 0; i < n->u.poly.nfaces; i++) {
@@ -125,9 +145,7 @@ static void head(FILE *f, const CsgNode *n)
                         (unsigned)n->u.poly.indices[k]);
             fputc(']', f);
         }
-        fputs("], convexity = ", f);
-        num(f, n->u.poly.convexity);
-        fputc(')', f);
+        fprintf(f, "], convexity = %d)", convexity(n->u.poly.convexity));
         break;
     case CSG_ELLIPSOID:
         fputs("ellipsoid(r = ", f);
@@ -188,10 +206,10 @@ static void dump_tree(FILE *f, const CsgNode *root)
         const CsgNode *n = it->n;
         size_t depth = top - 1;
         if (it->next == 0) {
+            if (n->flags & CSG_FLAG_BACKGROUND)  /* OpenSCAD's order: % before # */
+                fputc('%', f);
             if (n->flags & CSG_FLAG_HIGHLIGHT)
                 fputc('#', f);
-            if (n->flags & CSG_FLAG_BACKGROUND)
-                fputc('%', f);
             for (size_t i = 0; i < depth; i++)
                 fputc('\t', f);
             head(f, n);

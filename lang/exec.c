@@ -52,6 +52,58 @@ CsgNode *node_make(Lang *L, CsgKind k, NodeList *children, Span sp)
 
 static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out);
 
+/* ---- the root modifier -------------------------------------------------------------
+ * Nodes made by a `!` instantiation are tagged while the tree is built; once the main
+ * file is done, the root is chosen as OpenSCAD chooses it: depth first, a node before its
+ * children, the first tagged node wins.  A second tagged node stops the search of its
+ * level only (the enclosing levels go on), and the last such stop is the place OpenSCAD's
+ * warning names. */
+
+#define NODE_ROOT_TAG (1u << 31)  /* lang-private; cleared before the scene leaves lang */
+
+static void find_root(CsgNode *const *kids, size_t n, CsgNode **root, CsgNode **next)
+{
+    for (size_t i = 0; i < n; i++) {
+        CsgNode *v = kids[i];
+        if (v->flags & NODE_ROOT_TAG) {
+            if (*root) {
+                *next = v;
+                return;
+            }
+            *root = v;
+        }
+        find_root(v->children, v->count, root, next);
+    }
+}
+
+static void clear_root_tags(CsgNode *const *kids, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        kids[i]->flags &= ~(unsigned)NODE_ROOT_TAG;
+        clear_root_tags(kids[i]->children, kids[i]->count);
+    }
+}
+
+/* Chooses the root among the main file's finished tree; the root drops its own # and %,
+ * as OpenSCAD writes it. */
+static void choose_root(Lang *L, const Block *b, const NodeList *top)
+{
+    CsgNode *root = NULL, *next = NULL;
+    find_root(top->items, top->count, &root, &next);
+    clear_root_tags(top->items, top->count);
+    if (next) {
+        Span sp = {0};
+        sp.file = b->file;  /* a node keeps only its line: the main file's is assumed */
+        sp.line = next->line;
+        sp.col = 1;
+        warn(L, sp, "More than one Root Modifier (!)");
+    }
+    if (root) {
+        root->flags &= ~(unsigned)(CSG_FLAG_HIGHLIGHT | CSG_FLAG_BACKGROUND);
+        L->root_node = root;
+    }
+}
+
 void exec_block(Lang *L, const Block *b, Env *env, NodeList *out)
 {
     for (size_t i = 0; i < b->nassigns; i++) {
@@ -60,6 +112,8 @@ void exec_block(Lang *L, const Block *b, Env *env, NodeList *out)
     }
     for (size_t i = 0; i < b->ninsts; i++)
         exec_inst(L, b->insts[i], env, out);
+    if (env->file && env->parent == L->builtins && L->roots_seen)  /* the main file */
+        choose_root(L, b, out);
 }
 
 void exec_children(Lang *L, const Block *b, Env *env, NodeList *out)
@@ -378,15 +432,14 @@ static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out)
     }
     for (size_t i = 0; i < local.count; i++) {
         CsgNode *n = local.items[i];
+        bool root = in->modifiers & MOD_ROOT;
         if (in->modifiers & MOD_HIGHLIGHT)
             n->flags |= CSG_FLAG_HIGHLIGHT;
         if (in->modifiers & MOD_BACKGROUND)
             n->flags |= CSG_FLAG_BACKGROUND;
-        if (in->modifiers & MOD_ROOT) {
-            if (L->roots_seen++)
-                warn(L, in->span, "More than one Root Modifier (!)");
-            else
-                L->root_node = n;
+        if (root) {  /* the root is chosen when the whole tree is built */
+            n->flags |= NODE_ROOT_TAG;
+            L->roots_seen++;
         }
         nodes_push(L, out, n);
     }

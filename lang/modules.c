@@ -3,6 +3,7 @@
  * background.  Each reads its arguments OpenSCAD's way and appends scene nodes. */
 #include "interp.h"
 
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -19,7 +20,10 @@ typedef struct Args {
     Env *dyn;         /* the scope with the call's $-arguments bound */
 } Args;
 
-static void args_get(Lang *L, const Inst *in, Env *env, const char *const *names, Args *a)
+/* Matches the call's arguments to names: the first npos names take positional arguments
+ * in order, all of them named ones; $-arguments are bound in a->dyn. */
+static void args_get_pos(Lang *L, const Inst *in, Env *env, const char *const *names,
+                         size_t npos, Args *a)
 {
     memset(a->given, 0, sizeof a->given);
     for (int k = 0; k < MAX_PARAMS; k++)  /* parameters not given read as undef */
@@ -35,7 +39,7 @@ static void args_get(Lang *L, const Inst *in, Env *env, const char *const *names
         size_t k = np;
         if (!n) {
             k = pos++;
-            if (k >= np) {
+            if (k >= np || k >= npos) {
                 warn(L, in->span, "Too many unnamed arguments supplied");
                 continue;
             }
@@ -54,6 +58,12 @@ static void args_get(Lang *L, const Inst *in, Env *env, const char *const *names
         a->given[k] = true;
         a->sp[k] = a->call.spans[i];
     }
+}
+
+/* Every name takes positional arguments too. */
+static void args_get(Lang *L, const Inst *in, Env *env, const char *const *names, Args *a)
+{
+    args_get_pos(L, in, env, names, MAX_PARAMS, a);
 }
 
 static void args_fini(Lang *L, Args *a)
@@ -134,12 +144,12 @@ static void m_cube(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"size", "center", NULL};
     Args a;
-    args_get(L, in, env, names, &a);
+    args_get_pos(L, in, env, names, 2, &a);
     CsgNode *n = node_make(L, CSG_CUBE, NULL, in->span);
     n->u.cube.size[0] = n->u.cube.size[1] = n->u.cube.size[2] = 1.0;
     if (is_num(&a, 0)) {
         n->u.cube.size[0] = n->u.cube.size[1] = n->u.cube.size[2] = a.v[0].u.n;
-    } else if (a.given[0] && !val_to_vec3(a.v[0], n->u.cube.size, false)) {
+    } else if (a.v[0].type != VAL_UNDEF && !val_to_vec3(a.v[0], n->u.cube.size, false)) {
         char t[200];
         val_text(L, a.v[0], t, sizeof t);
         warn(L, in->span, "Unable to convert cube(size=%s, ...) parameter to a number or a "
@@ -150,55 +160,50 @@ static void m_cube(Lang *L, const Inst *in, Env *env, NodeList *out)
     leaf(L, n, in, out);
 }
 
-/* The diameter wins over the radius, with OpenSCAD's warning. */
-static double radius(Lang *L, const Args *a, int r, int d, double def, Span sp, bool *set)
+/* The radius from parameters r and d (at indices r, d of a): the diameter wins, with
+ * OpenSCAD's warning naming both.  *set tells whether either was a number. */
+static double radius(Lang *L, const Args *a, const char *const *names, int r, int d,
+                     double def, Span sp, bool *set)
 {
+    *set = is_num(a, d) || is_num(a, r);
     if (is_num(a, d)) {
         if (is_num(a, r))
             warn(L, sp, "Ignoring radius variable '%s' as diameter '%s' is defined too.",
-                 r == 0 ? "r" : r == 3 ? "r" : "r", "d");
-        *set = true;
+                 names[r], names[d]);
         return a->v[d].u.n / 2.0;
     }
-    if (is_num(a, r)) {
-        *set = true;
-        return a->v[r].u.n;
-    }
-    *set = false;
-    return def;
+    return is_num(a, r) ? a->v[r].u.n : def;
 }
 
 static void m_sphere(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"r", "d", NULL};
     Args a;
-    args_get(L, in, env, names, &a);
+    args_get_pos(L, in, env, names, 1, &a);
     CsgNode *n = node_make(L, CSG_SPHERE, NULL, in->span);
     bool set;
-    n->u.sphere.r = radius(L, &a, 0, 1, 1.0, in->span, &set);
+    n->u.sphere.r = radius(L, &a, names, 0, 1, 1.0, in->span, &set);
     n->u.sphere.frag = frag(L, a.dyn, in->span);
     args_fini(L, &a);
     leaf(L, n, in, out);
 }
 
+/* cylinder(h, r1, r2, center) and qcsg's cone (r2 = 0 by default): r or d set both ends,
+ * r1/d1 and r2/d2 override them, diameters win over radii; OpenSCAD's warnings. */
 static void cylinder_like(Lang *L, const Inst *in, Env *env, NodeList *out, bool cone)
 {
     static const char *const names[] = {"h", "r1", "r2", "center", "r", "d", "d1", "d2",
                                         "open", NULL};
     Args a;
-    args_get(L, in, env, names, &a);
+    args_get_pos(L, in, env, names, 4, &a);
     CsgNode *n = node_make(L, CSG_CYLINDER, NULL, in->span);
     n->u.cylinder.h = num_or(&a, 0, 1.0);
     bool rset, r1set, r2set;
-    double r = radius(L, &a, 4, 5, 1.0, in->span, &rset);
-    double r1 = is_num(&a, 6) ? a.v[6].u.n / 2.0 : num_or(&a, 1, r);
-    double r2 = is_num(&a, 7) ? a.v[7].u.n / 2.0 : num_or(&a, 2, cone ? 0.0 : r);
-    r1set = is_num(&a, 1) || is_num(&a, 6);
-    r2set = is_num(&a, 2) || is_num(&a, 7);
+    double r = radius(L, &a, names, 4, 5, 1.0, in->span, &rset);
+    n->u.cylinder.r1 = radius(L, &a, names, 1, 6, r, in->span, &r1set);
+    n->u.cylinder.r2 = radius(L, &a, names, 2, 7, cone ? 0.0 : r, in->span, &r2set);
     if (rset && (r1set || r2set))
         warn(L, in->span, "Cylinder parameters ambiguous");
-    n->u.cylinder.r1 = r1;
-    n->u.cylinder.r2 = r2;
     n->u.cylinder.center = a.given[3] && a.v[3].type == VAL_BOOL && a.v[3].u.b;
     n->u.cylinder.open = a.given[8] && val_truthy(a.v[8]);
     n->u.cylinder.frag = frag(L, a.dyn, in->span);
@@ -221,7 +226,7 @@ static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"points", "faces", "convexity", "triangles", NULL};
     Args a;
-    args_get(L, in, env, names, &a);
+    args_get_pos(L, in, env, names, 3, &a);
     CsgNode *n = node_make(L, CSG_POLYHEDRON, NULL, in->span);
     CsgArena *ar = &L->scene->arena;
     Value pts = a.v[0], faces = a.given[1] ? a.v[1] : a.v[3];
@@ -236,8 +241,10 @@ static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
             lang_oom(L, in->span);
         for (size_t i = 0; i < np; i++)
             if (!val_to_vec3(pts.u.v->items[i], p + 3 * i, false)) {
+                char t[200];
+                val_text(L, pts.u.v->items[i], t, sizeof t);
                 warn(L, a.sp[0], "Unable to convert points[%zu] = %s to a vec3 of numbers", i,
-                     "(value)");
+                     t);
                 memset(p + 3 * i, 0, 3 * sizeof *p);
             }
         n->u.poly.points = p;
@@ -282,7 +289,10 @@ static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
     leaf(L, n, in, out);
 }
 
-/* ---- transforms -------------------------------------------------------------------------- */
+/* ---- transforms --------------------------------------------------------------------------
+ * Each transform becomes one matrix node.  scale and rotate multiply their 3x3 part onto
+ * the identity as OpenSCAD's Eigen product does, so an infinite or nan entry spreads nan
+ * along its column (0 * inf is nan) exactly as in OpenSCAD's tree. */
 
 static void transform(Lang *L, const Inst *in, Env *env, const CsgMat4 *m, NodeList *out)
 {
@@ -298,6 +308,32 @@ static void transform(Lang *L, const Inst *in, Env *env, const CsgMat4 *m, NodeL
     nodes_push(L, out, n);
 }
 
+/* m = the identity with linear part I * lin, multiplied out in full. */
+static void linear_part(CsgMat4 *m, double lin[3][3])
+{
+    csg_mat4_identity(m);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            double s = 0.0;
+            for (int k = 0; k < 3; k++)
+                s += (i == k ? 1.0 : 0.0) * lin[k][j];
+            m->m[i][j] = s;
+        }
+}
+
+/* Warns "Unable to convert NAME(value) parameter to WHAT". */
+static void unconvertible(Lang *L, const Inst *in, Value v, const char *what)
+{
+    char t[200];
+    val_text(L, v, t, sizeof t);
+    warn(L, in->span, "Unable to convert %s(%s) parameter to %s", in->name->name, t, what);
+}
+
+static bool all_finite(const double v[3])
+{
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
 static void m_translate(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"v", NULL};
@@ -306,28 +342,80 @@ static void m_translate(Lang *L, const Inst *in, Env *env, NodeList *out)
     CsgMat4 m;
     csg_mat4_identity(&m);
     double v[3];
-    if (val_to_vec3(a.v[0], v, true)) {
+    if (val_to_vec3(a.v[0], v, true) && all_finite(v)) {
         m.m[0][3] = v[0];
         m.m[1][3] = v[1];
         m.m[2][3] = v[2];
-    } else if (a.given[0]) {
-        char t[200];
-        val_text(L, a.v[0], t, sizeof t);
-        warn(L, in->span, "Unable to convert translate(%s) parameter to a vec3 or vec2 of "
-             "numbers", t);
+    } else {
+        unconvertible(L, in, a.v[0], "a vec3 or vec2 of numbers");
     }
     args_fini(L, &a);
     transform(L, in, env, &m, out);
 }
 
-/* Rotation by angle deg about the unit axis (x, y, z); exact at multiples of 90 degrees. */
-static void axis_rotation(double deg, double x, double y, double z, CsgMat4 *m)
+/* Rotation by deg about the unit axis (x, y, z); exact at multiples of 90 degrees. */
+static void axis_rotation(double deg, double x, double y, double z, double r[3][3])
 {
     double c = deg_cos(deg), s = deg_sin(deg), t = 1.0 - c;
-    csg_mat4_identity(m);
-    m->m[0][0] = t * x * x + c;     m->m[0][1] = t * x * y - s * z; m->m[0][2] = t * x * z + s * y;
-    m->m[1][0] = t * x * y + s * z; m->m[1][1] = t * y * y + c;     m->m[1][2] = t * y * z - s * x;
-    m->m[2][0] = t * x * z - s * y; m->m[2][1] = t * y * z + s * x; m->m[2][2] = t * z * z + c;
+    r[0][0] = t * x * x + c;     r[0][1] = t * x * y - s * z; r[0][2] = t * x * z + s * y;
+    r[1][0] = t * x * y + s * z; r[1][1] = t * y * y + c;     r[1][2] = t * y * z - s * x;
+    r[2][0] = t * x * z - s * y; r[2][1] = t * y * z + s * x; r[2][2] = t * z * z + c;
+}
+
+/* The angles of rotate([ax, ay, az]), read as OpenSCAD reads them: from the last element
+ * to the first, an element that is not a number repeating the one after it (0 after the
+ * last).  Returns false (OpenSCAD warns) for a bad element, a non-finite angle or more
+ * than three elements; the angles are used all the same. */
+static bool rotation_angles(const Vec *v, double ang[3])
+{
+    bool ok = v->count <= 3;
+    double carry = 0.0;
+    ang[0] = ang[1] = ang[2] = 0.0;
+    for (size_t i = v->count < 3 ? v->count : 3; i-- > 0;) {
+        if (v->items[i].type == VAL_NUM)
+            carry = v->items[i].u.n;
+        else
+            ok = false;
+        ok = ok && isfinite(carry);
+        ang[i] = carry;
+    }
+    return ok;
+}
+
+/* Rz(az) * Ry(ay) * Rx(ax), written out. */
+static void euler_rotation(const double ang[3], double r[3][3])
+{
+    double sx = deg_sin(ang[0]), cx = deg_cos(ang[0]);
+    double sy = deg_sin(ang[1]), cy = deg_cos(ang[1]);
+    double sz = deg_sin(ang[2]), cz = deg_cos(ang[2]);
+    r[0][0] = cy * cz; r[0][1] = cz * sx * sy - cx * sz; r[0][2] = cx * cz * sy + sx * sz;
+    r[1][0] = cy * sz; r[1][1] = cx * cz + sx * sy * sz; r[1][2] = -cz * sx + cx * sy * sz;
+    r[2][0] = -sy;     r[2][1] = cy * sx;                r[2][2] = cx * cy;
+}
+
+/* rotate(a, v) with a number: about v (vec3 or vec2), or about z. */
+static bool axis_angle(Lang *L, const Inst *in, const Args *a, double r[3][3])
+{
+    double deg = a->v[0].u.n, ax[3] = {0, 0, 1};
+    if (!isfinite(deg)) {
+        char t[200];
+        val_text(L, a->v[0], t, sizeof t);
+        warn(L, in->span, "Problem converting rotate(a=%s) parameter", t);
+        return false;
+    }
+    if (a->given[1] && !val_to_vec3(a->v[1], ax, true)) {
+        char t[200];
+        val_text(L, a->v[1], t, sizeof t);
+        warn(L, in->span, "Problem converting rotate(..., v=%s) parameter", t);
+        ax[0] = ax[1] = 0.0;
+        ax[2] = 1.0;
+    }
+    double sq = ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2];
+    if (sq == 0.0)
+        return false;  /* no axis: the identity */
+    double len = sqrt(sq);
+    axis_rotation(deg, ax[0] / len, ax[1] / len, ax[2] / len, r);
+    return true;
 }
 
 static void m_rotate(Lang *L, const Inst *in, Env *env, NodeList *out)
@@ -337,33 +425,26 @@ static void m_rotate(Lang *L, const Inst *in, Env *env, NodeList *out)
     args_get(L, in, env, names, &a);
     CsgMat4 m;
     csg_mat4_identity(&m);
+    double r[3][3];
+    char t1[200], t2[200];
     if (a.v[0].type == VAL_VEC) {
+        val_text(L, a.v[0], t1, sizeof t1);
         if (a.given[1]) {
-            char t1[200], t2[200];
-            val_text(L, a.v[0], t1, sizeof t1);
             val_text(L, a.v[1], t2, sizeof t2);
             warn(L, in->span, "When parameter a is supplied as vector, v is ignored "
                  "rotate(a=%s, v=%s)", t1, t2);
         }
-        double ang[3] = {0, 0, 0};
-        const Vec *v = a.v[0].u.v;
-        for (size_t i = 0; i < 3 && i < v->count; i++)
-            ang[i] = v->items[i].type == VAL_NUM ? v->items[i].u.n : 0.0;
-        CsgMat4 rx, ry, rz;
-        axis_rotation(ang[0], 1, 0, 0, &rx);
-        axis_rotation(ang[1], 0, 1, 0, &ry);
-        axis_rotation(ang[2], 0, 0, 1, &rz);
-        csg_mat4_mul(&ry, &rx, &m);
-        csg_mat4_mul(&rz, &m, &m);
-    } else if (is_num(&a, 0)) {
-        double ax[3] = {0, 0, 1};
-        if (a.given[1] && val_to_vec3(a.v[1], ax, false)) {
-            double len = sqrt(ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]);
-            if (len > 0 && isfinite(len))
-                axis_rotation(a.v[0].u.n, ax[0] / len, ax[1] / len, ax[2] / len, &m);
-        } else {
-            axis_rotation(a.v[0].u.n, 0, 0, 1, &m);
-        }
+        double ang[3];
+        if (!rotation_angles(a.v[0].u.v, ang))
+            warn(L, in->span, "Problem converting rotate(a=%s) parameter", t1);
+        euler_rotation(ang, r);
+        linear_part(&m, r);
+    } else if (a.v[0].type == VAL_NUM) {
+        if (axis_angle(L, in, &a, r))
+            linear_part(&m, r);
+    } else {
+        val_text(L, a.v[0], t1, sizeof t1);
+        warn(L, in->span, "Problem converting rotate(a=%s) parameter", t1);
     }
     args_fini(L, &a);
     transform(L, in, env, &m, out);
@@ -374,26 +455,25 @@ static void m_scale(Lang *L, const Inst *in, Env *env, NodeList *out)
     static const char *const names[] = {"v", NULL};
     Args a;
     args_get(L, in, env, names, &a);
-    CsgMat4 m;
-    csg_mat4_identity(&m);
     double v[3] = {1, 1, 1};
     if (is_num(&a, 0)) {
         v[0] = v[1] = v[2] = a.v[0].u.n;
     } else if (val_to_vec3(a.v[0], v, true)) {
         if (a.v[0].u.v->count == 2)
             v[2] = 1.0;
-    } else if (a.given[0]) {
-        char t[200];
-        val_text(L, a.v[0], t, sizeof t);
-        warn(L, in->span, "Unable to convert scale(%s) parameter to a number, a vec3 or vec2 "
-             "of numbers or a number", t);
+    } else {
+        unconvertible(L, in, a.v[0], "a number, a vec3 or vec2 of numbers or a number");
+        v[0] = v[1] = v[2] = 1.0;
     }
-    for (int i = 0; i < 3; i++)
-        m.m[i][i] = v[i];
+    double d[3][3] = {{v[0], 0, 0}, {0, v[1], 0}, {0, 0, v[2]}};
+    CsgMat4 m;
+    linear_part(&m, d);
     args_fini(L, &a);
     transform(L, in, env, &m, out);
 }
 
+/* mirror(n): I - 2 n n^T / |n|^2; [0, 0, 0] is the identity, and a bad n mirrors in x, as
+ * OpenSCAD's default [1, 0, 0] does. */
 static void m_mirror(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"v", NULL};
@@ -402,22 +482,23 @@ static void m_mirror(Lang *L, const Inst *in, Env *env, NodeList *out)
     CsgMat4 m;
     csg_mat4_identity(&m);
     double v[3];
-    if (val_to_vec3(a.v[0], v, true)) {
+    if (!val_to_vec3(a.v[0], v, true)) {
+        unconvertible(L, in, a.v[0], "a vec3 or vec2 of numbers");
+        v[0] = 1.0;
+        v[1] = v[2] = 0.0;
+    }
+    if (v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0) {
         double l2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        if (l2 > 0 && isfinite(l2))
-            for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++)
-                    m.m[i][j] = (i == j) - 2.0 * v[i] * v[j] / l2;
-    } else if (a.given[0]) {
-        char t[200];
-        val_text(L, a.v[0], t, sizeof t);
-        warn(L, in->span, "Unable to convert mirror(%s) parameter to a vec3 or vec2 of "
-             "numbers", t);
+        for (int i = 0; i < 3; i++)  /* set directly: OpenSCAD does not multiply here */
+            for (int j = 0; j < 3; j++)
+                m.m[i][j] = (i == j) - 2.0 * v[i] * v[j] / l2;
     }
     args_fini(L, &a);
     transform(L, in, env, &m, out);
 }
 
+/* multmatrix(m): rows of up to four numbers, missing entries from the identity; a bottom
+ * right entry other than 1 divides the whole matrix (even 0 or nan, as in OpenSCAD). */
 static void m_multmatrix(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"m", NULL};
@@ -436,27 +517,27 @@ static void m_multmatrix(Lang *L, const Inst *in, Env *env, NodeList *out)
                     m.m[i][j] = r->items[j].u.n;
         }
         double w = m.m[3][3];
-        if (w != 1.0 && w != 0.0 && isfinite(w))
+        if (w != 1.0)
             for (int i = 0; i < 4; i++)
                 for (int j = 0; j < 4; j++)
                     m.m[i][j] /= w;
-    } else if (a.given[0]) {
-        warn(L, in->span, "Unable to convert multmatrix(m) parameter to a 4x4 or 3x4 matrix");
     }
     args_fini(L, &a);
     transform(L, in, env, &m, out);
 }
 
+/* resize(newsize, auto): newsize is read element by element (a non-number is 0, anything
+ * but a vector gives [0, 0, 0]); auto is a bool for every axis or a vector of truths. */
 static void m_resize(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"newsize", "auto", "convexity", NULL};
     Args a;
     args_get(L, in, env, names, &a);
     double size[3] = {0, 0, 0}, au[3] = {0, 0, 0};
-    if (is_num(&a, 0))
-        size[0] = size[1] = size[2] = a.v[0].u.n;
-    else if (!val_to_vec3(a.v[0], size, true) && a.given[0])
-        warn(L, in->span, "Unable to convert resize(newsize) parameter to a vec3 of numbers");
+    if (a.v[0].type == VAL_VEC)
+        for (size_t i = 0; i < 3 && i < a.v[0].u.v->count; i++)
+            if (a.v[0].u.v->items[i].type == VAL_NUM)
+                size[i] = a.v[0].u.v->items[i].u.n;
     if (a.v[1].type == VAL_BOOL) {
         au[0] = au[1] = au[2] = a.v[1].u.b;
     } else if (a.v[1].type == VAL_VEC) {
@@ -490,25 +571,22 @@ static void material_node(Lang *L, const Inst *in, Env *env, const CsgMaterial *
     nodes_push(L, out, n);
 }
 
-/* Reads a colour argument (vector or string) into rgba; warns as OpenSCAD does. */
+/* Reads a colour argument (vector or string) into rgba; warns as OpenSCAD does.  A vector
+ * fills [1, 1, 1, 1] from its first four elements, a non-number reading as 0; a number
+ * outside 0...1 is reported as the single-precision float OpenSCAD keeps, to one decimal.
+ * Returns false for a value that is neither. */
 static bool color_arg(Lang *L, Value c, Span sp, double rgba[4])
 {
     if (c.type == VAL_VEC) {
         const Vec *v = c.u.v;
-        if (v->count < 3 || v->count > 4)
-            return false;
-        for (size_t i = 0; i < v->count; i++) {
-            if (v->items[i].type != VAL_NUM)
-                return false;
-            double x = v->items[i].u.n;
-            rgba[i] = x;
-            if (!(x >= 0.0 && x <= 1.0)) {
-                char t[40];
-                lang_format_number(x, t);
-                warn(L, sp, "color() expects numbers between 0.0 and 1.0. Value of %s%s is "
-                     "out of range", t, strchr(t, '.') || strchr(t, 'e') || strchr(t, 'n')
-                     ? "" : ".0");
-            }
+        rgba[0] = rgba[1] = rgba[2] = rgba[3] = 1.0;
+        for (size_t i = 0; i < v->count && i < 4; i++) {
+            Value e = v->items[i];
+            double x = e.type == VAL_NUM ? e.u.n : 0.0;
+            rgba[i] = (double)(float)x;  /* OpenSCAD keeps colours as floats: 1e100 is inf */
+            if (x < 0.0 || x > 1.0)
+                warn(L, sp, "color() expects numbers between 0.0 and 1.0. Value of %.1f is "
+                     "out of range", (double)(float)x);
         }
         return true;
     }
@@ -539,7 +617,7 @@ static void m_color(Lang *L, const Inst *in, Env *env, NodeList *out)
         mat.color[3] = 1.0;
     }
     if (is_num(&a, 1))
-        mat.color[3] = a.v[1].u.n;
+        mat.color[3] = (double)(float)a.v[1].u.n;
     args_fini(L, &a);
     material_node(L, in, env, &mat, out);
 }
@@ -585,12 +663,10 @@ static void m_material(Lang *L, const Inst *in, Env *env, NodeList *out)
 
 /* ---- booleans ---------------------------------------------------------------------------- */
 
+/* union, difference, intersection, group: OpenSCAD does not even evaluate their
+ * arguments. */
 static void op_node(Lang *L, const Inst *in, Env *env, CsgKind k, NodeList *out)
 {
-    Args a;
-    static const char *const none[] = {"convexity", NULL};
-    args_get(L, in, env, none, &a);
-    args_fini(L, &a);
     NodeList kids = {0};
     exec_children(L, in->children, env, &kids);
     nodes_push(L, out, node_make(L, k, &kids, in->span));
@@ -618,9 +694,25 @@ static void labelled(Lang *L, const Inst *in, Env *env, NodeList *out, const cha
     op_node(L, in, env, CSG_GROUP, out);
     out->items[out->count - 1]->u.label = label;
 }
+/* render(convexity = 1): a group that keeps its label, convexity an int as in OpenSCAD. */
 static void m_render(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
-    labelled(L, in, env, out, "render(convexity = 1)");
+    static const char *const names[] = {"convexity", NULL};
+    Args a;
+    args_get(L, in, env, names, &a);
+    double c = num_or(&a, 0, 1.0);
+    args_fini(L, &a);
+    char *label = csg_arena_alloc(&L->scene->arena, 48);
+    if (!label)
+        lang_oom(L, in->span);
+    snprintf(label, 48, "render(convexity = %d)",
+             c > -2147483649.0 && c < 2147483648.0 ? (int)c : INT_MIN);
+    NodeList kids = {0};
+    exec_children(L, in->children, env, &kids);
+    CsgNode *n = node_make(L, CSG_GROUP, &kids, in->span);
+    nodes_fini(L, &kids);
+    n->u.label = label;
+    nodes_push(L, out, n);
 }
 static void m_unsupported(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
