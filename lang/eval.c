@@ -1059,27 +1059,65 @@ static void do_echo(Lang *L, const ArgList *args, Env *env, Span sp)
     buf_fini(&b);
 }
 
+/* Which arguments of assert() are its condition and its message: by position, then by
+ * name, the last winning; *ci and *mi are SIZE_MAX when missing.  Warns as for any call. */
+static void assert_params(Lang *L, const CallArgs *a, size_t *ci, size_t *mi)
+{
+    size_t pos = 0;
+    bool too_many = false;
+    *ci = *mi = SIZE_MAX;
+    for (size_t i = 0; i < a->count; i++) {
+        size_t *slot;
+        const Atom *n = a->names[i];
+        if (!n) {
+            if (pos >= 2) {
+                too_many = true;
+                continue;
+            }
+            slot = pos++ == 0 ? ci : mi;
+        } else if (!strcmp(n->name, "condition") || !strcmp(n->name, "message")) {
+            slot = n->name[0] == 'c' ? ci : mi;
+            if (*slot != SIZE_MAX)
+                warn(L, a->call, "argument %s supplied more than once", n->name);
+        } else {
+            warn(L, a->spans[i], "variable %s not specified as parameter", n->name);
+            continue;
+        }
+        *slot = i;
+    }
+    if (too_many)
+        warn(L, a->call, "Too many unnamed arguments supplied");
+}
+
+/* assert(condition, message): on failure OpenSCAD's error, with the condition re-printed
+ * and the message unless it is undef; no condition at all is an unknown variable. */
 static void do_assert(Lang *L, const ArgList *args, Env *env, Span sp)
 {
-    if (args->count == 0)
+    CallArgs a;
+    callargs_eval(L, args, env, sp, &a);
+    size_t ci, mi;
+    assert_params(L, &a, &ci, &mi);
+    if (ci == SIZE_MAX)
+        warn(L, sp, "Ignoring unknown variable 'condition'");
+    bool ok = ci != SIZE_MAX && val_truthy(a.vals[ci]);
+    if (ok) {
+        callargs_fini(L, &a);
         return;
-    const Expr *cond = args->items[0].expr;
-    Value c = eval_expr(L, cond, env);
-    bool ok = val_truthy(c);
-    val_release(L, c);
-    if (ok)
-        return;
+    }
     Buf b;
     buf_init(&b, L);
-    buf_puts(&b, "Assertion '");
-    expr_print(&b, cond);
-    buf_puts(&b, "' failed");
-    if (args->count > 1) {
-        Value m = eval_expr(L, args->items[1].expr, env);
-        buf_puts(&b, ": ");
-        val_print(&b, m, true);
-        val_release(L, m);
+    buf_puts(&b, "Assertion");
+    if (ci != SIZE_MAX) {
+        buf_puts(&b, " '");
+        expr_print(&b, args->items[ci].expr);
+        buf_puts(&b, "'");
     }
+    buf_puts(&b, " failed");
+    if (mi != SIZE_MAX && a.vals[mi].type != VAL_UNDEF) {
+        buf_puts(&b, ": ");
+        val_print(&b, a.vals[mi], true);
+    }
+    callargs_fini(L, &a);
     /* the message must outlive the unwinding: copy it to the stack */
     char msg[1024];
     snprintf(msg, sizeof msg, "%s", b.p);

@@ -44,6 +44,9 @@ static void args_get_pos(Lang *L, const Inst *in, Env *env, const char *const *n
                 continue;
             }
         } else if (n->dollar) {
+            for (size_t j = 0; j < a->dyn->count; j++)
+                if (a->dyn->vars[j].name == n)
+                    warn(L, in->span, "argument %s supplied more than once", n->name);
             env_set(L, a->dyn, n, val_retain(a->call.vals[i]));
             continue;
         } else {
@@ -53,6 +56,8 @@ static void args_get_pos(Lang *L, const Inst *in, Env *env, const char *const *n
                 warn(L, a->call.spans[i], "variable %s not specified as parameter", n->name);
                 continue;
             }
+            if (a->given[k])
+                warn(L, in->span, "argument %s supplied more than once", n->name);
         }
         a->v[k] = a->call.vals[i];
         a->given[k] = true;

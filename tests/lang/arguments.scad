@@ -44,3 +44,7 @@ function g3() = let($bar = 4) f3();
 echo(g3());
 module k(p = $children) echo(p = p, c = $children);
 k() { cube(); cube(); }
+cube(size = 1, size = 2);
+sphere(r = 1, $fn = 3, $fn = 4);
+translate([1, 0, 0], v = [2, 0, 0]) cube();
+color(c = "red", "blue") cube();

@@ -29,3 +29,8 @@ assert([0]);
 g = function(n) assert(n > 0, "pos") n;
 echo(g(1));
 echo(str("end"), len(str(echo("in str") "x")));
+assert(true, "m", 3);
+assert(condition = true, message = "named");
+assert(message = "m", true);
+assert(true, echo("message evaluated") "m");
+echo(x = assert(1 == 1, "no") 2, y = assert(message = "mm", condition = 1) 3);
