@@ -496,6 +496,15 @@ static Value member(Lang *L, Value obj, const Atom *name)
 /* ---- ranges and comprehensions ----------------------------------------------------------- */
 
 
+/* Is e a number literal, signs included?  OpenSCAD checks the direction of a range only
+ * when all its parts are written as numbers: [1:1:0] warns, [1:1:n] does not. */
+static bool literal(const Expr *e)
+{
+    while (e->kind == EX_UNARY && e->u.op.op != TOK_BANG)
+        e = e->u.op.a;
+    return e->kind == EX_NUM;
+}
+
 static Value eval_range(Lang *L, const Expr *e, Env *env)
 {
     Value b = eval_expr(L, e->u.range.begin, env);
@@ -504,8 +513,10 @@ static Value eval_range(Lang *L, const Expr *e, Env *env)
     Value r = val_undef();
     if (b.type == VAL_NUM && s.type == VAL_NUM && en.type == VAL_NUM) {
         double bb = b.u.n, ee = en.u.n;
-        bool finite = isfinite(bb) && isfinite(s.u.n) && isfinite(ee);
-        if (e->u.range.step && finite && ((s.u.n > 0 && bb > ee) || (s.u.n < 0 && bb < ee)))
+        bool check = e->u.range.step && literal(e->u.range.begin) &&
+                     literal(e->u.range.step) && literal(e->u.range.end) && isfinite(bb) &&
+                     isfinite(s.u.n) && isfinite(ee);
+        if (check && ((s.u.n > 0 && bb > ee) || (s.u.n < 0 && bb < ee)))
             warn(L, e->span, s.u.n > 0 ? "begin is greater than the end, but step is positive"
                                        : "begin is smaller than the end, but step is negative");
         if (!e->u.range.step && bb > ee) {

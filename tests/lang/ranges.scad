@@ -2,7 +2,8 @@
 // printing with the step, [b:e] with b > e swapped (DEPRECATED), a wrong-way step empty
 // and warned when the range is made, step 0, nan and infinite parts, floating steps that
 // land just short of the end, the element limits of comprehensions (999,999) and module
-// for (9,999), and the count OpenSCAD computes for absurd ranges.
+// for (9,999), the count OpenSCAD computes for absurd ranges, and the wrong-way warning,
+// given only for ranges written with number literals.
 echo("a");
 r = [1:1:0];
 echo("b", r, [for (i = r) i]);
@@ -32,3 +33,15 @@ n = 0;
 for (i = [0:9998]) if (i == 9998) echo(last = i);
 for (i = [0:9999]) echo("never: too many");
 for (i = [0:0.5:2], j = [2:-1:1]) echo(i, j);
+// the direction warning is only for ranges written with number literals
+ra = 1;
+rb = [ra:1:0];
+rc = [-1:1:-2];
+rd = [1:1:0+0];
+re = [1:ra:0];
+rf = [(1):1:0];
+rg = [1:-ra:2];
+rh = [ra+4:1];
+ri = [1:+1:0];
+function rsum(v) = len(v) == 0 ? 0 : v[0] + rsum([for (i = [1:1:len(v)-1]) v[i]]);
+echo(rsum([1, 2, 3, 4, 5]), rb, rd, re, rg, rh);
