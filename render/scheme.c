@@ -12,10 +12,13 @@
 static const unsigned char cornfield[3][3] = {
     {0xf9, 0xd7, 0x2c}, {0x9d, 0xcb, 0x51}, {0xff, 0xff, 0xe5}};
 
-/* The sRGB decode POV-Ray applies to srgb literals (reference §4.1). */
+/* The sRGB decode POV-Ray applies to srgb literals (reference §4.1), in single precision as
+ * POV-Ray computes it (checked with #debug): a scheme colour is then exactly what an srgb
+ * literal of the same bytes gives in POV-Ray. */
 static double srgb_decode(double c)
 {
-    return c < 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+    float x = (float)c;
+    return x < 0.04045f ? (double)(x / 12.92f) : (double)powf((x + 0.055f) / 1.055f, 2.4f);
 }
 
 void render_scheme_colors(double face[3], double cut[3], double background[3])

@@ -1,7 +1,16 @@
 /* trace.c - one ray's colour: the first hit from the kernel, POV-Ray 3.7's shading of it
  * (reference §6-§9: ambient, per light diffuse + phong + specular with metallic tint, hard
  * shadows, fade), mirror reflection to max_trace_level, and the background on a miss.
- * Called per sample by the tile loop (render.c); allocates nothing. */
+ * Called per sample by the tile loop (render.c); allocates nothing.
+ *
+ * Precision: geometry and scalar intensities are double, as in POV-Ray; colours are float,
+ * as POV-Ray stores them, with each operation where POV-Ray does it: a colour times a
+ * scalar is a double product rounded to float, colour times colour and colour sums are
+ * float operations.  Double colour arithmetic alone lands an ulp or two off POV-Ray, which
+ * flips about one channel in 10^5 at a rounding boundary of the 8-bit encode; matched this
+ * way the two agree (tests/render/run.sh at 1600x1200).  The colours are held in float
+ * variables rather than doubles rounded through float: GCC 12's SLP vectoriser was seen to
+ * drop such a rounding (the fade of tests/render/lights.scad). */
 #include "render_int.h"
 
 #include <string.h>
@@ -10,28 +19,34 @@
 typedef struct Hit {
     double p[3];       /* world point */
     double n[3];       /* unit normal facing the ray's origin (two-sided shading, §8) */
-    double pig[3];     /* pigment, linear */
+    float pig[3];      /* pigment, linear */
     Finish f;
 } Hit;
 
-static void trace(Tracer *t, const CsgRay *r, int level, double weight, double out[3],
+static void trace(Tracer *t, const CsgRay *r, int level, double weight, float out[3],
                   Sample *aux);
+
+/* A colour channel times a scalar, as POV-Ray's colour-times-double: a double product
+ * rounded to float. */
+static inline float cmul(float c, double k)
+{
+    return (float)((double)c * k);
+}
 
 /* The pigment of the surface at an end: its material's colour, or the scheme's face colour;
  * the cut colour where it bounds a subtracted solid (flip), as OpenSCAD shows cut faces. */
-static void pigment(const Setup *s, const CsgEnd *e, const CsgMaterial *m, double out[3])
+static void pigment(const Setup *s, const CsgEnd *e, const CsgMaterial *m, float out[3])
 {
-    if (m && (m->set & CSG_MAT_COLOR) && m->color[0] >= 0) {
-        for (int i = 0; i < 3; i++)
-            out[i] = as_float(m->color[i]);
-        return;
-    }
-    memcpy(out, e->flip ? s->cut : s->face, 3 * sizeof *out);
+    const double *src = e->flip ? s->cut : s->face;
+    if (m && (m->set & CSG_MAT_COLOR) && m->color[0] >= 0)
+        src = m->color;
+    for (int i = 0; i < 3; i++)
+        out[i] = (float)src[i];
 }
 
 /* The metallic tint of highlights: Hc = Lc (1 + m (1 - F) (P - 1)), with F POV-Ray's
  * empirical Fresnel term at the light's angle from the normal. */
-static void metallic_tint(const Hit *h, double nl, const double lc[3], double hc[3])
+static void metallic_tint(const Hit *h, double nl, const float lc[3], float hc[3])
 {
     double x = fabs(acos(nl)) / M_PI_2;
     double f = RENDER_FRESNEL_A / ((x - RENDER_FRESNEL_B) * (x - RENDER_FRESNEL_B)) -
@@ -39,15 +54,15 @@ static void metallic_tint(const Hit *h, double nl, const double lc[3], double hc
     f = f < 0 ? 0 : f > 1 ? 1 : f;
     double k = h->f.metallic * (1.0 - f);
     for (int i = 0; i < 3; i++)
-        hc[i] = lc[i] * (1.0 + k * (h->pig[i] - 1.0));
+        hc[i] = lc[i] * (1.0f + cmul(h->pig[i] - 1.0f, k));
 }
 
 /* Phong and specular highlights of one light into acc.  d is the ray direction, l the unit
  * vector to the light, nl = N.L. */
 static void highlights(const Hit *h, const double d[3], const double l[3], double nl,
-                       const double lc[3], double acc[3])
+                       const float lc[3], float acc[3])
 {
-    double hc[3];
+    float hc[3];
     if (h->f.metallic > 0)
         metallic_tint(h, nl, lc, hc);
     else
@@ -60,7 +75,7 @@ static void highlights(const Hit *h, const double d[3], const double l[3], doubl
         if (c > 0 && (h->f.phong_size < RENDER_PHONG_CUT_SIZE || c > RENDER_PHONG_CUT_COS)) {
             double in = h->f.phong * pow(c, h->f.phong_size);
             for (int i = 0; i < 3; i++)
-                acc[i] += in * hc[i];
+                acc[i] += cmul(hc[i], in);
         }
     }
     if (h->f.specular > 0) {
@@ -73,34 +88,44 @@ static void highlights(const Hit *h, const double d[3], const double l[3], doubl
             if (c > 0) {
                 double in = h->f.specular * pow(c, h->f.roughness_exp);
                 for (int i = 0; i < 3; i++)
-                    acc[i] += in * hc[i];
+                    acc[i] += cmul(hc[i], in);
             }
         }
     }
 }
 
+/* The unit vector from the hit to the light and the distance; false for a light at the
+ * point itself. */
+static bool toward(const Light *L, const Hit *h, double l[3], double *dist)
+{
+    if (L->parallel) {
+        memcpy(l, L->dir, 3 * sizeof *l);
+        *dist = RENDER_MAX_DIST;   /* no position: nothing is behind the light */
+        return true;
+    }
+    v3_sub(L->pos, h->p, l);
+    *dist = v3_len(l);
+    if (!(*dist > 0))
+        return false;
+    v3_scale(l, 1.0 / *dist, l);
+    return true;
+}
+
 /* One light's contribution (§7): attenuated colour, the light skip, the shadow ray, then
  * diffuse and (unless shadowless) highlights, summed into c. */
-static void light_one(Tracer *t, const Light *L, const Hit *h, const double d[3], double c[3])
+static void light_one(Tracer *t, const Light *L, const Hit *h, const double d[3], float c[3])
 {
-    double l[3], dist, lc[3];
-    if (L->parallel) {
-        memcpy(l, L->dir, sizeof l);
-        dist = RENDER_MAX_DIST;   /* no position: nothing is behind the light */
-    } else {
-        v3_sub(L->pos, h->p, l);
-        dist = v3_len(l);
-        if (!(dist > 0))
-            return;
-        v3_scale(l, 1.0 / dist, l);
-    }
-    memcpy(lc, L->color, sizeof lc);
+    double l[3], dist;
+    if (!toward(L, h, l, &dist))
+        return;
+    float lc[3] = {(float)L->color[0], (float)L->color[1], (float)L->color[2]};
     if (!L->parallel && L->fade_power > 0 && fabs(L->fade_distance) > RENDER_FADE_EPS) {
         double a = 2.0 / (1.0 + pow(dist / L->fade_distance, L->fade_power));
-        v3_scale(lc, a, lc);
+        for (int i = 0; i < 3; i++)
+            lc[i] = cmul(lc[i], a);
     }
-    if (fabs(lc[0]) < RENDER_LIGHT_EPS && fabs(lc[1]) < RENDER_LIGHT_EPS &&
-        fabs(lc[2]) < RENDER_LIGHT_EPS)
+    if (fabs((double)lc[0]) < RENDER_LIGHT_EPS && fabs((double)lc[1]) < RENDER_LIGHT_EPS &&
+        fabs((double)lc[2]) < RENDER_LIGHT_EPS)
         return;
     double nl = v3_dot(h->n, l);
     if (nl < RENDER_LIGHT_EPS)
@@ -116,12 +141,12 @@ static void light_one(Tracer *t, const Light *L, const Hit *h, const double d[3]
             return;
         }
     }
-    double acc[3] = {0, 0, 0};
+    float acc[3] = {0, 0, 0};
     if (h->f.diffuse > 0) {
         double in = h->f.brilliance != 1.0 ? pow(fabs(nl), h->f.brilliance) : fabs(nl);
         in *= h->f.diffuse;
         for (int i = 0; i < 3; i++)
-            acc[i] += in * h->pig[i] * lc[i];
+            acc[i] += cmul(h->pig[i], in) * lc[i];
     }
     if (!L->shadowless)
         highlights(h, d, l, nl, lc, acc);
@@ -133,13 +158,13 @@ static void light_one(Tracer *t, const Light *L, const Hit *h, const double d[3]
  * maximum (both k) by 1 - cos_i in single precision, so the effective value is k rounded
  * twice; the reflected ray starts on the surface with no offset. */
 static void reflect(Tracer *t, const CsgRay *r, const Hit *h, int level, double weight,
-                    double c[3])
+                    float c[3])
 {
-    double k = h->f.reflection, cos_i = -v3_dot(r->d, h->n), frac = 1.0 - cos_i, kr;
-    if (fabs(frac) < RENDER_LIGHT_EPS || fabs(frac - 1.0) < RENDER_LIGHT_EPS)
-        kr = k;
-    else
-        kr = as_float(as_float(frac * k) + as_float((1.0 - frac) * k));
+    float k = (float)h->f.reflection;
+    double cos_i = -v3_dot(r->d, h->n), frac = 1.0 - cos_i;
+    float kr = k;
+    if (!(fabs(frac) < RENDER_LIGHT_EPS || fabs(frac - 1.0) < RENDER_LIGHT_EPS))
+        kr = cmul(k, frac) + cmul(k, 1.0 - frac);
     double nd = -2.0 * v3_dot(r->d, h->n);
     CsgRay rr;
     memcpy(rr.o, h->p, sizeof rr.o);
@@ -147,14 +172,14 @@ static void reflect(Tracer *t, const CsgRay *r, const Hit *h, int level, double 
         rr.d[i] = r->d[i] + nd * h->n[i];
     v3_norm(rr.d, rr.d);
     t->reflected_rays++;
-    double rc[3];
-    trace(t, &rr, level, weight * k, rc, NULL);  /* POV-Ray weighs by max(min, max) = k */
+    float rc[3];
+    trace(t, &rr, level, weight * (double)k, rc, NULL);  /* POV-Ray weighs by max(min, max) = k */
     for (int i = 0; i < 3; i++)
         c[i] += kr * rc[i];
 }
 
 static void shade(Tracer *t, const CsgRay *r, const CsgEnd *e, int level, double weight,
-                  double c[3], Sample *aux)
+                  float c[3], Sample *aux)
 {
     const Setup *s = t->s;
     Hit h;
@@ -171,8 +196,9 @@ static void shade(Tracer *t, const CsgRay *r, const CsgEnd *e, int level, double
         memcpy(aux->normal, h.n, sizeof h.n);
         aux->id = csg_end_object(e);
     }
+    float ka = (float)h.f.ambient;
     for (int i = 0; i < 3; i++)
-        c[i] = h.pig[i] * h.f.ambient * s->ambient_light[i];
+        c[i] = h.pig[i] * ka * (float)s->ambient_light[i];
     if (h.f.diffuse != 0 || h.f.specular != 0 || h.f.phong != 0)
         for (size_t k = 0; k < s->nlights; k++)
             light_one(t, &s->lights[k], &h, r->d, c);
@@ -182,18 +208,19 @@ static void shade(Tracer *t, const CsgRay *r, const CsgEnd *e, int level, double
 
 /* The colour seen along r (unit direction) entering at trace level `level` (§9): cut off as
  * black past max_trace_level or below adc_bailout, the background on a miss. */
-static void trace(Tracer *t, const CsgRay *r, int level, double weight, double out[3],
+static void trace(Tracer *t, const CsgRay *r, int level, double weight, float out[3],
                   Sample *aux)
 {
     const Setup *s = t->s;
     if (level >= s->max_level || weight < s->adc) {
-        out[0] = out[1] = out[2] = 0.0;
+        out[0] = out[1] = out[2] = 0.0f;
         return;
     }
     CsgEnd e;
     if (!csg_world_first_hit(s->world, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e) ||
         !(e.t < RENDER_MAX_DIST)) {
-        memcpy(out, s->background, 3 * sizeof *out);
+        for (int i = 0; i < 3; i++)
+            out[i] = (float)s->background[i];
         return;
     }
     shade(t, r, &e, level + 1, weight, out, aux);
@@ -205,5 +232,8 @@ void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out)
     out->normal[0] = out->normal[1] = out->normal[2] = 0.0;
     out->id = 0;
     t->camera_rays++;
-    trace(t, r, 0, 1.0, out->rgb, t->s->want_aux ? out : NULL);
+    float c[3];
+    trace(t, r, 0, 1.0, c, t->s->want_aux ? out : NULL);
+    for (int i = 0; i < 3; i++)
+        out->rgb[i] = (double)c[i];
 }
