@@ -66,6 +66,7 @@ typedef struct RawBlock {
 typedef struct Open {
     TokKind closer;
     Span span;
+    bool semis;               /* a list comprehension for's '(': ';' may come inside */
 } Open;
 
 typedef struct Parser {
@@ -155,7 +156,7 @@ static const char *closer_name(TokKind closer)
 /* Records an opener whose closer `closer` is expected later. */
 static void open_push(Parser *p, TokKind closer, Span sp)
 {
-    Open o = {closer, sp};
+    Open o = {closer, sp, false};
     PUSH(p, p->open, p->nopen, p->capopen, o);
 }
 
@@ -213,8 +214,9 @@ static Span after_prev(const Parser *p)
     return sp;
 }
 
-/* Reports "expected WHAT, found X".  When X starts a later line (or is the end of the
- * file), the caret goes just after the previous token, where WHAT was missed.  A closer
+/* Reports "expected WHAT, found X".  When X is the end of the file, or starts a later line
+ * and the previous token ended no statement, the caret goes just after that token, where
+ * WHAT was missed.  A closer
  * that nothing opened is reported as unmatched instead.  Returns whether it reported. */
 static bool report_expected(Parser *p, const char *what)
 {
@@ -227,8 +229,10 @@ static bool report_expected(Parser *p, const char *what)
     }
     describe(t, found, sizeof found);
     snprintf(msg, sizeof msg, "expected %s, found %s", what, found);
+    TokKind pk = p->prev.kind;
+    bool ended = pk == TOK_SEMI || pk == TOK_LBRACE || pk == TOK_RBRACE;  /* a statement */
     bool later = p->prev.span.line && p->prev.span.file == t->span.file &&
-                 (t->kind == TOK_EOF || t->span.line > p->prev.span.line);
+                 (t->kind == TOK_EOF || (t->span.line > p->prev.span.line && !ended));
     return error_at(p, later ? after_prev(p) : t->span, "%s", msg);
 }
 
@@ -259,6 +263,7 @@ static void expect_close(Parser *p, TokKind k, Span open, const char *what)
         }
         if (report_expected(p, what) && !check(p, k))
             diag_at(p->L, LANG_NOTE, open, "to match this %s", closer_name(k));
+        return;  /* still open: synchronize skips to its closer */
     }
     open_pop(p, open);
 }
@@ -270,6 +275,17 @@ static void expect_semi(Parser *p, const char *what)
     if (match(p, TOK_SEMI))
         return;
     bool was = p->panic;
+    TokKind k = p->cur.kind;
+    if ((k == TOK_RPAREN || k == TOK_RBRACKET || k == TOK_RBRACE) && !is_open(p, k)) {
+        /* a stray closer: reported and stepped over; with a ';' after it, that is all */
+        report_expected(p, what);
+        while ((check(p, TOK_RPAREN) || check(p, TOK_RBRACKET) || check(p, TOK_RBRACE)) &&
+               !is_open(p, p->cur.kind))
+            advance(p);
+        if (match(p, TOK_SEMI) && !was)
+            p->panic = false;
+        return;
+    }
     error_expected(p, what);
     if (!was && p->panic && !p->L->stop_parsing &&
         (check(p, TOK_EOF) || check(p, TOK_RBRACE) || p->cur.span.line > p->prev.span.line))
@@ -448,6 +464,7 @@ static bool lc_open(Parser *p, const char *after, Span *open)
     *open = p->cur.span;
     if (match(p, TOK_LPAREN)) {
         open_push(p, TOK_RPAREN, *open);
+        p->open[p->nopen - 1].semis = strcmp(after, "for") == 0;
         return true;
     }
     char what[40];
@@ -722,17 +739,23 @@ static void statement(Parser *p, RawBlock *rb);
 static Block *finish_block(Parser *p, RawBlock *rb);
 
 /* Skips to a statement boundary after an error: past a ';' or before a '}' at this depth,
- * or before 'module'/'function'.  A '}' that nothing opened is part of the error: skipped. */
-static void synchronize(Parser *p)
+ * or before 'module'/'function'.  The delimiters the statement left open (open[base..])
+ * are still to be closed by the tokens skipped; a ';' inside one of a C-style for's '('
+ * is no boundary.  A '}' that nothing opened is part of the error: skipped. */
+static void synchronize(Parser *p, size_t base)
 {
-    int depth = 0;
+    int depth = 0;  /* delimiters opened while skipping */
+    size_t inside = p->nopen;
     p->panic = false;
     while (!check(p, TOK_EOF)) {
-        if (check(p, TOK_SEMI) && depth == 0) {
+        TokKind k = p->cur.kind;
+        if (k == TOK_SEMI && depth == 0) {
             advance(p);
+            if (inside > base && p->open[inside - 1].semis)
+                continue;
             return;
         }
-        if (check(p, TOK_RBRACE)) {
+        if (k == TOK_RBRACE) {
             if (depth == 0 && is_open(p, TOK_RBRACE))
                 return;
             if (depth > 0)
@@ -742,9 +765,13 @@ static void synchronize(Parser *p)
                 return;
             continue;
         }
-        if (check(p, TOK_LBRACE))
+        if (k == TOK_LBRACE || k == TOK_LPAREN || k == TOK_LBRACKET)
             depth++;
-        if (depth == 0 && (check(p, TOK_MODULE) || check(p, TOK_FUNCTION)))
+        else if ((k == TOK_RPAREN || k == TOK_RBRACKET) && depth > 0)
+            depth--;
+        else if ((k == TOK_RPAREN || k == TOK_RBRACKET) && inside > base)
+            inside--;
+        if (depth == 0 && (k == TOK_MODULE || k == TOK_FUNCTION))
             return;
         advance(p);
     }
@@ -1049,12 +1076,17 @@ static void statement(Parser *p, RawBlock *rb)
         break;
     }
     p->nesting--;
-    p->nopen = nopen;
-    /* after an error, a statement that still reached its own ';' needs no skipping */
-    if (p->panic && p->prev.kind == TOK_SEMI && nopen == p->nopen)
+    /* after an error, a statement that still reached its own ';' needs no skipping, unless
+       that ';' may have been one inside a C-style for */
+    bool in_for = false;
+    for (size_t i = nopen; i < p->nopen; i++)
+        in_for |= p->open[i].semis;
+    if (p->panic && p->prev.kind == TOK_SEMI && p->prev.span.off >= t.span.off &&
+        p->prev.span.file == t.span.file && !in_for)
         p->panic = false;
     if (p->panic)
-        synchronize(p);
+        synchronize(p, nopen);
+    p->nopen = nopen;
 }
 
 /* Whether text looks like binary data rather than a script: many NUL or control bytes, or
