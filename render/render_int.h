@@ -127,6 +127,8 @@ void camera_frame(const RenderCamera *c, double right[3], double up[3], double b
  * background, scheme colours and finish.  lights must have room for max(s->nlights, 2). */
 void setup_scene(const CsgScene *s, const CsgWorld *w, const RenderCamera *c, Light *lights,
                  Setup *out);
+/* POV-Ray's decode of an srgb literal, in single precision as POV-Ray computes it. */
+double srgb_decode(double c);
 /* The finish of a material, the setup's defaults filling unset terms. */
 void finish_of(const Setup *s, const CsgMaterial *m, Finish *out);
 

@@ -15,7 +15,7 @@ static const unsigned char cornfield[3][3] = {
 /* The sRGB decode POV-Ray applies to srgb literals (reference §4.1), in single precision as
  * POV-Ray computes it (checked with #debug): a scheme colour is then exactly what an srgb
  * literal of the same bytes gives in POV-Ray. */
-static double srgb_decode(double c)
+double srgb_decode(double c)
 {
     float x = (float)c;
     return x < 0.04045f ? (double)(x / 12.92f) : (double)powf((x + 0.055f) / 1.055f, 2.4f);

@@ -34,12 +34,18 @@ static inline float cmul(float c, double k)
 }
 
 /* The pigment of the surface at an end: its material's colour, or the scheme's face colour;
- * the cut colour where it bounds a subtracted solid (flip), as OpenSCAD shows cut faces. */
+ * the cut colour where it bounds a subtracted solid (flip), as OpenSCAD shows cut faces.
+ * OpenSCAD's color() gives display (sRGB) colours, as its names and hex codes are by
+ * definition: they are decoded as POV-Ray decodes `srgb`.  material(color=...) is POV-Ray's
+ * linear `rgb`, used as given. */
 static void pigment(const Setup *s, const CsgEnd *e, const CsgMaterial *m, float out[3])
 {
+    if (m && (m->set & CSG_MAT_COLOR) && m->color[0] >= 0) {
+        for (int i = 0; i < 3; i++)
+            out[i] = (float)(m->is_color ? srgb_decode(m->color[i]) : m->color[i]);
+        return;
+    }
     const double *src = e->flip ? s->cut : s->face;
-    if (m && (m->set & CSG_MAT_COLOR) && m->color[0] >= 0)
-        src = m->color;
     for (int i = 0; i < 3; i++)
         out[i] = (float)src[i];
 }

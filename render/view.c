@@ -56,29 +56,140 @@ static void from_scene(const CsgCamera *c, Look *lk)
         lk->fov = c->fov;
 }
 
-/* The world's bounds as a finite box: an unbounded axis is taken at its finite end, or at 0.
- * Returns false for an empty world. */
-static bool finite_bounds(const CsgWorld *w, double lo[3], double hi[3])
+/* ---- OpenSCAD's bounding box for framing ------------------------------------------------
+ * OpenSCAD frames the boxes of the solids that appear positively in its normal form (a sum
+ * of products): every child of a union or an intersection counts (an intersection's box is
+ * the union of its children's, not their overlap), a difference's subtracted children do not
+ * (their own subtracted children count again).  Unbounded solids (planes, quadrics) have no
+ * box and are left out.  Each box is that of the solid's local extent under its transform. */
+
+typedef struct Bounds { double lo[3], hi[3]; bool any; } Bounds;
+
+static void extend_local(Bounds *b, const CsgMat4 *m, const double lo[3], const double hi[3])
 {
-    if (!w)
-        return false;
-    CsgBox b = csg_world_bounds(w);
-    for (int i = 0; i < 3; i++) {
-        if (!(b.lo[i] <= b.hi[i]))
-            return false;
-        lo[i] = isfinite(b.lo[i]) ? b.lo[i] : isfinite(b.hi[i]) ? b.hi[i] : 0.0;
-        hi[i] = isfinite(b.hi[i]) ? b.hi[i] : isfinite(b.lo[i]) ? b.lo[i] : 0.0;
+    for (int c = 0; c < 8; c++) {
+        double p[3] = {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]};
+        for (int i = 0; i < 3; i++) {
+            double w = m->m[i][0] * p[0] + m->m[i][1] * p[1] + m->m[i][2] * p[2] + m->m[i][3];
+            if (!b->any || w < b->lo[i]) b->lo[i] = w;
+            if (!b->any || w > b->hi[i]) b->hi[i] = w;
+        }
+        b->any = true;
     }
+}
+
+static bool hyperboloid_extent(const CsgNode *n, double lo[3], double hi[3])
+{
+    double r = n->u.hyperboloid.r, c = n->u.hyperboloid.c, h = n->u.hyperboloid.h;
+    if (!n->u.hyperboloid.bounded || !isfinite(h) || !(h > 0) || !(c > 0))
+        return false;
+    double e = h / 2 / c, zc = n->u.hyperboloid.center ? 0.0 : h / 2;
+    double rm = n->u.hyperboloid.sheets == 2 ? r * sqrt(e * e > 1 ? e * e - 1 : 0)
+                                              : r * sqrt(1 + e * e);
+    lo[0] = lo[1] = -rm;
+    hi[0] = hi[1] = rm;
+    lo[2] = zc - h / 2;
+    hi[2] = zc + h / 2;
     return true;
+}
+
+/* The local extent of a solid; false for an unbounded or empty one. */
+static bool local_extent(const CsgNode *n, double lo[3], double hi[3])
+{
+    switch (n->kind) {
+    case CSG_CUBE:
+        for (int i = 0; i < 3; i++) {
+            lo[i] = n->u.cube.center ? -n->u.cube.size[i] / 2 : 0.0;
+            hi[i] = lo[i] + n->u.cube.size[i];
+        }
+        return true;
+    case CSG_SPHERE:
+    case CSG_ELLIPSOID:
+        for (int i = 0; i < 3; i++) {
+            hi[i] = n->kind == CSG_SPHERE ? n->u.sphere.r : n->u.ellipsoid.r[i];
+            lo[i] = -hi[i];
+        }
+        return true;
+    case CSG_CYLINDER: {
+        double r = fmax(n->u.cylinder.r1, n->u.cylinder.r2), h = n->u.cylinder.h;
+        lo[0] = lo[1] = -r;
+        hi[0] = hi[1] = r;
+        lo[2] = n->u.cylinder.center ? -h / 2 : 0.0;
+        hi[2] = lo[2] + h;
+        return true;
+    }
+    case CSG_PARABOLOID:
+        if (!n->u.paraboloid.bounded)
+            return false;
+        lo[0] = lo[1] = -n->u.paraboloid.r;
+        hi[0] = hi[1] = n->u.paraboloid.r;
+        lo[2] = 0.0;
+        hi[2] = n->u.paraboloid.h;
+        return true;
+    case CSG_HYPERBOLOID:
+        return hyperboloid_extent(n, lo, hi);
+    case CSG_POLYHEDRON:
+        for (size_t k = 0; k < n->u.poly.npoints; k++)
+            for (int i = 0; i < 3; i++) {
+                double v = n->u.poly.points[3 * k + (size_t)i];
+                if (k == 0 || v < lo[i]) lo[i] = v;
+                if (k == 0 || v > hi[i]) hi[i] = v;
+            }
+        return n->u.poly.npoints > 0;
+    default:
+        return false;  /* planes and general quadrics are unbounded */
+    }
+}
+
+static bool finite_box(const double lo[3], const double hi[3])
+{
+    for (int i = 0; i < 3; i++)
+        if (!(lo[i] <= hi[i]) || !isfinite(lo[i]) || !isfinite(hi[i]))
+            return false;
+    return true;
+}
+
+static void walk_bounds(const CsgNode *n, const CsgMat4 *m, bool positive, Bounds *b)
+{
+    if (n->flags & CSG_FLAG_BACKGROUND)
+        return;
+    if (csg_kind_is_solid(n->kind)) {
+        double lo[3], hi[3];
+        if (positive && local_extent(n, lo, hi) && finite_box(lo, hi))
+            extend_local(b, m, lo, hi);
+        return;
+    }
+    CsgMat4 mm = *m;
+    if (n->kind == CSG_TRANSFORM)
+        csg_mat4_mul(m, n->u.matrix, &mm);
+    for (size_t i = 0; i < n->count; i++) {
+        bool sub = n->kind == CSG_DIFFERENCE && i > 0;
+        walk_bounds(n->children[i], &mm, sub ? !positive : positive, b);
+    }
+}
+
+/* OpenSCAD's framing box of the scene (resize() is framed at its children's size); false
+ * when no bounded solid appears positively. */
+static bool scene_bounds(const CsgScene *s, double lo[3], double hi[3])
+{
+    Bounds b;
+    memset(&b, 0, sizeof b);
+    CsgMat4 id;
+    csg_mat4_identity(&id);
+    for (size_t i = 0; i < s->count; i++)
+        walk_bounds(s->roots[i], &id, true, &b);
+    memcpy(lo, b.lo, sizeof b.lo);
+    memcpy(hi, b.hi, sizeof b.hi);
+    return b.any;
 }
 
 /* --autocenter moves the view (eye with it) to the bounds' centre; --viewall sets the
  * distance to R / sin(fov/2), R the bounds' radius plus their centre's offset.  An empty
  * scene is seen from 140 units. */
-static void frame(const CsgWorld *w, Look *lk)
+static void frame(const CsgScene *s, Look *lk)
 {
     double lo[3], hi[3], mid[3] = {0, 0, 0}, half = 0.0, back[3];
-    bool have = finite_bounds(w, lo, hi);
+    bool have = scene_bounds(s, lo, hi);
     if (have) {
         double diag[3];
         for (int i = 0; i < 3; i++) {
@@ -105,6 +216,7 @@ static void frame(const CsgWorld *w, Look *lk)
 int render_camera_resolve(const CsgScene *s, const CsgWorld *w, const RenderView *v, int width,
                           int height, RenderCamera *out, RenderDiag *d)
 {
+    (void)w;  /* framing follows OpenSCAD's rule on the scene tree, not the exact bounds */
     Look lk;
     memset(&lk, 0, sizeof lk);
     lk.fov = RENDER_OSCAD_FOV;
@@ -136,7 +248,7 @@ int render_camera_resolve(const CsgScene *s, const CsgWorld *w, const RenderView
     double dv[3];
     v3_sub(lk.eye, lk.centre, dv);
     if ((lk.viewall || lk.autocenter) && v3_len(dv) > RENDER_VEC_EPS)
-        frame(w, &lk);
+        frame(s, &lk);
     if (lk.ortho && !(lk.height > 0)) {
         v3_sub(lk.eye, lk.centre, dv);
         lk.height = 2.0 * v3_len(dv) * tan(rad(lk.fov) / 2);

@@ -414,6 +414,74 @@ Test(render, openscad_default_view)
     csg_world_free(w);
 }
 
+static CsgNode *cylinder(double h, double r, bool center)
+{
+    CsgNode *n = node(CSG_CYLINDER, 0, NULL);
+    n->u.cylinder.h = h;
+    n->u.cylinder.r1 = n->u.cylinder.r2 = r;
+    n->u.cylinder.center = center;
+    return n;
+}
+
+static CsgNode *cube_c(double s)
+{
+    CsgNode *n = node(CSG_CUBE, 0, NULL);
+    n->u.cube.size[0] = n->u.cube.size[1] = n->u.cube.size[2] = s;
+    n->u.cube.center = true;
+    return n;
+}
+
+static double default_view_distance(void)
+{
+    RenderView v;
+    render_view_init(&v);
+    RenderCamera c;
+    cr_assert_eq(render_camera_resolve(scene, NULL, &v, 100, 100, &c, NULL), RENDER_OK);
+    return sqrt(c.location[0] * c.location[0] + c.location[1] * c.location[1] +
+                c.location[2] * c.location[2]);
+}
+
+/* OpenSCAD frames an intersection by the union of its children's boxes, and a difference by
+ * its first child only (its normal form's positive leaves). */
+Test(render, openscad_framing_counts_positive_leaves)
+{
+    CsgNode *kids[2] = {cube_c(10), cylinder(40, 4, true)};
+    add_root(node(CSG_INTERSECTION, 2, kids));
+    double want = sqrt(100.0 + 100.0 + 1600.0) / 2 / sin(22.5 * M_PI / 360);
+    cr_assert_float_eq(default_view_distance(), want, 1e-9);
+    scene->roots[0]->kind = CSG_DIFFERENCE;
+    cr_assert_float_eq(default_view_distance(), sqrt(300.0) / 2 / sin(22.5 * M_PI / 360),
+                       1e-9);
+}
+
+Test(render, openscad_camera_options)
+{
+    add_root(cube_c(10));
+    RenderView v;
+    render_view_init(&v);
+    v.kind = RENDER_VIEW_GIMBAL;  /* --camera=1,2,3,90,0,0,10: from -y, level */
+    double g[7] = {1, 2, 3, 90, 0, 0, 10};
+    memcpy(v.v, g, sizeof g);
+    RenderCamera c;
+    cr_assert_eq(render_camera_resolve(scene, NULL, &v, 200, 100, &c, NULL), RENDER_OK);
+    cr_assert_float_eq(c.location[0], 1, 1e-12);
+    cr_assert_float_eq(c.location[1], -8, 1e-12);
+    cr_assert_float_eq(c.location[2], 3, 1e-12);
+    cr_assert_float_eq(c.up[2], 1, 1e-12);
+    cr_assert_float_eq(c.right[0], 2, 1e-12);  /* aspect 2 */
+    v.projection = 1;  /* --projection=o: half-height d tan(fov/2) */
+    cr_assert_eq(render_camera_resolve(scene, NULL, &v, 200, 100, &c, NULL), RENDER_OK);
+    cr_assert(c.orthographic);
+    cr_assert_float_eq(c.up[2], 2 * 10 * tan(22.5 * M_PI / 360), 1e-12);
+    v.kind = RENDER_VIEW_VECTOR;  /* --camera=eye,centre with --viewall: the distance fits */
+    double e[6] = {0, -5, 0, 0, 0, 0};
+    memcpy(v.v, e, sizeof e);
+    v.projection = -1;
+    v.viewall = 1;
+    cr_assert_eq(render_camera_resolve(scene, NULL, &v, 100, 100, &c, NULL), RENDER_OK);
+    cr_assert_float_eq(c.location[1], -sqrt(300.0) / 2 / sin(22.5 * M_PI / 360), 1e-9);
+}
+
 /* ---- encode ----------------------------------------------------------------------------- */
 
 Test(render, encode_is_povray_float_srgb)
