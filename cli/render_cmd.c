@@ -61,7 +61,7 @@ typedef struct Cmd {
     bool strict, quiet, stats, help;
     RenderOptions ro;
     RenderView view;
-    bool size_given;
+    const char *where;  /* what render messages are about: "qcsg", then the script */
 } Cmd;
 
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -380,7 +380,7 @@ static void on_render_message(void *ctx, RenderLevel level, const char *text)
 {
     const Cmd *c = ctx;
     static const char *const names[] = {"note", "warning", "error"};
-    fprintf(stderr, "%s: %s: %s\n", c->file ? c->file : "qcsg", names[level], text);
+    fprintf(stderr, "%s: %s: %s\n", c->where, names[level], text);
 }
 
 /* ---- progress ------------------------------------------------------------------------------ */
@@ -529,6 +529,7 @@ static int pipeline(Cmd *c)
     double t0 = seconds();
     rc = run_script(c, &mem, &scene);
     double t1 = seconds();
+    c->where = c->file;
     if (rc)
         return rc;
     const char *err = NULL;
@@ -557,6 +558,7 @@ int cli_render_main(int argc, char **argv)
     render_options_init(&c.ro);
     c.ro.width = c.ro.height = 512;  /* OpenSCAD's default image */
     render_view_init(&c.view);
+    c.where = "qcsg";
     c.defines = calloc((size_t)argc + 1, sizeof *c.defines);
     if (!c.defines)
         return RENDER_EX_INTERNAL;

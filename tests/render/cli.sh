@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# cli.sh - the render command's bad input: each case gets its exit status and message, and
+# never a crash, a hang or a partial file.  Exit 0 when every case behaves.
+#   usage: tests/render/cli.sh      env: QCSG (default build/qcsg)
+set -u
+cd "$(dirname "$0")/../.."
+QCSG=${QCSG:-build/qcsg}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+
+# expect STATUS 'stderr fragment' [file that must exist|!file that must not] -- ARGS...
+expect() {
+    local want=$1 frag=$2 file=$3
+    shift 4
+    timeout 60 "$QCSG" "$@" >"$work/out" 2>"$work/err"
+    local rc=$?
+    local ok=1
+    [ "$rc" = "$want" ] || ok=0
+    [ -z "$frag" ] || grep -qF -- "$frag" "$work/err" || ok=0
+    case $file in
+        '') ;;
+        '!'*) [ ! -e "${file#!}" ] || ok=0 ;;
+        *) [ -s "$file" ] || ok=0 ;;
+    esac
+    if ls "$work"/*.tmp* >/dev/null 2>&1; then ok=0; fi
+    if [ $ok = 1 ]; then
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1))
+        echo "FAIL: qcsg $* -> $rc (want $want, '$frag', $file)"
+        sed 's/^/    /' "$work/err"
+    fi
+}
+
+s=$work/s.scad
+echo 'sphere(1); light(position = [5, -5, 5]);' >"$s"
+echo 'echo("no solids");' >"$work/empty.scad"
+echo 'camera(eye = [1, 1, 1], center = [1, 1, 1]); sphere(1);' >"$work/eye.scad"
+echo 'camera(eye = [0, 0, 10], center = [0, 0, 0], up = [0, 0, 1]); sphere(1);' >"$work/sky.scad"
+echo 'camera(eye = [0, 0, 0.2], center = [1, 0, 0]); light(position = [0, 0, 0.5]); sphere(3);' \
+    >"$work/inside.scad"
+echo 'sphere(' >"$work/syntax.scad"
+
+expect 0 '' "$work/a.png" -- render "$s" -o "$work/a.png" -W 16 -H 12
+expect 0 '' "$work/a.ppm" -- "$s" -o "$work/a.ppm" --imgsize=16,12
+expect 0 'no solids' "$work/e.png" -- render "$work/empty.scad" -o "$work/e.png" -W 8 -H 8
+expect 65 'same point' "!$work/eye.png" -- render "$work/eye.scad" -o "$work/eye.png" -W 8 -H 8
+expect 0 'looks along its up' "$work/sky.png" -- render "$work/sky.scad" -o "$work/sky.png" -W 8 -H 8
+expect 0 'camera is inside a solid' "$work/in.png" -- render "$work/inside.scad" -o "$work/in.png" -W 8 -H 8
+expect 0 'light 1' "$work/in2.png" -- render "$work/inside.scad" -o "$work/in2.png" -W 8 -H 8
+expect 65 'expected' "!$work/syn.png" -- render "$work/syntax.scad" -o "$work/syn.png"
+expect 64 '-W needs' "!$work/b.png" -- render "$s" -o "$work/b.png" -W 0
+expect 64 '-H needs' "!$work/b.png" -- render "$s" -o "$work/b.png" -H -3
+expect 64 '--imgsize needs' "!$work/b.png" -- render "$s" -o "$work/b.png" --imgsize=100000,10
+expect 64 'more than' "!$work/b.png" -- render "$s" -o "$work/b.png" --imgsize=30000,30000
+expect 64 '--imgsize needs' "!$work/b.png" -- render "$s" -o "$work/b.png" --imgsize=abc
+expect 64 'image format' "!$work/b.jpg" -- render "$s" -o "$work/b.jpg"
+expect 74 'cannot write' '' -- render "$s" -o "$work/no/such/dir/b.png"
+expect 64 '--camera needs' '' -- render "$s" -o "$work/b.png" --camera=1,2,3
+expect 64 '--threads needs' '' -- render "$s" -o "$work/b.png" --threads=-1
+expect 64 '--aa is' '' -- render "$s" -o "$work/b.png" --aa=maybe
+expect 64 'unknown option' '' -- render "$s" -o "$work/b.png" --bogus
+expect 64 'missing FILE' '' -- render -o "$work/b.png"
+expect 64 'give -o' '' -- render "$s"
+mkdir -p "$work/ro" && chmod 555 "$work/ro"
+if [ "$(id -u)" != 0 ]; then  # root writes anywhere
+    expect 74 'cannot write' "!$work/ro/b.png" -- render "$s" -o "$work/ro/b.png" -W 4 -H 4
+fi
+# an existing file is replaced whole, or kept when the render fails
+echo old >"$work/keep.png"
+expect 65 '' '' -- render "$work/syntax.scad" -o "$work/keep.png"
+grep -q old "$work/keep.png" || { echo "FAIL: a failed render touched its output"; fail=$((fail + 1)); }
+expect 0 '' "$work/keep.png" -- render "$s" -o "$work/keep.png" -W 4 -H 4
+echo "render cli tests: $pass passed, $fail failed"
+[ $fail -eq 0 ]
