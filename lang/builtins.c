@@ -93,26 +93,62 @@ static double deg_tan(double x)
     return oppose ? -r : r;
 }
 
+/* ---- arguments ----------------------------------------------------------------------------
+ * A builtin reads its arguments one by one, each evaluated when first read, as OpenSCAD's
+ * builtins do: the count is checked before anything is evaluated, and a bad first argument
+ * can leave the others unevaluated (with their warnings and echoes). */
+
+typedef struct Args {
+    Lang *L;
+    size_t n;              /* the number of arguments, known without evaluating them */
+    Span call;
+    CallArgs *c;           /* names, spans, and the values read so far */
+    const ArgList *list;   /* the expressions; NULL when c's values are all evaluated */
+    Env *env;              /* where they are evaluated */
+    unsigned char *ready;  /* per argument: evaluated yet? */
+} Args;
+
+/* Argument i (i < a->n), evaluated now if it was not yet; borrowed from a. */
+static Value arg(Args *a, size_t i)
+{
+    if (a->list && !a->ready[i]) {
+        a->c->vals[i] = eval_expr(a->L, a->list->items[i].expr, a->env);
+        a->ready[i] = 1;
+    }
+    return a->c->vals[i];
+}
+
+/* Argument i evaluated once more (OpenSCAD's lookup() re-reads its key for its warning). */
+static Value reread(Args *a, size_t i)
+{
+    if (a->list && a->ready[i]) {
+        Value v = eval_expr(a->L, a->list->items[i].expr, a->env);
+        val_release(a->L, a->c->vals[i]);
+        a->c->vals[i] = v;
+    }
+    return arg(a, i);
+}
+
 /* ---- argument helpers -------------------------------------------------------------------- */
 
 /* OpenSCAD's two stock complaints about a call; both give undef. */
-static Value bad_count(Lang *L, const CallArgs *a, const char *name)
+static Value bad_count(Lang *L, Args *a, const char *name)
 {
     warn(L, a->call, "%s() number of parameters does not match", name);
     return val_undef();
 }
 
-static Value bad_arg(Lang *L, const CallArgs *a, const char *name)
+static Value bad_arg(Lang *L, Args *a, const char *name)
 {
     warn(L, a->call, "%s() parameter could not be converted", name);
     return val_undef();
 }
 
-static bool num_arg(const CallArgs *a, size_t i, double *out)
+static bool num_arg(Args *a, size_t i, double *out)
 {
-    if (i >= a->count || a->vals[i].type != VAL_NUM)
+    if (i >= a->n || arg(a, i).type != VAL_NUM)
         return false;
-    *out = a->vals[i].u.n;
+    *out = arg(a, i).u.n;
     return true;
 }
 
@@ -157,33 +193,35 @@ static double f_atan(double x) { return rad2deg(atan(x)); }
 static double f_atan2(double y, double x) { return rad2deg(atan2(y, x)); }
 
 /* A function of one number. */
-static Value math1(Lang *L, const CallArgs *a, const char *name, Fn1 f)
+static Value math1(Lang *L, Args *a, const char *name, Fn1 f)
 {
-    if (a->count != 1)
+    if (a->n != 1)
         return bad_count(L, a, name);
-    if (a->vals[0].type != VAL_NUM)
+    if (arg(a, 0).type != VAL_NUM)
         return bad_arg(L, a, name);
-    return val_num(f(a->vals[0].u.n));
+    return val_num(f(arg(a, 0).u.n));
 }
 
 /* A function of two numbers. */
-static Value math2(Lang *L, const CallArgs *a, const char *name, Fn2 f)
+static Value math2(Lang *L, Args *a, const char *name, Fn2 f)
 {
-    if (a->count != 2)
+    if (a->n != 2)
         return bad_count(L, a, name);
     double x, y;
+    arg(a, 0);  /* both are read before either is checked */
+    arg(a, 1);
     if (!num_arg(a, 0, &x) || !num_arg(a, 1, &y))
         return bad_arg(L, a, name);
     return val_num(f(x, y));
 }
 
 /* log(x) is base 10; log(b, x) base b. */
-static Value f_log(Lang *L, const CallArgs *a)
+static Value f_log(Lang *L, Args *a)
 {
-    if (a->count != 1 && a->count != 2)
+    if (a->n != 1 && a->n != 2)
         return bad_count(L, a, "log");
     double b, x;
-    if (a->count == 1)
+    if (a->n == 1)
         return num_arg(a, 0, &x) ? val_num(log10(x)) : bad_arg(L, a, "log");
     if (!num_arg(a, 0, &b) || !num_arg(a, 1, &x))
         return bad_arg(L, a, "log");
@@ -252,7 +290,7 @@ static uint32_t seed_of(double v)
 
 /* A bound that is not finite is replaced by half the largest double, with OpenSCAD's two
  * warnings (the second without a place). */
-static double finite_bound(Lang *L, const CallArgs *a, double x, bool is_max)
+static double finite_bound(Lang *L, Args *a, double x, bool is_max)
 {
     if (isfinite(x))
         return x;
@@ -262,9 +300,9 @@ static double finite_bound(Lang *L, const CallArgs *a, double x, bool is_max)
     return x;
 }
 
-static Value f_rands(Lang *L, const CallArgs *a)
+static Value f_rands(Lang *L, Args *a)
 {
-    if (a->count != 3 && a->count != 4)
+    if (a->n != 3 && a->n != 4)
         return bad_count(L, a, "rands");
     double lo, hi, n, seed = 0;
     if (!num_arg(a, 0, &lo))
@@ -286,14 +324,14 @@ static Value f_rands(Lang *L, const CallArgs *a)
         warn(L, (Span){0}, "resetting number of results to 1");
         n = 1;
     }
-    if (a->count == 4 && !num_arg(a, 3, &seed))
+    if (a->n == 4 && !num_arg(a, 3, &seed))
         return val_undef();
     if (n > 1e8) {  /* qcsg's own limit: OpenSCAD would try and run out of memory */
         warn(L, a->call, "rands() count %.0f is too large", n);
         return val_undef();
     }
     Mt m;
-    if (a->count == 4) {
+    if (a->n == 4) {
         mt_seed(&m, seed_of(seed));
     } else {
         L->rand_state = L->rand_state * 6364136223846793005ull + 1442695040888963407ull;
@@ -309,7 +347,8 @@ static Value f_rands(Lang *L, const CallArgs *a)
 /* ---- min and max ------------------------------------------------------------------------- */
 
 /* x < y as min() and max() compare the elements of one vector: numbers, strings, bools,
- * and vectors element by element; values of different types are never less. */
+ * and vectors element by element; values of different types are never less, and neither
+ * is a vector whose first differing pair has different types. */
 static bool value_less(Value x, Value y)
 {
     if (x.type != y.type)
@@ -321,6 +360,8 @@ static bool value_less(Value x, Value y)
     case VAL_VEC: {
         const Vec *p = x.u.v, *q = y.u.v;
         for (size_t i = 0; i < p->count && i < q->count; i++) {
+            if (p->items[i].type != q->items[i].type)
+                return false;  /* a pair of different types ends the comparison */
             if (value_less(p->items[i], q->items[i]))
                 return true;
             if (value_less(q->items[i], p->items[i]))
@@ -333,13 +374,13 @@ static bool value_less(Value x, Value y)
 }
 
 /* min(v) / max(v) of one vector's elements, or of several numbers. */
-static Value f_minmax(Lang *L, const CallArgs *a, bool is_max)
+static Value f_minmax(Lang *L, Args *a, bool is_max)
 {
     const char *name = is_max ? "max" : "min";
-    if (a->count == 0)
+    if (a->n == 0)
         return bad_count(L, a, name);
-    Value v0 = a->vals[0];
-    if (a->count == 1 && v0.type == VAL_VEC) {
+    Value v0 = arg(a, 0);
+    if (a->n == 1 && v0.type == VAL_VEC) {
         const Vec *v = v0.u.v;
         if (!v->count)
             return bad_arg(L, a, name);
@@ -352,10 +393,10 @@ static Value f_minmax(Lang *L, const CallArgs *a, bool is_max)
     if (v0.type != VAL_NUM)
         return bad_arg(L, a, name);
     double best = v0.u.n;
-    for (size_t i = 1; i < a->count; i++) {
-        if (a->vals[i].type != VAL_NUM)
+    for (size_t i = 1; i < a->n; i++) {
+        if (arg(a, i).type != VAL_NUM)
             return bad_arg(L, a, name);
-        double x = a->vals[i].u.n;
+        double x = arg(a, i).u.n;
         if (is_max ? x > best : x < best)
             best = x;
     }
@@ -364,26 +405,26 @@ static Value f_minmax(Lang *L, const CallArgs *a, bool is_max)
 
 /* ---- vectors ----------------------------------------------------------------------------- */
 
-static Value f_norm(Lang *L, const CallArgs *a)
+static Value f_norm(Lang *L, Args *a)
 {
-    if (a->count != 1)
+    if (a->n != 1)
         return bad_count(L, a, "norm");
-    if (a->vals[0].type != VAL_VEC) {
-        warn(L, a->call, "Incorrect arguments to norm()");
+    if (arg(a, 0).type != VAL_VEC)  /* silently undef, as OpenSCAD */
         return val_undef();
-    }
-    const Vec *v = a->vals[0].u.v;
+    const Vec *v = arg(a, 0).u.v;
     double s = 0.0;
     for (size_t i = 0; i < v->count; i++) {
-        if (v->items[i].type != VAL_NUM)
+        if (v->items[i].type != VAL_NUM) {
+            warn(L, a->call, "Incorrect arguments to norm()");
             return val_undef();
+        }
         s += v->items[i].u.n * v->items[i].u.n;
     }
     return val_num(sqrt(s));
 }
 
 /* Checks one element of a cross() operand: a finite number. */
-static bool cross_elem(Lang *L, const CallArgs *a, Value v, double *out)
+static bool cross_elem(Lang *L, Args *a, Value v, double *out)
 {
     const char *why = v.type != VAL_NUM ? "" : isnan(v.u.n) ? " (NaN)"
                       : isinf(v.u.n) ? " (INF)" : NULL;
@@ -396,17 +437,18 @@ static bool cross_elem(Lang *L, const CallArgs *a, Value v, double *out)
 }
 
 /* cross(a, b): 3D vectors give a vector, 2D ones the z of the product. */
-static Value f_cross(Lang *L, const CallArgs *a)
+static Value f_cross(Lang *L, Args *a)
 {
-    if (a->count != 2) {
+    if (a->n != 2) {
         warn(L, a->call, "Invalid number of parameters for cross()");
         return val_undef();
     }
-    if (a->vals[0].type != VAL_VEC || a->vals[1].type != VAL_VEC) {
+    Value v0 = arg(a, 0), v1 = arg(a, 1);  /* both are read before either is checked */
+    if (v0.type != VAL_VEC || v1.type != VAL_VEC) {
         warn(L, a->call, "Invalid type of parameters for cross()");
         return val_undef();
     }
-    const Vec *x = a->vals[0].u.v, *y = a->vals[1].u.v;
+    const Vec *x = v0.u.v, *y = v1.u.v;
     if (x->count == 2 && y->count == 2)  /* OpenSCAD reads these without checks */
         return val_num(to_double(x->items[0]) * to_double(y->items[1]) -
                        to_double(x->items[1]) * to_double(y->items[0]));
@@ -425,11 +467,11 @@ static Value f_cross(Lang *L, const CallArgs *a)
     return r;
 }
 
-static Value f_len(Lang *L, const CallArgs *a)
+static Value f_len(Lang *L, Args *a)
 {
-    if (a->count != 1)
+    if (a->n != 1)
         return bad_count(L, a, "len");
-    Value v = a->vals[0];
+    Value v = arg(a, 0);
     if (v.type == VAL_VEC)
         return val_num((double)v.u.v->count);
     if (v.type == VAL_STR)
@@ -438,14 +480,14 @@ static Value f_len(Lang *L, const CallArgs *a)
 }
 
 /* concat(...): vectors are spliced, anything else is appended as one element. */
-static Value f_concat(Lang *L, const CallArgs *a)
+static Value f_concat(Lang *L, Args *a)
 {
     size_t n = 0;
-    for (size_t i = 0; i < a->count; i++)
-        n += a->vals[i].type == VAL_VEC ? a->vals[i].u.v->count : 1;
+    for (size_t i = 0; i < a->n; i++)
+        n += arg(a, i).type == VAL_VEC ? arg(a, i).u.v->count : 1;
     Value r = val_vec(L, n);
-    for (size_t i = 0; i < a->count; i++) {
-        Value v = a->vals[i];
+    for (size_t i = 0; i < a->n; i++) {
+        Value v = arg(a, i);
         if (v.type == VAL_VEC)
             for (size_t j = 0; j < v.u.v->count; j++)
                 vec_push(L, r.u.v, val_retain(v.u.v->items[j]));
@@ -469,18 +511,18 @@ static bool num_pair(Value e, double *k, double *v)
 /* lookup(key, [[k, v], ...]): linear interpolation between the nearest keys below and
  * above, clamped at the ends.  The first pair must be valid; later bad entries are passed
  * over.  Ties and the blend follow OpenSCAD, down to the rounding. */
-static Value f_lookup(Lang *L, const CallArgs *a)
+static Value f_lookup(Lang *L, Args *a)
 {
-    if (a->count != 2)
+    if (a->n != 2)
         return bad_count(L, a, "lookup");
     double key;
     if (!num_arg(a, 0, &key) || !isfinite(key)) {
         char t[200];
-        echo_text(L, a->vals[0], t, sizeof t);
+        echo_text(L, reread(a, 0), t, sizeof t);
         warn(L, a->call, "lookup(%s, ...) first argument is not a number", t);
         return val_undef();
     }
-    Value tab = a->vals[1];
+    Value tab = arg(a, 1);
     double lo_k, lo_v, hi_k, hi_v, k, v;
     if (tab.type != VAL_VEC || !tab.u.v->count || !num_pair(tab.u.v->items[0], &lo_k, &lo_v))
         return val_undef();
@@ -663,13 +705,13 @@ static Value search_vector(Lang *L, const Vec *needle, Value hay, uint32_t max, 
     return r;
 }
 
-static Value f_search(Lang *L, const CallArgs *a)
+static Value f_search(Lang *L, Args *a)
 {
-    if (a->count < 2)  /* extra arguments are ignored */
+    if (a->n < 2)  /* extra arguments are ignored */
         return bad_count(L, a, "search");
-    Value needle = a->vals[0], hay = a->vals[1];
-    uint32_t max = a->count > 2 ? to_uint32(to_double(a->vals[2])) : 1;
-    uint32_t col = a->count > 3 ? to_uint32(to_double(a->vals[3])) : 0;
+    Value needle = arg(a, 0), hay = arg(a, 1);  /* a fifth argument is never read */
+    uint32_t max = a->n > 2 ? to_uint32(to_double(arg(a, 2))) : 1;
+    uint32_t col = a->n > 3 ? to_uint32(to_double(arg(a, 3))) : 0;
     switch (needle.type) {
     case VAL_NUM:
         return search_number(L, needle, hay, max, col);
@@ -686,13 +728,13 @@ static Value f_search(Lang *L, const CallArgs *a)
 
 /* ---- strings ----------------------------------------------------------------------------- */
 
-static Value f_str(Lang *L, const CallArgs *a)
+static Value f_str(Lang *L, Args *a)
 {
     Buf b;
     buf_init(&b, L);
     buf_add(&b, "", 0);
-    for (size_t i = 0; i < a->count; i++)
-        val_print(&b, a->vals[i], false);
+    for (size_t i = 0; i < a->n; i++)
+        val_print(&b, arg(a, i), false);
     Value r = val_str(L, b.p, b.len);
     buf_fini(&b);
     return r;
@@ -747,28 +789,28 @@ static void chr_add(Lang *L, Buf *b, Value v)
     }
 }
 
-static Value f_chr(Lang *L, const CallArgs *a)
+static Value f_chr(Lang *L, Args *a)
 {
     Buf b;
     buf_init(&b, L);
     buf_add(&b, "", 0);
-    for (size_t i = 0; i < a->count; i++)
-        chr_add(L, &b, a->vals[i]);
+    for (size_t i = 0; i < a->n; i++)
+        chr_add(L, &b, arg(a, i));
     Value r = val_str(L, b.p, b.len);
     buf_fini(&b);
     return r;
 }
 
 /* ord(s): the code point of the first character; OpenSCAD is silent for ord(). */
-static Value f_ord(Lang *L, const CallArgs *a)
+static Value f_ord(Lang *L, Args *a)
 {
-    if (a->count == 0)
+    if (a->n == 0)
         return val_undef();
-    if (a->count > 1) {
-        warn(L, a->call, "ord() called with %zu arguments, only 1 argument expected", a->count);
+    if (a->n > 1) {
+        warn(L, a->call, "ord() called with %zu arguments, only 1 argument expected", a->n);
         return val_undef();
     }
-    Value v = a->vals[0];
+    Value v = arg(a, 0);
     if (v.type != VAL_STR) {
         char t[200];
         echo_text(L, v, t, sizeof t);
@@ -785,15 +827,15 @@ static Value f_ord(Lang *L, const CallArgs *a)
 /* parent_module(n = 1): the name of the user module n levels up the call stack (0: the
  * current one).  The index is cut to an int as OpenSCAD does, so nan and inf are
  * INT_MIN; a non-number gives undef without a word. */
-static Value f_parent_module(Lang *L, const CallArgs *a, Env *env)
+static Value f_parent_module(Lang *L, Args *a, Env *env)
 {
-    if (a->count > 1)
+    if (a->n > 1)
         return bad_count(L, a, "parent_module");
     int32_t n = 1;
-    if (a->count == 1) {
-        if (a->vals[0].type != VAL_NUM)
+    if (a->n == 1) {
+        if (arg(a, 0).type != VAL_NUM)
             return val_undef();
-        n = to_int32(a->vals[0].u.n);
+        n = to_int32(arg(a, 0).u.n);
     }
     if (n < 0) {
         warn(L, a->call, "Negative parent module index (%d) not allowed", (int)n);
@@ -817,14 +859,37 @@ static Value f_version(Lang *L)
     return r;
 }
 
+/* version_num() is 20210100; version_num([y, m, d]) (d may be left out) computes
+ * y * 10000 + m * 100 + d from any numbers, as OpenSCAD does; anything else is undef. */
+static Value f_version_num(Args *a)
+{
+    if (a->n == 0)
+        return val_num(20210100);
+    Value v = arg(a, 0);
+    if (v.type != VAL_VEC || v.u.v->count < 2 || v.u.v->count > 3)
+        return val_undef();
+    double part[3] = {0, 0, 0};
+    for (size_t i = 0; i < v.u.v->count; i++) {
+        if (v.u.v->items[i].type != VAL_NUM)
+            return val_undef();  /* OpenSCAD reads garbage here */
+        part[i] = v.u.v->items[i].u.n;
+    }
+    return val_num(part[0] * 10000 + part[1] * 100 + part[2]);
+}
+
 /* ---- type tests -------------------------------------------------------------------------- */
 
-/* is_<type>(x): exactly one argument; is_num is false for nan. */
-static Value type_test(Lang *L, const CallArgs *a, const char *name, ValType t)
+/* is_<type>(x): exactly one argument; is_num is false for nan.  is_undef(name) looks the
+ * name up without warning, as OpenSCAD does, so it can test whether a variable is set. */
+static Value type_test(Lang *L, Args *a, const char *name, ValType t)
 {
-    if (a->count != 1)
+    if (a->n != 1)
         return bad_count(L, a, name);
-    Value v = a->vals[0];
+    if (t == VAL_UNDEF && a->list && a->list->items[0].expr->kind == EX_VAR) {
+        Binding *b = env_lookup(a->env, a->list->items[0].expr->u.var);
+        return val_bool(!b || b->v.type == VAL_UNDEF);
+    }
+    Value v = arg(a, 0);
     return val_bool(v.type == t && !(t == VAL_NUM && isnan(v.u.n)));
 }
 
@@ -864,7 +929,7 @@ static const struct Builtin {
     {"is_list", B_IS, NULL, NULL, VAL_VEC}, {"is_function", B_IS, NULL, NULL, VAL_FUNC},
 };
 
-static Value call_builtin(Lang *L, const struct Builtin *f, CallArgs *a, Env *env)
+static Value call_builtin(Lang *L, const struct Builtin *f, Args *a, Env *env)
 {
     switch (f->kind) {
     case B_MATH1: return math1(L, a, f->name, f->f1);
@@ -883,19 +948,65 @@ static Value call_builtin(Lang *L, const struct Builtin *f, CallArgs *a, Env *en
     case B_CHR: return f_chr(L, a);
     case B_ORD: return f_ord(L, a);
     case B_VERSION: return f_version(L);
-    case B_VERSION_NUM: return a->count ? val_undef() : val_num(20210100);
+    case B_VERSION_NUM: return f_version_num(a);
     case B_PARENT: return f_parent_module(L, a, env);
     case B_IS: return type_test(L, a, f->name, f->type);
     }
     return val_undef();
 }
 
-bool builtin_call(Lang *L, const Atom *name, CallArgs *a, Env *env, Value *out)
+static const struct Builtin *find_builtin(const Atom *name)
 {
     for (size_t i = 0; i < sizeof builtins / sizeof builtins[0]; i++)
-        if (!strcmp(name->name, builtins[i].name)) {
-            *out = call_builtin(L, &builtins[i], a, env);
-            return true;
+        if (!strcmp(name->name, builtins[i].name))
+            return &builtins[i];
+    return NULL;
+}
+
+/* With c == NULL this only tells whether the builtin exists (*out is left alone). */
+bool builtin_call(Lang *L, const Atom *name, CallArgs *c, Env *env, Value *out)
+{
+    const struct Builtin *f = find_builtin(name);
+    if (f && c) {
+        Args a = {L, c->count, c->call, c, NULL, env, NULL};
+        *out = call_builtin(L, f, &a, env);
+    }
+    return f != NULL;
+}
+
+/* Calls builtin name with the unevaluated arguments args, each evaluated in env when the
+ * builtin first reads it.  Returns false, evaluating nothing, if there is no such builtin.
+ * (The evaluator declares this itself: interp.h does not yet.) */
+bool builtin_call_lazy(Lang *L, const Atom *name, const ArgList *args, Span call, Env *env,
+                       Value *out);
+bool builtin_call_lazy(Lang *L, const Atom *name, const ArgList *args, Span call, Env *env,
+                       Value *out)
+{
+    const struct Builtin *f = find_builtin(name);
+    if (!f)
+        return false;
+    size_t n = args->count;
+    CallArgs c = {0};
+    c.call = call;
+    unsigned char *ready = NULL;
+    if (n) {
+        c.names = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *c.names);
+        c.vals = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *c.vals);
+        c.spans = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *c.spans);
+        ready = csg_mem_realloc(L->mem, NULL, 0, n);
+        if (!c.names || !c.vals || !c.spans || !ready)
+            lang_oom(L, call);
+        for (size_t i = 0; i < n; i++) {
+            c.names[i] = args->items[i].name;
+            c.spans[i] = args->items[i].expr->span;
+            c.vals[i] = val_undef();
+            ready[i] = 0;
         }
-    return false;
+        c.count = n;
+    }
+    Args a = {L, n, call, &c, args, env, ready};
+    *out = call_builtin(L, f, &a, env);
+    callargs_fini(L, &c);
+    csg_mem_free(L->mem, ready, n);
+    return true;
 }

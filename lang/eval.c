@@ -262,8 +262,9 @@ static Ord ord_of(bool b) { return b ? ORD_TRUE : ORD_FALSE; }
 static void undefined_text(Buf *msg, Value x, const char *op, Value y)
 {
     char t[120];
-    if (x.type == VAL_UNDEF && y.type == VAL_UNDEF)
-        snprintf(t, sizeof t, "operation undefined (undefined %s undefined)", op);
+    if (x.type == y.type)  /* undef or function against its own kind */
+        snprintf(t, sizeof t, "operation undefined (%s %s %s)", val_type_name(x.type), op,
+                 val_type_name(y.type));
     else
         snprintf(t, sizeof t, "undefined operation (%s %s %s)", val_type_name(x.type), op,
                  val_type_name(y.type));
@@ -505,34 +506,37 @@ static bool literal(const Expr *e)
     return e->kind == EX_NUM;
 }
 
+/* The number a range part evaluates to, or false: OpenSCAD stops at the first part that
+ * is not a number, evaluating begin, then end, then step. */
+static bool range_part(Lang *L, const Expr *e, Env *env, double *out)
+{
+    Value v = eval_expr(L, e, env);
+    bool ok = v.type == VAL_NUM;
+    *out = ok ? v.u.n : 0.0;
+    val_release(L, v);
+    return ok;
+}
+
 static Value eval_range(Lang *L, const Expr *e, Env *env)
 {
-    Value b = eval_expr(L, e->u.range.begin, env);
-    Value s = e->u.range.step ? eval_expr(L, e->u.range.step, env) : val_num(1.0);
-    Value en = eval_expr(L, e->u.range.end, env);
-    Value r = val_undef();
-    if (b.type == VAL_NUM && s.type == VAL_NUM && en.type == VAL_NUM) {
-        double bb = b.u.n, ee = en.u.n;
-        bool check = e->u.range.step && literal(e->u.range.begin) &&
-                     literal(e->u.range.step) && literal(e->u.range.end) && isfinite(bb) &&
-                     isfinite(s.u.n) && isfinite(ee);
-        if (check && ((s.u.n > 0 && bb > ee) || (s.u.n < 0 && bb < ee)))
-            warn(L, e->span, s.u.n > 0 ? "begin is greater than the end, but step is positive"
-                                       : "begin is smaller than the end, but step is negative");
-        if (!e->u.range.step && bb > ee) {
-            diag_at(L, LANG_DEPRECATED, e->span,
-                    "Using ranges of the form [begin:end] with begin value greater than the "
-                    "end value is deprecated");
-            double t = bb;
-            bb = ee;
-            ee = t;
-        }
-        r = val_range(L, bb, s.u.n, ee);
+    double bb, ee, st = 1.0;
+    if (!range_part(L, e->u.range.begin, env, &bb) || !range_part(L, e->u.range.end, env, &ee) ||
+        (e->u.range.step && !range_part(L, e->u.range.step, env, &st)))
+        return val_undef();
+    bool check = e->u.range.step && literal(e->u.range.begin) && literal(e->u.range.step) &&
+                 literal(e->u.range.end) && isfinite(bb) && isfinite(st) && isfinite(ee);
+    if (check && ((st > 0 && bb > ee) || (st < 0 && bb < ee)))
+        warn(L, e->span, st > 0 ? "begin is greater than the end, but step is positive"
+                                : "begin is smaller than the end, but step is negative");
+    if (!e->u.range.step && bb > ee) {
+        diag_at(L, LANG_DEPRECATED, e->span,
+                "Using ranges of the form [begin:end] with begin value greater than the "
+                "end value is deprecated");
+        double t = bb;
+        bb = ee;
+        ee = t;
     }
-    val_release(L, b);
-    val_release(L, s);
-    val_release(L, en);
-    return r;
+    return val_range(L, bb, st, ee);
 }
 
 /* Checks a range before iterating it; returns its element count, or 0 (with OpenSCAD's
@@ -1015,6 +1019,11 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
     return result;
 }
 
+/* Defined in builtins.c: a builtin called with its arguments unevaluated, each evaluated
+ * when first read.  (To be declared in interp.h.) */
+bool builtin_call_lazy(Lang *L, const Atom *name, const ArgList *args, Span call, Env *env,
+                       Value *out);
+
 static Value eval_call(Lang *L, const Expr *e, Env *env)
 {
     Callee c;
@@ -1025,13 +1034,10 @@ static Value eval_call(Lang *L, const Expr *e, Env *env)
     }
     const Atom *name = e->u.call.name;
     if (name) {
-        CallArgs a;
-        callargs_eval(L, &e->u.call.args, env, e->span, &a);
         Value out;
-        bool found = builtin_call(L, name, &a, env, &out);
-        callargs_fini(L, &a);
-        if (found)
+        if (builtin_call_lazy(L, name, &e->u.call.args, e->span, env, &out))
             return out;
+        /* unknown: its arguments are not even evaluated, as in OpenSCAD */
         warn(L, e->span, "Ignoring unknown function '%s'", name->name);
         return val_undef();
     }
@@ -1169,9 +1175,9 @@ Value eval_expr(Lang *L, const Expr *e, Env *env)
         val_release(L, a);
         return r;
     }
-    case EX_BINARY: {
-        Value a = eval_expr(L, e->u.op.a, env);
+    case EX_BINARY: {  /* OpenSCAD evaluates the right operand first */
         Value b = eval_expr(L, e->u.op.b, env);
+        Value a = eval_expr(L, e->u.op.a, env);
         Value r = arith(L, e->u.op.op, a, b, e->span, false);
         val_release(L, a);
         val_release(L, b);
@@ -1196,9 +1202,9 @@ Value eval_expr(Lang *L, const Expr *e, Env *env)
         return eval_expr(L, t ? e->u.tern.then : e->u.tern.els, env);
     }
     case EX_CALL: return eval_call(L, e, env);
-    case EX_INDEX: {
-        Value o = eval_expr(L, e->u.index.obj, env);
+    case EX_INDEX: {  /* the index first, as in OpenSCAD */
         Value i = eval_expr(L, e->u.index.idx, env);
+        Value o = eval_expr(L, e->u.index.obj, env);
         Value r = index_value(L, o, i);
         val_release(L, o);
         val_release(L, i);
