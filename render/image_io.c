@@ -54,7 +54,7 @@ static void row_of(const Rows *r, int y, uint8_t *out)
         switch (r->layer) {
         case RENDER_LAYER_COLOR:
             for (int k = 0; k < 3; k++)
-                o[k] = render_encode_srgb(img->rgb[3 * at + k]);
+                o[k] = render_encode_srgb((double)img->rgb[3 * at + k]);
             break;
         case RENDER_LAYER_DEPTH: {
             double dv = (double)img->depth[at], lo = (double)r->dmin, hi = (double)r->dmax;

@@ -15,8 +15,10 @@
 
 typedef struct Job Job;
 
+/* One per thread, each on its own cache lines: the tracer's counters change on every ray,
+ * and two threads writing one line would slow each other down (false sharing). */
 typedef struct Worker {
-    Job *job;
+    _Alignas(64) Job *job;
     Tracer t;
     CsgMem mem;                 /* this thread's own counter: CsgMem is not thread-safe */
     atomic_uint_fast64_t rays;  /* published after each tile, for the progress line */
@@ -28,12 +30,14 @@ struct Job {
     const RenderOptions *o;
     RenderImage *img;
     int pass;                   /* 0: every pixel; 1: adaptive refinement */
-    double *first;              /* pass 1 reads the pass-0 colours from here */
+    float *first;               /* pass 1 reads the pass-0 colours from here */
     int tiles_x, ntiles;
     atomic_uint next;           /* the next tile to hand out */
     atomic_uint_fast64_t done;  /* pixels finished, over all passes */
     uint64_t total;
-    Worker *w;
+    Worker *w;                  /* nw of them, 64-byte aligned inside w_block */
+    void *w_block;
+    size_t w_bytes;
     int nw;
     pthread_mutex_t lock;
     pthread_cond_t cond;
@@ -127,7 +131,8 @@ static void sample_grid(Worker *w, int i, int j, double sum[3], Sample *aux)
 
 static void store(RenderImage *img, size_t at, const Sample *sm, const double rgb[3])
 {
-    memcpy(img->rgb + 3 * at, rgb, 3 * sizeof *rgb);
+    for (int k = 0; k < 3; k++)
+        img->rgb[3 * at + k] = (float)rgb[k];
     if (img->depth)
         img->depth[at] = (float)sm->depth;
     if (img->normal)
@@ -156,12 +161,12 @@ static void pixel_first(Worker *w, int i, int j)
 }
 
 /* A channel as it will be seen, 0..1, for comparing neighbours. */
-static double seen(double v)
+static double seen(float v)
 {
-    return render_encode_srgb(v) / 255.0;
+    return render_encode_srgb((double)v) / 255.0;
 }
 
-static bool differs(const double *a, const double *b, double threshold)
+static bool differs(const float *a, const float *b, double threshold)
 {
     double s = 0;
     for (int k = 0; k < 3; k++)
@@ -176,19 +181,19 @@ static void pixel_refine(Worker *w, int i, int j)
     const Job *jb = w->job;
     int W = jb->s->width, H = jb->s->height;
     size_t at = (size_t)j * (size_t)W + (size_t)i;
-    const double *c = jb->first + 3 * at;
+    const float *c = jb->first + 3 * at;
     double th = jb->o->aa_threshold;
     bool edge = (i > 0 && differs(c, c - 3, th)) || (i + 1 < W && differs(c, c + 3, th)) ||
                 (j > 0 && differs(c, c - 3 * (size_t)W, th)) ||
                 (j + 1 < H && differs(c, c + 3 * (size_t)W, th));
     if (!edge)
         return;
-    double sum[3] = {c[0], c[1], c[2]};
+    double sum[3] = {(double)c[0], (double)c[1], (double)c[2]};
     Sample aux;
     sample_grid(w, i, j, sum, &aux);
     double nn = (double)jb->o->aa_n * jb->o->aa_n + 1.0;
     for (int k = 0; k < 3; k++)
-        jb->img->rgb[3 * at + k] = sum[k] / nn;
+        jb->img->rgb[3 * at + k] = (float)(sum[k] / nn);
 }
 
 /* ---- tiles and threads ----------------------------------------------------------------- */
@@ -310,6 +315,15 @@ static int image_alloc(RenderImage *img, const RenderOptions *o)
         render_image_fini(img);
         return -1;
     }
+    /* touched here, before tracing starts: a deterministic start, and the page faults of a
+     * fresh buffer are not counted as trace time (POV-Ray allocates its image first too) */
+    memset(img->rgb, 0, 3 * n * sizeof *img->rgb);
+    if (img->depth)
+        memset(img->depth, 0, n * sizeof *img->depth);
+    if (img->normal)
+        memset(img->normal, 0, 3 * n * sizeof *img->normal);
+    if (img->id)
+        memset(img->id, 0, n * sizeof *img->id);
     return 0;
 }
 
@@ -413,11 +427,13 @@ int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
     jb.nw = thread_count(o, jb.ntiles);
     size_t n = (size_t)o->width * (size_t)o->height;
     jb.total = (uint64_t)n * (o->aa == RENDER_AA_ADAPTIVE ? 2u : 1u);
-    jb.w = csg_mem_realloc(o->mem, NULL, 0, (size_t)jb.nw * sizeof *jb.w);
+    jb.w_bytes = (size_t)jb.nw * sizeof *jb.w + 64;
+    jb.w_block = csg_mem_realloc(o->mem, NULL, 0, jb.w_bytes);
+    jb.w = jb.w_block ? (Worker *)(((uintptr_t)jb.w_block + 63) & ~(uintptr_t)63) : NULL;
     if (o->aa == RENDER_AA_ADAPTIVE)
         jb.first = csg_mem_realloc(o->mem, NULL, 0, 3 * n * sizeof *jb.first);
     if (!jb.w || (o->aa == RENDER_AA_ADAPTIVE && !jb.first) || image_alloc(out, o)) {
-        csg_mem_free(o->mem, jb.w, (size_t)jb.nw * sizeof *jb.w);
+        csg_mem_free(o->mem, jb.w_block, jb.w_bytes);
         csg_mem_free(o->mem, jb.first, 3 * n * sizeof *jb.first);
         csg_mem_free(o->mem, lights, nl * sizeof *lights);
         return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory for a %dx%d image",
@@ -442,7 +458,7 @@ int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
     pthread_mutex_destroy(&jb.lock);
     for (int i = 0; i < jb.nw; i++)
         csg_scratch_fini(&jb.w[i].t.scratch);
-    csg_mem_free(o->mem, jb.w, (size_t)jb.nw * sizeof *jb.w);
+    csg_mem_free(o->mem, jb.w_block, jb.w_bytes);
     csg_mem_free(o->mem, jb.first, 3 * n * sizeof *jb.first);
     csg_mem_free(o->mem, lights, nl * sizeof *lights);
     return RENDER_OK;

@@ -144,7 +144,7 @@ void render_options_init(RenderOptions *o);
  * surface each pixel centre sees.  Owns its buffers (render_image_fini frees them). */
 typedef struct RenderImage {
     int width, height;
-    double *rgb;         /* 3 per pixel, linear working colour */
+    float *rgb;          /* 3 per pixel, linear colour in single precision, as POV-Ray's */
     float *depth;        /* distance along the unit camera ray; INFINITY on a miss */
     float *normal;       /* 3 per pixel, world space, facing the camera; 0 on a miss */
     uint32_t *id;        /* csg_end_object of the surface; 0 on a miss */

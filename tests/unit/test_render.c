@@ -142,9 +142,9 @@ static void rendered_fini(Rendered *r)
 
 static void pixel8(const RenderImage *img, int i, int j, uint8_t out[3])
 {
-    const double *p = img->rgb + 3 * ((size_t)j * (size_t)img->width + (size_t)i);
+    const float *p = img->rgb + 3 * ((size_t)j * (size_t)img->width + (size_t)i);
     for (int k = 0; k < 3; k++)
-        out[k] = render_encode_srgb(p[k]);
+        out[k] = render_encode_srgb((double)p[k]);
 }
 
 static RenderOptions small(int w, int h)
@@ -175,10 +175,10 @@ Test(render, worked_example_s14)
     RenderOptions o = small(64, 48);
     Rendered r = render_with(&c, &o);
     cr_assert_eq(r.rc, RENDER_OK);
-    const double *lin = r.img.rgb + 3 * (24 * 64 + 32);
-    cr_assert_float_eq(lin[0], 0.33717, 1e-5);
-    cr_assert_float_eq(lin[1], 0.16858, 1e-5);
-    cr_assert_float_eq(lin[2], 0.08429, 1e-5);
+    const float *lin = r.img.rgb + 3 * (24 * 64 + 32);
+    cr_assert_float_eq((double)lin[0], 0.33717, 1e-5);
+    cr_assert_float_eq((double)lin[1], 0.16858, 1e-5);
+    cr_assert_float_eq((double)lin[2], 0.08429, 1e-5);
     uint8_t px[3];
     pixel8(&r.img, 32, 24, px);
     cr_assert(px[0] == 157 && px[1] == 114 && px[2] == 82, "got (%d,%d,%d)", px[0], px[1],
@@ -203,7 +203,7 @@ Test(render, camera_ray_s14)
 
 /* One sphere seen head-on by an orthographic camera, lit from the camera: the centre pixel
  * has N = L = -D, so diffuse = Kd, phong = Kp, specular = Ks exactly. */
-static const double *centre_of(Rendered *r, int w, int h)
+static const float *centre_of(Rendered *r, int w, int h)
 {
     return r->img.rgb + 3 * ((size_t)(h / 2) * (size_t)w + (size_t)(w / 2));
 }
@@ -229,11 +229,11 @@ Test(render, diffuse_phong_specular_at_normal_incidence)
     RenderCamera c = ortho_front();
     RenderOptions o = small(9, 9);
     Rendered r = render_with(&c, &o);
-    const double *p = centre_of(&r, 9, 9);
+    const float *p = centre_of(&r, 9, 9);
     /* the light is 99 units from the point, not at infinity: N.L = 1 to 1e-12 */
     double want[3] = {0.6 * 0.5 + 0.375, 0.6 * 0.25 + 0.375, 0.6 + 0.375};
     for (int k = 0; k < 3; k++)
-        cr_assert_float_eq(p[k], want[k], 1e-6, "channel %d: %g", k, p[k]);
+        cr_assert_float_eq((double)p[k], want[k], 1e-6, "channel %d: %g", k, (double)p[k]);
     rendered_fini(&r);
 }
 
@@ -254,7 +254,7 @@ Test(render, metallic_tints_highlights)
     /* x = 0: F = 0.014567225/1.2544 - 0.011612903 = 1.5e-9 - so Hc = P almost exactly */
     double f = 0.014567225 / (1.12 * 1.12) - 0.011612903;
     double want = 1.0 + (1.0 - f) * (0.5 - 1.0);
-    cr_assert_float_eq(centre_of(&r, 9, 9)[0], want, 1e-6);
+    cr_assert_float_eq((double)centre_of(&r, 9, 9)[0], want, 1e-6);
     rendered_fini(&r);
 }
 
@@ -270,7 +270,7 @@ Test(render, shadow_blocks_diffuse_not_ambient)
     RenderOptions o = small(1, 1);
     Rendered r = render_with(&c, &o);
     /* the centre ray hits the big sphere where the small one shadows the light */
-    cr_assert_float_eq(r.img.rgb[0], (double)0.1f, 1e-7);
+    cr_assert_float_eq((double)r.img.rgb[0], (double)0.1f, 1e-7);
     cr_assert_gt(r.st.shadow_blocked, 0);
     rendered_fini(&r);
 }
@@ -290,12 +290,12 @@ Test(render, reflection_sees_background_and_depth_limit)
     RenderCamera c = ortho_front();
     RenderOptions o = small(9, 9);
     Rendered r = render_with(&c, &o);
-    cr_assert_float_eq(centre_of(&r, 9, 9)[1], 0.5, 1e-6);  /* half the white background */
+    cr_assert_float_eq((double)centre_of(&r, 9, 9)[1], 0.5, 1e-6);  /* half the white background */
     cr_assert_gt(r.st.reflected_rays, 0);
     rendered_fini(&r);
     o.max_trace_level = 1;  /* the primary ray only: reflections are cut off as black */
     r = render_with(&c, &o);
-    cr_assert_float_eq(centre_of(&r, 9, 9)[1], 0.0, 1e-12);
+    cr_assert_float_eq((double)centre_of(&r, 9, 9)[1], 0.0, 1e-12);
     rendered_fini(&r);
 }
 
@@ -309,7 +309,7 @@ Test(render, fade_halves_at_fade_distance)
     RenderOptions o = small(9, 9);
     Rendered r = render_with(&c, &o);
     /* distance 10 = fade_distance: attenuation 2/(1+1) = 1 */
-    cr_assert_float_eq(centre_of(&r, 9, 9)[0], (double)0.1f + (double)0.6f, 1e-6);
+    cr_assert_float_eq((double)centre_of(&r, 9, 9)[0], (double)0.1f + (double)0.6f, 1e-6);
     rendered_fini(&r);
 }
 
@@ -322,8 +322,8 @@ Test(render, cut_faces_get_the_cut_colour)
     Rendered r = render_with(&c, &o);
     double face[3], cut[3], bg[3];
     render_scheme_colors(face, cut, bg);
-    const double *p = centre_of(&r, 9, 9);  /* inside the dent: the cutter's surface */
-    cr_assert_float_eq(p[1] / p[0], cut[1] / cut[0], 1e-5);
+    const float *p = centre_of(&r, 9, 9);  /* inside the dent: the cutter's surface */
+    cr_assert_float_eq((double)(p[1] / p[0]), cut[1] / cut[0], 1e-5);
     rendered_fini(&r);
 }
 
@@ -564,7 +564,7 @@ Test(render, adaptive_aa_touches_only_edges)
     Rendered b = render_with(&c, &o);
     cr_assert_gt(b.st.camera_rays, a.st.camera_rays);
     cr_assert_lt(b.st.camera_rays, a.st.camera_rays * 4);  /* far fewer than a full 3x3 */
-    const double *pa = a.img.rgb, *pb = b.img.rgb;  /* the top-left corner is background */
+    const float *pa = a.img.rgb, *pb = b.img.rgb;  /* the top-left corner is background */
     cr_assert(pa[0] == pb[0] && pa[1] == pb[1] && pa[2] == pb[2]);
     rendered_fini(&b);
     rendered_fini(&a);
