@@ -7,6 +7,34 @@
 #include <math.h>
 #include <string.h>
 
+/* Step 3 of POV-Ray's camera processing, look_at: the vectors turn to face at, keeping their
+ * lengths; right keeps its handedness through h = (up x direction) . right. */
+static int pov_look_at(const double loc[3], const double at[3], const double sky[3],
+                       double dir[3], double up[3], double right[3], RenderDiag *d)
+{
+    double dlen = v3_len(dir), ulen = v3_len(up), rlen = v3_len(right), t[3];
+    v3_cross(up, dir, t);
+    double h = v3_dot(t, right);
+    double dh[3], rh[3], uh[3];
+    v3_sub(at, loc, dh);
+    if (!(v3_len(dh) > 0))
+        return rdiag_error(d, RENDER_EX_SCENE, "camera look_at is the camera location");
+    v3_norm(dh, dh);
+    v3_cross(sky, dh, rh);
+    if (!(v3_len(rh) > RENDER_VEC_EPS)) {
+        rdiag_warn(d, "camera sky is parallel to the view direction: keeping the old right "
+                   "vector");
+        v3_norm(right, rh);
+    } else {
+        v3_norm(rh, rh);
+    }
+    v3_cross(dh, rh, uh);
+    v3_scale(dh, dlen, dir);
+    v3_scale(uh, ulen, up);
+    v3_scale(rh, h > 0 ? rlen : -rlen, right);
+    return RENDER_OK;
+}
+
 /* POV-Ray's processing of a camera block: 1. vectors, 2. angle, 3. look_at, 4. orthographic
  * sizing.  (Transforms inside the block would come last; the scene model has none.) */
 int render_camera_pov(const RenderPovCamera *c, RenderCamera *out, RenderDiag *d)
@@ -29,26 +57,9 @@ int render_camera_pov(const RenderPovCamera *c, RenderCamera *out, RenderDiag *d
         v3_scale(dir, 0.5 * v3_len(right) / tan(c->angle * M_PI / 360.0) / dl, dir);
     }
     if (c->has_look_at) {
-        double dlen = v3_len(dir), ulen = v3_len(up), rlen = v3_len(right), t[3];
-        v3_cross(up, dir, t);
-        double h = v3_dot(t, right);
-        double dh[3], rh[3], uh[3];
-        v3_sub(at, loc, dh);
-        if (!(v3_len(dh) > 0))
-            return rdiag_error(d, RENDER_EX_SCENE, "camera look_at is the camera location");
-        v3_norm(dh, dh);
-        v3_cross(sky, dh, rh);
-        if (!(v3_len(rh) > RENDER_VEC_EPS)) {
-            rdiag_warn(d, "camera sky is parallel to the view direction: keeping the old "
-                       "right vector");
-            v3_norm(right, rh);
-        } else {
-            v3_norm(rh, rh);
-        }
-        v3_cross(dh, rh, uh);
-        v3_scale(dh, dlen, dir);
-        v3_scale(uh, ulen, up);
-        v3_scale(rh, h > 0 ? rlen : -rlen, right);
+        int rc = pov_look_at(loc, at, sky, dir, up, right, d);
+        if (rc)
+            return rc;
     }
     if (c->orthographic && ((!c->has_up && !c->has_right) || c->has_angle)) {
         double t[3];
@@ -70,15 +81,14 @@ static bool finite3(const double v[3])
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
 
-/* The explicit-vector form of reference §2.4: f = normalize(target - eye), r = normalize(f x
- * sky), u = r x f; direction f*L with L = 0.5/tan(vfov/2), up u, right r*aspect. */
-int render_camera_look(const double eye[3], const double target[3], const double sky[3],
-                       double vfov, bool orthographic, double ortho_height, double aspect,
-                       RenderCamera *out, RenderDiag *d)
+/* The unit view direction f, screen right r and screen up u of a camera at eye looking at
+ * target with sky up; a sky along the view is replaced (with a warning) by the world axis
+ * least aligned with it. */
+static int look_axes(const double eye[3], const double target[3], const double sky[3],
+                     double f[3], double r[3], double u[3], RenderDiag *d)
 {
     if (!finite3(eye) || !finite3(target) || !finite3(sky))
         return rdiag_error(d, RENDER_EX_SCENE, "camera vectors must be finite numbers");
-    double f[3], r[3], u[3];
     v3_sub(target, eye, f);
     if (!(v3_len(f) > RENDER_VEC_EPS))
         return rdiag_error(d, RENDER_EX_SCENE, "the camera's eye and centre are the same "
@@ -88,7 +98,6 @@ int render_camera_look(const double eye[3], const double target[3], const double
         return rdiag_error(d, RENDER_EX_SCENE, "the camera's up vector is a zero vector");
     v3_cross(f, sky, r);
     if (!(v3_len(r) > RENDER_VEC_EPS * v3_len(sky))) {
-        /* looking straight along up: take the world axis least aligned with the view */
         double alt[3] = {0, 0, 0};
         int k = fabs(f[0]) <= fabs(f[1]) && fabs(f[0]) <= fabs(f[2]) ? 0
                 : fabs(f[1]) <= fabs(f[2]) ? 1 : 2;
@@ -99,25 +108,34 @@ int render_camera_look(const double eye[3], const double target[3], const double
     }
     v3_norm(r, r);
     v3_cross(r, f, u);
+    return RENDER_OK;
+}
+
+/* The explicit-vector form of reference §2.4: f = normalize(target - eye), r = normalize(f x
+ * sky), u = r x f; direction f*L with L = 0.5/tan(vfov/2), up u, right r*aspect.  An
+ * orthographic camera has direction f, up u*height and right r*height*aspect. */
+int render_camera_look(const double eye[3], const double target[3], const double sky[3],
+                       double vfov, bool orthographic, double ortho_height, double aspect,
+                       RenderCamera *out, RenderDiag *d)
+{
+    double f[3] = {0, 0, 0}, r[3] = {0, 0, 0}, u[3] = {0, 0, 0};
+    int rc = look_axes(eye, target, sky, f, r, u, d);
+    if (rc)
+        return rc;
     if (!(aspect > 0) || !isfinite(aspect))
         return rdiag_error(d, RENDER_EX_SCENE, "the image aspect ratio is not positive");
-    out->orthographic = orthographic;
-    memcpy(out->location, eye, sizeof out->location);
-    if (orthographic) {
-        if (!(ortho_height > 0) || !isfinite(ortho_height))
-            return rdiag_error(d, RENDER_EX_SCENE, "the orthographic view height %g is not "
-                               "positive", ortho_height);
-        memcpy(out->direction, f, sizeof f);
-        v3_scale(u, ortho_height, out->up);
-        v3_scale(r, ortho_height * aspect, out->right);
-        return RENDER_OK;
-    }
-    if (!(vfov > 0 && vfov < 180))
+    if (orthographic && (!(ortho_height > 0) || !isfinite(ortho_height)))
+        return rdiag_error(d, RENDER_EX_SCENE, "the orthographic view height %g is not "
+                           "positive", ortho_height);
+    if (!orthographic && !(vfov > 0 && vfov < 180))
         return rdiag_error(d, RENDER_EX_SCENE, "the camera's field of view %g is not between "
                            "0 and 180 degrees", vfov);
-    v3_scale(f, 0.5 / tan(vfov * M_PI / 360.0), out->direction);
-    memcpy(out->up, u, sizeof u);
-    v3_scale(r, aspect, out->right);
+    out->orthographic = orthographic;
+    memcpy(out->location, eye, sizeof out->location);
+    double h = orthographic ? ortho_height : 1.0;
+    v3_scale(f, orthographic ? 1.0 : 0.5 / tan(vfov * M_PI / 360.0), out->direction);
+    v3_scale(u, h, out->up);
+    v3_scale(r, h * aspect, out->right);
     return RENDER_OK;
 }
 

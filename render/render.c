@@ -398,6 +398,54 @@ static void trace_all(Job *jb, RenderStats *st)
     st->cpu_seconds = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
 }
 
+/* The job for options o: tiles, workers (each with its own scratch), the pass-0 copy for
+ * adaptive anti-aliasing.  Returns -1 when out of memory, with nothing left allocated. */
+static int job_init(Job *jb, const Setup *su, const RenderOptions *o, RenderImage *img)
+{
+    memset(jb, 0, sizeof *jb);
+    jb->s = su;
+    jb->o = o;
+    jb->img = img;
+    jb->tiles_x = (o->width + RENDER_TILE - 1) / RENDER_TILE;
+    jb->ntiles = jb->tiles_x * ((o->height + RENDER_TILE - 1) / RENDER_TILE);
+    jb->nw = thread_count(o, jb->ntiles);
+    size_t n = (size_t)o->width * (size_t)o->height;
+    jb->total = (uint64_t)n * (o->aa == RENDER_AA_ADAPTIVE ? 2u : 1u);
+    jb->w_bytes = (size_t)jb->nw * sizeof *jb->w + 64;
+    jb->w_block = csg_mem_realloc(o->mem, NULL, 0, jb->w_bytes);
+    if (o->aa == RENDER_AA_ADAPTIVE)
+        jb->first = csg_mem_realloc(o->mem, NULL, 0, 3 * n * sizeof *jb->first);
+    if (!jb->w_block || (o->aa == RENDER_AA_ADAPTIVE && !jb->first)) {
+        csg_mem_free(o->mem, jb->w_block, jb->w_bytes);
+        csg_mem_free(o->mem, jb->first, 3 * n * sizeof *jb->first);
+        return -1;
+    }
+    jb->w = (Worker *)(((uintptr_t)jb->w_block + 63) & ~(uintptr_t)63);
+    memset(jb->w, 0, (size_t)jb->nw * sizeof *jb->w);
+    for (int i = 0; i < jb->nw; i++) {
+        jb->w[i].job = jb;
+        jb->w[i].t.s = su;
+        csg_scratch_init(&jb->w[i].t.scratch, &jb->w[i].mem);
+        atomic_init(&jb->w[i].rays, 0);
+    }
+    atomic_init(&jb->next, 0u);
+    atomic_init(&jb->done, 0);
+    pthread_mutex_init(&jb->lock, NULL);
+    pthread_cond_init(&jb->cond, NULL);
+    return 0;
+}
+
+static void job_fini(Job *jb)
+{
+    size_t n = (size_t)jb->o->width * (size_t)jb->o->height;
+    pthread_cond_destroy(&jb->cond);
+    pthread_mutex_destroy(&jb->lock);
+    for (int i = 0; i < jb->nw; i++)
+        csg_scratch_fini(&jb->w[i].t.scratch);
+    csg_mem_free(jb->o->mem, jb->w_block, jb->w_bytes);
+    csg_mem_free(jb->o->mem, jb->first, 3 * n * sizeof *jb->first);
+}
+
 int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
                  const RenderOptions *o, RenderImage *out, RenderStats *stats, RenderDiag *d)
 {
@@ -418,48 +466,17 @@ int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
     su.want_aux = o->depth || o->normals || o->ids;
     check_scene(&su, w, d);
     Job jb;
-    memset(&jb, 0, sizeof jb);
-    jb.s = &su;
-    jb.o = o;
-    jb.img = out;
-    jb.tiles_x = (o->width + RENDER_TILE - 1) / RENDER_TILE;
-    jb.ntiles = jb.tiles_x * ((o->height + RENDER_TILE - 1) / RENDER_TILE);
-    jb.nw = thread_count(o, jb.ntiles);
-    size_t n = (size_t)o->width * (size_t)o->height;
-    jb.total = (uint64_t)n * (o->aa == RENDER_AA_ADAPTIVE ? 2u : 1u);
-    jb.w_bytes = (size_t)jb.nw * sizeof *jb.w + 64;
-    jb.w_block = csg_mem_realloc(o->mem, NULL, 0, jb.w_bytes);
-    jb.w = jb.w_block ? (Worker *)(((uintptr_t)jb.w_block + 63) & ~(uintptr_t)63) : NULL;
-    if (o->aa == RENDER_AA_ADAPTIVE)
-        jb.first = csg_mem_realloc(o->mem, NULL, 0, 3 * n * sizeof *jb.first);
-    if (!jb.w || (o->aa == RENDER_AA_ADAPTIVE && !jb.first) || image_alloc(out, o)) {
-        csg_mem_free(o->mem, jb.w_block, jb.w_bytes);
-        csg_mem_free(o->mem, jb.first, 3 * n * sizeof *jb.first);
+    if (image_alloc(out, o) || job_init(&jb, &su, o, out)) {
+        render_image_fini(out);
         csg_mem_free(o->mem, lights, nl * sizeof *lights);
         return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory for a %dx%d image",
                            o->width, o->height);
     }
-    memset(jb.w, 0, (size_t)jb.nw * sizeof *jb.w);
-    for (int i = 0; i < jb.nw; i++) {
-        jb.w[i].job = &jb;
-        jb.w[i].t.s = &su;
-        csg_scratch_init(&jb.w[i].t.scratch, &jb.w[i].mem);
-        atomic_init(&jb.w[i].rays, 0);
-    }
-    atomic_init(&jb.next, 0u);
-    atomic_init(&jb.done, 0);
-    pthread_mutex_init(&jb.lock, NULL);
-    pthread_cond_init(&jb.cond, NULL);
     RenderStats st;
     trace_all(&jb, &st);
     if (stats)
         *stats = st;
-    pthread_cond_destroy(&jb.cond);
-    pthread_mutex_destroy(&jb.lock);
-    for (int i = 0; i < jb.nw; i++)
-        csg_scratch_fini(&jb.w[i].t.scratch);
-    csg_mem_free(o->mem, jb.w_block, jb.w_bytes);
-    csg_mem_free(o->mem, jb.first, 3 * n * sizeof *jb.first);
+    job_fini(&jb);
     csg_mem_free(o->mem, lights, nl * sizeof *lights);
     return RENDER_OK;
 }

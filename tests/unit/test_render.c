@@ -650,3 +650,22 @@ Test(render, writes_are_atomic_and_errors_reported)
     cr_assert_eq(rmdir(dir), 0, "no temporary file left behind");
     rendered_fini(&r);
 }
+
+Test(render, out_of_memory_is_reported_and_leaks_nothing)
+{
+    s14_scene();
+    RenderCamera c = pov_camera_s14();
+    const char *err = NULL;
+    CsgWorld *w = csg_world_build(scene, &mem, &err);
+    size_t before = mem.used;
+    mem.limit = mem.used + 4096;  /* room for the lights, not for an 800x600 image */
+    RenderOptions o = small(800, 600);
+    RenderImage img;
+    RenderDiag d = {0};
+    cr_assert_eq(render_image(scene, w, &c, &o, &img, NULL, &d), RENDER_EX_INTERNAL);
+    cr_assert_eq(d.errors, 1);
+    cr_assert_null(img.rgb);
+    cr_assert_eq(mem.used, before);
+    mem.limit = 0;
+    csg_world_free(w);
+}
