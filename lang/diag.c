@@ -37,26 +37,30 @@ static void emit(Lang *L, LangLevel lv, Span sp, const char *text)
         L->opt->on_message(L->opt->ctx, &m);
 }
 
-enum { CHAIN_SHOWN = 8, TRACE_INNER = 8, TRACE_OUTER = 4 };
+enum { CHAIN_INNER = 4, CHAIN_OUTER = 4, CHAIN_MAX = 256, TRACE_INNER = 8, TRACE_OUTER = 4 };
 
-/* Notes for the include/use chain of file, innermost first; a long chain shows its first
- * CHAIN_SHOWN links and a count. */
+/* Notes for the include/use chain of file, innermost first; a long chain shows its
+ * innermost and outermost links around a count of the rest. */
 static void include_chain(Lang *L, uint32_t f)
 {
+    const Source *links[CHAIN_MAX];
     size_t n = 0;
-    while (f < L->nsources && L->sources[f]->included_from) {
-        const Source *s = L->sources[f];
-        if (n++ < CHAIN_SHOWN) {
-            emit(L, LANG_NOTE, s->included_at, s->used ? "used from here" : "included from here");
-        }
-        f = s->included_from - 1;
-        if (n > L->nsources)  /* a cycle in the links would be a bug; do not hang on it */
-            break;
+    while (f < L->nsources && L->sources[f]->included_from && n < CHAIN_MAX) {
+        links[n++] = L->sources[f];
+        f = L->sources[f]->included_from - 1;
     }
-    if (n > CHAIN_SHOWN) {
-        char text[80];
-        snprintf(text, sizeof text, "... and %zu more levels of include", n - CHAIN_SHOWN);
-        emit(L, LANG_NOTE, (Span){0}, text);
+    for (size_t i = 0; i < n; i++) {
+        if (n > CHAIN_INNER + CHAIN_OUTER + 1 && i >= CHAIN_INNER && i < n - CHAIN_OUTER) {
+            if (i == CHAIN_INNER) {
+                char text[80];
+                snprintf(text, sizeof text, "... %zu more levels of include ...",
+                         n - CHAIN_INNER - CHAIN_OUTER);
+                emit(L, LANG_NOTE, (Span){0}, text);
+            }
+            continue;
+        }
+        emit(L, LANG_NOTE, links[i]->included_at,
+             links[i]->used ? "used from here" : "included from here");
     }
 }
 

@@ -150,6 +150,23 @@ expect log-too-big 65 "qcsg: error: the echo log passed the memory limit (4 MiB;
 ok log-too-big-kept sh -c '[ "$(cat big.echo)" = "old log" ]'
 ok log-too-big-no-temps no_temps
 
+# ---- the tree (-o x.csg) is written only by a run without errors
+echo "old tree" > fails.csg
+expect csg-on-error 65 "Assertion 'false' failed" -- fails.scad -o fails.csg
+ok csg-on-error-kept sh -c '[ "$(cat fails.csg)" = "old tree" ]'
+expect csg-written 0 "" -- ok.scad -o ok.csg
+ok csg-content grep -q '^cube(size = \[1, 1, 1\], center = false);$' ok.csg
+ok csg-no-temps no_temps
+
+# ---- include chains: 70 files each including the next stop at 64 with one error
+mkdir chain
+for i in $(seq 0 69); do printf 'include <c%d.scad>\n' $((i + 1)) > chain/c$i.scad; done
+printf 'cube(1);\n' > chain/c70.scad
+expect include-depth 65 "c64.scad:1:1: error: includes nested more than 64 files deep" -- check chain/c0.scad
+ok include-depth-one-error [ "$(errors)" -eq 1 ]
+ok include-depth-outermost grep -qF "chain/c0.scad:1:1: note: included from here" err
+ok include-depth-chain-cut grep -qF "qcsg: note: ... 56 more levels of include ..." err
+
 # ---- write errors on standard output
 if [ -w /dev/full ]; then
     timeout 60 "$QCSG" dump ok.scad > /dev/full 2> err < /dev/null
