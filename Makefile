@@ -39,7 +39,8 @@ LIB_OBJ := $(call obj,$(csg_SRC) $(lang_SRC) $(render_SRC))
 CLI_OBJ := $(call obj,$(cli_SRC))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
 
-.PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs
+.PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs \
+        test-render
 all: $(BUILD)/qcsg
 
 $(BUILD)/csg/%.o: csg/%.c
@@ -84,7 +85,18 @@ test-scripts: $(BUILD)/qcsg
 test-docs: $(BUILD)/qcsg
 	@docs/check-examples.sh $(BUILD)/qcsg
 
-test: depcheck all test-unit test-scripts test-docs
+# The renderer's image tests: qcsg's image of every tests/render/*.scad against POV-Ray's
+# image of its hand-written .pov twin (decoded pixels identical), then the render command's
+# bad input.
+$(BUILD)/tests/pngdiff: tests/render/pngdiff.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $< -lpng -o $@
+
+test-render: $(BUILD)/qcsg $(BUILD)/tests/pngdiff
+	@QCSG=$(BUILD)/qcsg PNGDIFF=$(BUILD)/tests/pngdiff tests/render/run.sh
+	@QCSG=$(BUILD)/qcsg tests/render/cli.sh
+
+test: depcheck all test-unit test-scripts test-docs test-render
 
 check:
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \
@@ -94,8 +106,8 @@ demo: all
 	$(BUILD)/qcsg render examples/logo.scad -o build/logo.png
 	@echo "wrote build/logo.png"
 
-bench: all
-	@bench/run.sh
+bench: all $(BUILD)/tests/pngdiff
+	@bench/run.sh && bench/render.sh
 
 deps:
 	@tools/deps.sh
