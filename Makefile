@@ -106,8 +106,12 @@ demo: all
 	$(BUILD)/qcsg render examples/logo.scad -o build/logo.png
 	@echo "wrote build/logo.png"
 
-bench: all $(BUILD)/tests/pngdiff
-	@bench/run.sh && bench/render.sh
+$(BUILD)/bench/kernel: bench/kernel.c $(BUILD)/libqcsg.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(INC_csg) $^ $(LDLIBS_ALL) -o $@
+
+bench: all $(BUILD)/tests/pngdiff $(BUILD)/bench/kernel
+	@$(BUILD)/bench/kernel && bench/run.sh && bench/render.sh
 
 deps:
 	@tools/deps.sh

@@ -132,30 +132,33 @@ void box_clip(CsgBox *b, const CsgBox *c)
     }
 }
 
-bool box_hit(const CsgBox *b, const CsgRay *r, double *t0, double *t1)
+void kray_init(KRay *k, const CsgRay *r)
+{
+    k->r = *r;
+    for (int i = 0; i < 3; i++)
+        k->inv[i] = 1.0 / r->d[i];
+    k->dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
+    k->dlen = sqrt(k->dd);
+}
+
+/* The slab test with the precomputed inverse direction.  A ray lying in a slab's face plane
+ * and parallel to it gives 0 * inf = NaN there; that side then does not constrain (written
+ * as comparisons: fmin and fmax are library calls). */
+bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t1)
 {
     double lo = -CSG_INF, hi = CSG_INF;
     for (int i = 0; i < 3; i++) {
-        if (isinf(b->lo[i]) && isinf(b->hi[i]) && b->lo[i] < 0 && b->hi[i] > 0)
-            continue;  /* unbounded along this axis */
-        if (r->d[i] == 0.0) {
-            if (r->o[i] < b->lo[i] || r->o[i] > b->hi[i])
-                return false;
-            continue;
-        }
-        double inv = 1.0 / r->d[i];
-        double a = (b->lo[i] - r->o[i]) * inv, c = (b->hi[i] - r->o[i]) * inv;
-        if (a > c) {
-            double t = a;
-            a = c;
-            c = t;
-        }
-        if (a > lo) lo = a;
-        if (c < hi) hi = c;
-        if (lo > hi)
-            return false;
+        double a = (b->lo[i] - r->r.o[i]) * r->inv[i];
+        double c = (b->hi[i] - r->r.o[i]) * r->inv[i];
+        if (a != a)
+            a = r->inv[i] > 0 ? -CSG_INF : CSG_INF;
+        if (c != c)
+            c = r->inv[i] > 0 ? CSG_INF : -CSG_INF;
+        double mn = a < c ? a : c, mx = a < c ? c : a;
+        lo = mn > lo ? mn : lo;
+        hi = mx < hi ? mx : hi;
     }
     *t0 = lo;
     *t1 = hi;
-    return true;
+    return lo <= hi;
 }

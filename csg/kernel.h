@@ -7,6 +7,15 @@
 
 enum { PRIM_MAX_PLANES = 6 };
 
+/* A ray with what every box and primitive test needs, computed once per query. */
+typedef struct KRay {
+    CsgRay r;
+    double inv[3];   /* 1 / d, per axis (infinite for a zero component) */
+    double dd, dlen; /* |d|^2 and |d| */
+} KRay;
+
+void kray_init(KRay *k, const CsgRay *r);
+
 /* A primitive in world space: the solid { p : f(p) <= 0 and every h_k(p) <= 0 } where
  * f(p) = [p 1] Q [p 1]' (if has_quadric) and h_k(p) = plane[k] . [p 1].  Every primitive
  * kind (box, sphere, cylinder, cone, paraboloid, hyperboloid, half-space, general quadric)
@@ -16,7 +25,8 @@ struct CsgPrim {
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */
     int nplanes;
-    double plane[PRIM_MAX_PLANES][4];
+    double plane[PRIM_MAX_PLANES][4]; /* unit normals (n, -d): h . [p 1] is a distance */
+    bool bounded;                      /* box finite: rays are re-based at its middle */
     unsigned invisible;                /* bit k+1: plane k bounds the solid but is no surface
                                           (an open cylinder's caps); bit 0: the quadric */
     const CsgMaterial *material;       /* innermost material, or NULL */
@@ -72,8 +82,10 @@ struct CsgWorld {
 /* Fills p from a solid scene node under the world matrix m.  Returns false when the solid is
  * empty (a non-positive size or radius), with p untouched. */
 bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err);
-/* The intervals of the ray inside p (at most 2), ascending; returns their count. */
-int prim_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2]);
+/* The intervals of the ray inside p (at most 2), ascending; returns their count.  [t0, t1] is
+ * the ray's crossing of p->box, which the caller has already found (any values if the box is
+ * unbounded). */
+int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2]);
 bool prim_inside(const CsgPrim *p, const double x[3]);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
@@ -92,6 +104,6 @@ bool box_is_empty(const CsgBox *b);
 void box_extend(CsgBox *b, const CsgBox *c);
 void box_clip(CsgBox *b, const CsgBox *c);
 /* Does the line of r meet b?  The parameter range of the crossing goes to t0..t1. */
-bool box_hit(const CsgBox *b, const CsgRay *r, double *t0, double *t1);
+bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t1);
 
 #endif

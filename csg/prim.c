@@ -294,12 +294,21 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
                     p->qnorm = fabs(p->Q[i][j]);
     }
     p->nplanes = l.nplanes;
-    for (int k = 0; k < l.nplanes; k++)
+    for (int k = 0; k < l.nplanes; k++) {
+        double *h = p->plane[k];
         for (int j = 0; j < 4; j++)
-            p->plane[k][j] = inv[0][j] * l.plane[k][0] + inv[1][j] * l.plane[k][1] +
-                             inv[2][j] * l.plane[k][2] + inv[3][j] * l.plane[k][3];
+            h[j] = inv[0][j] * l.plane[k][0] + inv[1][j] * l.plane[k][1] +
+                   inv[2][j] * l.plane[k][2] + inv[3][j] * l.plane[k][3];
+        double len = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        if (len > 0)  /* a positive scale leaves the half-space as it is */
+            for (int j = 0; j < 4; j++)
+                h[j] /= len;
+    }
     p->invisible = l.invisible;
     world_box(&l, m, &p->box);
+    p->bounded = true;
+    for (int i = 0; i < 3; i++)
+        p->bounded &= isfinite(p->box.lo[i]) && isfinite(p->box.hi[i]);
     const double (*a)[4] = m->m;
     double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
                  a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
@@ -348,8 +357,9 @@ static double dot4(const double h[4], const double v[3], double w)
 }
 
 /* The quadric's intervals on the whole line, at most 2. */
-static int quadric_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
+static int quadric_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 {
+    const CsgRay *r = &kr->r;
     double Qd[4], Qo[4];
     for (int i = 0; i < 4; i++) {
         Qd[i] = p->Q[i][0] * r->d[0] + p->Q[i][1] * r->d[1] + p->Q[i][2] * r->d[2];
@@ -358,8 +368,7 @@ static int quadric_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
     double a = Qd[0] * r->d[0] + Qd[1] * r->d[1] + Qd[2] * r->d[2];
     double b = Qd[0] * r->o[0] + Qd[1] * r->o[1] + Qd[2] * r->o[2] + Qd[3];
     double c = Qo[0] * r->o[0] + Qo[1] * r->o[1] + Qo[2] * r->o[2] + Qo[3];
-    double dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
-    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * dd)
+    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
         a = 0.0;
     double t[2];
     int n = csg_solve_quadratic(a, b, c, t);
@@ -395,25 +404,19 @@ static int quadric_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
     return 2;
 }
 
-static int spans_local(const CsgPrim *p, const CsgRay *r, CsgInterval out[2]);
+static int spans_local(const CsgPrim *p, const KRay *r, CsgInterval out[2]);
 
 /* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
  * the quadric's constant term is then of the order of the solid's size, not of the squared
  * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
-int prim_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
+int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
 {
-    bool bounded = true;
-    for (int i = 0; i < 3; i++)
-        bounded &= isfinite(p->box.lo[i]) && isfinite(p->box.hi[i]);
-    if (!bounded)
+    if (!p->bounded)
         return spans_local(p, r, out);
-    double t0, t1;
-    if (!box_hit(&p->box, r, &t0, &t1))
-        return 0;
     double shift = (t0 + t1) / 2;
-    CsgRay m = *r;
+    KRay m = *r;
     for (int i = 0; i < 3; i++)
-        m.o[i] = r->o[i] + shift * r->d[i];
+        m.r.o[i] = r->r.o[i] + shift * r->r.d[i];
     int n = spans_local(p, &m, out);
     for (int i = 0; i < n; i++) {
         out[i].in.t += shift;
@@ -422,15 +425,14 @@ int prim_spans(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
     return n;
 }
 
-static int spans_local(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
+static int spans_local(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 {
+    const CsgRay *r = &kr->r;
     CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
-    double dlen = sqrt(r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2]);
     for (int k = 0; k < p->nplanes; k++) {
         const double *h = p->plane[k];
         double nd = dot4(h, r->d, 0.0), no = dot4(h, r->o, 1.0);
-        double nlen = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-        if (fabs(nd) <= CSG_EPS_PARALLEL * nlen * dlen) {
+        if (fabs(nd) <= CSG_EPS_PARALLEL * kr->dlen) {  /* |n| = 1 */
             if (no > 0)
                 return 0;
             continue;
@@ -449,7 +451,7 @@ static int spans_local(const CsgPrim *p, const CsgRay *r, CsgInterval out[2])
         return 1;
     }
     CsgInterval q[2];
-    int nq = quadric_spans(p, r, q), n = 0;
+    int nq = quadric_spans(p, kr, q), n = 0;
     for (int i = 0; i < nq; i++) {
         CsgEnd a = q[i].in.t > lo.t ? q[i].in : lo;
         CsgEnd b = q[i].out.t < hi.t ? q[i].out : hi;

@@ -290,7 +290,7 @@ static CsgSpans view(const CsgScratch *s, List l)
     return v;
 }
 
-static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *out);
+static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *out);
 
 /* acc op= k, where k lies right after acc at the top of the scratch and acc starts at base. */
 static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k)
@@ -318,7 +318,7 @@ static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k
 enum { BVH_STACK = 128 };
 
 /* A large union: only the kids whose boxes the ray crosses, found through the BVH. */
-static int eval_bvh(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *acc)
+static int eval_bvh(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *acc)
 {
     const Bvh *bvh = n->bvh;
     size_t base = s->top;
@@ -352,20 +352,18 @@ static int eval_bvh(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st
     return 0;
 }
 
-/* Evaluates n on r into a list at the top of the scratch; -1 when out of memory. */
-static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, List *out)
+/* Evaluates n, whose box r crosses over [t0, t1], into a list at the top of the scratch;
+ * -1 when out of memory. */
+static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScratch *s,
+                   CsgStats *st, List *out)
 {
     out->off = s->top;
     out->count = 0;
-    st->box_tests++;
-    double t0, t1;
-    if (!box_hit(&n->box, r, &t0, &t1))
-        return 0;
     if (n->kind == WN_PRIM) {
         st->prim_tests++;
         if (reserve(s, 2))
             return -1;
-        out->count = (size_t)prim_spans(n->prim, r, s->buf + s->top);
+        out->count = (size_t)prim_spans(n->prim, r, t0, t1, s->buf + s->top);
         s->top += out->count;
         return 0;
     }
@@ -388,9 +386,24 @@ static int eval(const WNode *n, const CsgRay *r, CsgScratch *s, CsgStats *st, Li
     return 0;
 }
 
-int csg_world_spans(const CsgWorld *w, const CsgRay *r, CsgScratch *s, CsgStats *st,
+/* As eval_in, after testing n's box (a miss gives an empty list). */
+static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *out)
+{
+    out->off = s->top;
+    out->count = 0;
+    st->box_tests++;
+    double t0, t1;
+    if (!box_hit(&n->box, r, &t0, &t1))
+        return 0;
+    return eval_in(n, r, t0, t1, s, st, out);
+}
+
+int csg_world_spans(const CsgWorld *w, const CsgRay *ray, CsgScratch *s, CsgStats *st,
                     CsgSpans *out)
 {
+    KRay kr;
+    kray_init(&kr, ray);
+    const KRay *r = &kr;
     CsgStats dummy;
     if (!st)
         st = &dummy;
@@ -471,14 +484,11 @@ static const CsgEnd *first_visible(CsgSpans sp, double tmin, double tmax)
     return NULL;
 }
 
-/* Does the line of r cross box b within (tmin, tmax)?  Its entry goes to *t0. */
-static bool box_window(const CsgBox *b, const CsgRay *r, double tmin, double tmax, double *t0)
+/* Does the line of r cross box b within (tmin, tmax)?  The crossing goes to t0..t1. */
+static bool box_window(const CsgBox *b, const KRay *r, double tmin, double tmax, double *t0,
+                       double *t1)
 {
-    double a, c;
-    if (!box_hit(b, r, &a, &c) || c < tmin || a > tmax)
-        return false;
-    *t0 = a;
-    return true;
+    return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
 typedef struct Pending { uint32_t node; double t0; } Pending;
@@ -486,7 +496,7 @@ typedef struct Pending { uint32_t node; double t0; } Pending;
 /* The first hit through a BVH union at the root, front to back: a kid whose box the ray
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
  * wholly behind tmin cannot either, so both are skipped. */
-static bool first_hit_bvh(const WNode *n, const CsgRay *r, double tmin, CsgScratch *s,
+static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                           CsgStats *st, CsgEnd *hit)
 {
     const Bvh *bvh = n->bvh;
@@ -500,9 +510,9 @@ static bool first_hit_bvh(const WNode *n, const CsgRay *r, double tmin, CsgScrat
         cut = best->t;
     Pending stack[BVH_STACK];
     int top = 0;
-    double t0;
+    double t0, t1;
     st->box_tests++;
-    if (bvh->nnodes && box_window(&bvh->nodes[0].box, r, tmin, cut, &t0))
+    if (bvh->nnodes && box_window(&bvh->nodes[0].box, r, tmin, cut, &t0, &t1))
         stack[top++] = (Pending){0, t0};
     while (top > 0) {
         Pending p = stack[--top];
@@ -514,7 +524,7 @@ static bool first_hit_bvh(const WNode *n, const CsgRay *r, double tmin, CsgScrat
             int nc = 0;
             for (uint32_t j = 0; j < 2; j++) {
                 st->box_tests++;
-                if (box_window(&bvh->nodes[b->first + j].box, r, tmin, cut, &t0))
+                if (box_window(&bvh->nodes[b->first + j].box, r, tmin, cut, &t0, &t1))
                     c[nc++] = (Pending){b->first + j, t0};
             }
             if (nc == 2 && c[0].t0 < c[1].t0) {  /* the nearer child is popped first */
@@ -529,9 +539,9 @@ static bool first_hit_bvh(const WNode *n, const CsgRay *r, double tmin, CsgScrat
         for (uint32_t i = 0; i < b->count; i++) {
             const WNode *kid = n->kids[bvh->items[b->first + i]];
             st->box_tests++;
-            if (!box_window(&kid->box, r, tmin, cut, &t0))
+            if (!box_window(&kid->box, r, tmin, cut, &t0, &t1))
                 continue;
-            if (eval(kid, r, s, st, &k) || combine(s, WN_UNION, 0, &acc, k))
+            if (eval_in(kid, r, t0, t1, s, st, &k) || combine(s, WN_UNION, 0, &acc, k))
                 return false;
             best = first_visible(view(s, acc), tmin, CSG_INF);
             if (best)
@@ -553,7 +563,9 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     if (w->root && w->root->bvh) {
         st->rays++;
         s->top = 0;
-        return first_hit_bvh(w->root, r, tmin, s, st, hit);
+        KRay kr;
+        kray_init(&kr, r);
+        return first_hit_bvh(w->root, &kr, tmin, s, st, hit);
     }
     CsgSpans sp;
     if (csg_world_spans(w, r, s, st, &sp))
@@ -566,23 +578,26 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the
  * window: POV-Ray's union keeps every child's surfaces, so any of them blocks. */
-static bool occluded_kid(const WNode *kid, const CsgRay *r, double tmin, double tmax,
+static bool occluded_kid(const WNode *kid, const KRay *r, double tmin, double tmax,
                          CsgScratch *s, CsgStats *st)
 {
-    double t0;
+    double t0, t1;
     st->box_tests++;
-    if (!box_window(&kid->box, r, tmin, tmax, &t0))
+    if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
         return false;
     s->top = 0;
     List k;
-    if (eval(kid, r, s, st, &k))
+    if (eval_in(kid, r, t0, t1, s, st, &k))
         return false;
     return first_visible(view(s, k), tmin, tmax) != NULL;
 }
 
-bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
+bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,
                         CsgScratch *s, CsgStats *st)
 {
+    KRay kr;
+    kray_init(&kr, ray);
+    const KRay *r = &kr;
     CsgStats dummy;
     if (!st)
         st = &dummy;
@@ -604,13 +619,13 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double 
             return true;
     uint32_t stack[BVH_STACK];
     int top = 0;
-    double t0;
+    double t0, t1;
     if (bvh->nnodes)
         stack[top++] = 0;
     while (top > 0) {
         const BvhNode *b = &bvh->nodes[stack[--top]];
         st->box_tests++;
-        if (!box_window(&b->box, r, tmin, tmax, &t0))
+        if (!box_window(&b->box, r, tmin, tmax, &t0, &t1))
             continue;
         if (b->count == 0) {
             stack[top++] = b->first;
