@@ -216,8 +216,8 @@ static Span after_prev(const Parser *p)
 
 /* Reports "expected WHAT, found X".  When X is the end of the file, or starts a later line
  * and the previous token ended no statement, the caret goes just after that token, where
- * WHAT was missed.  A closer
- * that nothing opened is reported as unmatched instead.  Returns whether it reported. */
+ * WHAT was missed.  A closer that nothing opened is reported as unmatched instead.
+ * Returns whether it reported (nothing is reported while recovering from an error). */
 static bool report_expected(Parser *p, const char *what)
 {
     const Token *t = &p->cur;
@@ -269,7 +269,8 @@ static void expect_close(Parser *p, TokKind k, Span open, const char *what)
 }
 
 /* Expects the ';' that ends a statement.  When the next token starts a new line (or closes
- * the block), parsing goes on as if the ';' were there: the next line is not lost. */
+ * the block), parsing goes on as if the ';' were there: the next line is not lost.  Stray
+ * closers in its place are one error and are stepped over. */
 static void expect_semi(Parser *p, const char *what)
 {
     if (match(p, TOK_SEMI))
