@@ -80,7 +80,8 @@ test-unit: $(UNIT_BIN)
 	@for t in $(UNIT_BIN); do $$t --jobs 2 || exit 1; done
 
 test-scripts: $(BUILD)/qcsg
-	@QCSG=$(BUILD)/qcsg tests/run-scripts.sh tests/lang tests/ext tests/errors
+	@QCSG=$(BUILD)/qcsg tests/run-scripts.sh tests/lang tests/ext tests/errors && \
+	    QCSG=$(BUILD)/qcsg tests/errors/cli.sh
 
 test-docs: $(BUILD)/qcsg
 	@docs/check-examples.sh $(BUILD)/qcsg

@@ -64,7 +64,7 @@ check_one() {
         if [ $ok = 1 ] && [ "$rc" -ne "$exit_want" ]; then
             ok=0; reason="check exit $rc, want $exit_want"
         fi
-        if grep -q '^// expect-echo: ' "$t"; then
+        if grep -aq '^// expect-echo: ' "$t"; then
             what=1
             sed -n 's|^// expect-echo: |ECHO: |p' "$t" > "$tmp/want.out"
             if [ $ok = 1 ] && ! cmp -s "$tmp/stdout" "$tmp/want.out"; then
@@ -95,7 +95,7 @@ check_one() {
                 ok=0; reason="stderr lacks: $want"
                 head -12 "$tmp/stderr" > "$tmp/why"
             fi
-        done < <(grep -E '^// expect-(error|warning|note|stderr|exit):' "$t")
+        done < <(grep -aE '^// expect-(error|warning|note|stderr|exit):' "$t")
         if [ $ok = 1 ] && [ $nerr -gt 0 ]; then
             local got
             got=$(grep -cE '^[^ ]+:[0-9]+:[0-9]+: error: |^qcsg: error: ' "$tmp/stderr")
