@@ -156,8 +156,10 @@ static Env *used_env(Lang *L, const UseRef *u)
     s->block = parse_file(L, f);
     L->evaluating = was;
     if (L->nerrors) {
-        /* a syntax error in a library stops the run, as in the main file */
-        lang_raise(L, u->span, "cannot use '%s': it has syntax errors", u->path);
+        /* a syntax error in a library stops the run, as in the main file; the errors are
+           already reported, so only the place of the use is added */
+        diag_at(L, LANG_NOTE, u->span, "used from here");
+        longjmp(*L->bail, 1);
     }
     Env *e = env_new(L, L->builtins, L->builtins, s->block);
     e->file = s;

@@ -8,7 +8,7 @@
 
 enum {
     LC_MAX_ELEMENTS = 1000000,  /* OpenSCAD: a comprehension range yields at most 999,999 */
-    CFOR_MAX_ITERATIONS = 100000000, /* a C-style for that never ends stops here */
+    CFOR_MAX_ITERATIONS = 10000000,  /* a C-style for that never ends stops here (~2 s) */
     TAIL_MAX_ITERATIONS = 1000000,   /* OpenSCAD: self tail calls loop at most this often */
 };
 

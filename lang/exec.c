@@ -133,12 +133,37 @@ static void emit_group(Lang *L, NodeList *local, Span sp, NodeList *out)
 
 /* ---- user modules and children() ------------------------------------------------------- */
 
-static size_t module_depth(Env *env)
+/* A call's children are its instantiations that are not disabled: OpenSCAD drops `*`
+ * ones before counting ($children) and indexing (children(i)). */
+static size_t child_count(const Block *cb)
 {
     size_t n = 0;
-    for (Env *e = env; e; e = e->dyn)
-        n += e->is_module;
+    for (size_t i = 0; cb && i < cb->ninsts; i++)
+        n += !(cb->insts[i]->modifiers & MOD_DISABLE);
     return n;
+}
+
+static const Inst *nth_child(const Block *cb, size_t k)
+{
+    for (size_t i = 0; i < cb->ninsts; i++)
+        if (!(cb->insts[i]->modifiers & MOD_DISABLE) && k-- == 0)
+            return cb->insts[i];
+    return NULL;
+}
+
+/* $parent_modules of a new module scope: one more than the nearest module scope along
+ * the caller's dynamic chain records, so deep recursion does not walk the whole chain. */
+static size_t module_depth(const Lang *L, Env *caller)
+{
+    for (Env *e = caller; e; e = e->dyn) {
+        if (!e->is_module)
+            continue;
+        for (size_t i = 0; i < e->count; i++)
+            if (e->vars[i].name == L->a->parent_modules && e->vars[i].v.type == VAL_NUM)
+                return (size_t)e->vars[i].v.u.n + 1;
+        return 1;
+    }
+    return 1;
 }
 
 static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, Env *env,
@@ -159,8 +184,8 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, Env 
     L->depth++;
     bind_params(L, &m->params, &a, me, "module", in->name);
     callargs_fini(L, &a);
-    env_set(L, me, L->a->children, val_num(in->children ? (double)in->children->ninsts : 0));
-    env_set(L, me, L->a->parent_modules, val_num((double)module_depth(me)));
+    env_set(L, me, L->a->children, val_num((double)child_count(in->children)));
+    env_set(L, me, L->a->parent_modules, val_num((double)module_depth(L, env)));
     NodeList local = {0};
     exec_block(L, m->body, me, &local);
     emit_group(L, &local, in->span, out);
@@ -196,13 +221,13 @@ typedef struct ChildSel {
 static void child_at(Lang *L, ChildSel *s, double d)
 {
     int32_t i = child_index(d);
-    size_t n = s->cb ? s->cb->ninsts : 0;
+    size_t n = child_count(s->cb);
     if (i < 0)
         warn(L, (Span){0}, "Negative children index (%d) not allowed", (int)i);
     else if ((size_t)i >= n)
         warn(L, (Span){0}, "Children index (%d) out of bounds (%zu children)", (int)i, n);
     else
-        exec_inst(L, s->cb->insts[i], s->ce, s->out);
+        exec_inst(L, nth_child(s->cb, (size_t)i), s->ce, s->out);
 }
 
 /* children([i, j, ...]): each element a number, others warned about and passed over. */
@@ -236,14 +261,15 @@ static bool children_range(Lang *L, ChildSel *s, const Range *r, Span sp)
 
 /* children(), children(i), children([i, j]), children(range).  A single index gives the
  * child itself; the other forms a group, as OpenSCAD's tree shows; a bad argument gives
- * nothing.  Only the first argument counts, whatever its name. */
-static void exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
+ * nothing.  Only the first argument counts, whatever its name.  Returns false when the
+ * nodes made are the children's own (the call's modifiers do not apply to them). */
+static bool exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     Env *m = env;
     while (m && !m->is_module)
         m = m->parent;
     if (!m)
-        return;  /* outside a module: nothing, as OpenSCAD */
+        return true;  /* outside a module: nothing, as OpenSCAD */
     const Block *cb = m->children;
     CallArgs a;
     callargs_eval(L, &in->args, env, in->span, &a);
@@ -280,6 +306,7 @@ static void exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
             nodes_push(L, out, local.items[i]);
     nodes_fini(L, &local);
     env_release(L, ce);
+    return group;
 }
 
 /* ---- for and intersection_for ---------------------------------------------------------- */
@@ -359,14 +386,14 @@ static void let_bindings(Lang *L, const ArgList *args, Env *le)
     }
 }
 
-static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out)
+static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out, bool *own)
 {
     const Atoms *a = L->a;
     const Atom *n = in->name;
     if (n == a->for_ || n == a->intersection_for) {
         exec_for(L, in, env, out, n == a->intersection_for);
     } else if (n == a->children_mod) {
-        exec_children_call(L, in, env, out);
+        *own = exec_children_call(L, in, env, out);
     } else if (n == a->let) {
         Env *le = env_new(L, env, env, NULL);
         let_bindings(L, &in->args, le);
@@ -412,6 +439,7 @@ static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out)
     Frame fr = {"module", inst_name(L, in), in->span, L->frame};
     L->frame = &fr;
     NodeList local = {0};
+    bool own = true;  /* false: the nodes are another instantiation's (children(i)) */
     if (in->kind == INST_IF) {
         Value c = eval_expr(L, in->cond, env);
         bool t = val_truthy(c);
@@ -427,15 +455,17 @@ static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out)
         const ModDef *m = env_find_module(L, env, in->name, &def);
         if (m)
             call_module(L, in, m, def, env, &local);
-        else if (!control_module(L, in, env, &local) && !module_builtin(L, in, env, &local))
+        else if (!control_module(L, in, env, &local, &own) &&
+                 !module_builtin(L, in, env, &local))
             warn(L, in->span, "Ignoring unknown module '%s'", in->name->name);
     }
     for (size_t i = 0; i < local.count; i++) {
         CsgNode *n = local.items[i];
-        bool root = in->modifiers & MOD_ROOT;
-        if (in->modifiers & MOD_HIGHLIGHT)
+        unsigned mods = own ? in->modifiers : 0;
+        bool root = mods & MOD_ROOT;
+        if (mods & MOD_HIGHLIGHT)
             n->flags |= CSG_FLAG_HIGHLIGHT;
-        if (in->modifiers & MOD_BACKGROUND)
+        if (mods & MOD_BACKGROUND)
             n->flags |= CSG_FLAG_BACKGROUND;
         if (root) {  /* the root is chosen when the whole tree is built */
             n->flags |= NODE_ROOT_TAG;

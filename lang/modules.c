@@ -398,31 +398,20 @@ static void euler_rotation(const double ang[3], double r[3][3])
     r[2][0] = -sy;     r[2][1] = cy * sx;                r[2][2] = cx * cy;
 }
 
-/* rotate(a, v) with a number: about v (vec3 or vec2), or about z. */
-static bool axis_angle(Lang *L, const Inst *in, const Args *a, double r[3][3])
+/* rotate(a, v) with a finite number a: about v (vec3 or vec2; a bad v means z). */
+static bool axis_angle(double deg, const double axis[3], double r[3][3])
 {
-    double deg = a->v[0].u.n, ax[3] = {0, 0, 1};
-    if (!isfinite(deg)) {
-        char t[200];
-        val_text(L, a->v[0], t, sizeof t);
-        warn(L, in->span, "Problem converting rotate(a=%s) parameter", t);
-        return false;
-    }
-    if (a->given[1] && !val_to_vec3(a->v[1], ax, true)) {
-        char t[200];
-        val_text(L, a->v[1], t, sizeof t);
-        warn(L, in->span, "Problem converting rotate(..., v=%s) parameter", t);
-        ax[0] = ax[1] = 0.0;
-        ax[2] = 1.0;
-    }
-    double sq = ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2];
+    double sq = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2];
     if (sq == 0.0)
         return false;  /* no axis: the identity */
     double len = sqrt(sq);
-    axis_rotation(deg, ax[0] / len, ax[1] / len, ax[2] / len, r);
+    axis_rotation(deg, axis[0] / len, axis[1] / len, axis[2] / len, r);
     return true;
 }
 
+/* rotate(a) / rotate(a, v).  v = undef counts as not given.  OpenSCAD's warnings: for a
+ * vector a, one about bad angles (naming v too) or else one that v is ignored; for any
+ * other a, one naming whichever of a (not a finite number) and v (not a vector) is bad. */
 static void m_rotate(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"a", "v", NULL};
@@ -430,26 +419,36 @@ static void m_rotate(Lang *L, const Inst *in, Env *env, NodeList *out)
     args_get(L, in, env, names, &a);
     CsgMat4 m;
     csg_mat4_identity(&m);
-    double r[3][3];
-    char t1[200], t2[200];
+    double r[3][3], axis[3] = {0, 0, 1};
+    char ta[200], tv[200];
+    bool has_v = a.v[1].type != VAL_UNDEF;
+    val_text(L, a.v[0], ta, sizeof ta);
+    val_text(L, a.v[1], tv, sizeof tv);
     if (a.v[0].type == VAL_VEC) {
-        val_text(L, a.v[0], t1, sizeof t1);
-        if (a.given[1]) {
-            val_text(L, a.v[1], t2, sizeof t2);
-            warn(L, in->span, "When parameter a is supplied as vector, v is ignored "
-                 "rotate(a=%s, v=%s)", t1, t2);
-        }
         double ang[3];
         if (!rotation_angles(a.v[0].u.v, ang))
-            warn(L, in->span, "Problem converting rotate(a=%s) parameter", t1);
+            warn(L, in->span, "Problem converting rotate(a=%s%s%s) parameter", ta,
+                 has_v ? ", v=" : "", has_v ? tv : "");
+        else if (has_v)
+            warn(L, in->span, "When parameter a is supplied as vector, v is ignored "
+                 "rotate(a=%s, v=%s)", ta, tv);
         euler_rotation(ang, r);
         linear_part(&m, r);
-    } else if (a.v[0].type == VAL_NUM) {
-        if (axis_angle(L, in, &a, r))
-            linear_part(&m, r);
     } else {
-        val_text(L, a.v[0], t1, sizeof t1);
-        warn(L, in->span, "Problem converting rotate(a=%s) parameter", t1);
+        bool a_ok = a.v[0].type == VAL_NUM && isfinite(a.v[0].u.n);
+        bool v_ok = !has_v || val_to_vec3(a.v[1], axis, true);
+        if (!v_ok) {
+            axis[0] = axis[1] = 0.0;
+            axis[2] = 1.0;
+        }
+        if (!a_ok && !v_ok)
+            warn(L, in->span, "Problem converting rotate(a=%s, v=%s) parameter", ta, tv);
+        else if (!a_ok)
+            warn(L, in->span, "Problem converting rotate(a=%s) parameter", ta);
+        else if (!v_ok)
+            warn(L, in->span, "Problem converting rotate(..., v=%s) parameter", tv);
+        if (a_ok && axis_angle(a.v[0].u.n, axis, r))
+            linear_part(&m, r);
     }
     args_fini(L, &a);
     transform(L, in, env, &m, out);

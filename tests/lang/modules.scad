@@ -72,3 +72,8 @@ pick2() { cube(1); cube(2); }
 pick(0) { }
 module pp() children(index = 0);
 pp() cube(3);
+module count2() { echo(c2 = $children); children(1); }
+count2() { *cube(1); cube(2); sphere(3); }
+count2() *cube(1);
+module modkids() { %children(0); #children(); !children(0); }
+modkids() cube(1);
