@@ -946,6 +946,40 @@ static Env *dyn_anchor(Env *e)
  * echo) are followed in a loop; a call there to the function itself loops too, at most
  * TAIL_MAX_ITERATIONS times, as OpenSCAD 2021.01 does, so a tail-recursive function never
  * grows the C stack.  A call to another function is an ordinary call. */
+/* One step through a tail position: *e becomes the branch of ?: taken, or the body of let
+ * (whose scope replaces *cur), assert or echo (possibly NULL: undef).  Returns false,
+ * leaving *e alone, when it is no such form. */
+static bool tail_step(Lang *L, const Expr **e, Env **cur)
+{
+    const Expr *x = *e;
+    switch (x->kind) {
+    case EX_TERNARY: {
+        Value v = eval_expr(L, x->u.tern.cond, *cur);
+        bool t = val_truthy(v);
+        val_release(L, v);
+        *e = t ? x->u.tern.then : x->u.tern.els;
+        return true;
+    }
+    case EX_LET: {
+        Env *le = env_new(L, *cur, *cur, NULL);
+        bind_let(L, &x->u.let.args, le);
+        env_release(L, *cur);
+        *cur = le;
+        break;
+    }
+    case EX_ASSERT:
+        do_assert(L, &x->u.let.args, *cur, x->span);
+        break;
+    case EX_ECHO:
+        do_echo(L, &x->u.let.args, *cur, x->span);
+        break;
+    default:
+        return false;
+    }
+    *e = x->u.let.body;
+    return true;
+}
+
 static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
 {
     check_depth(L, "function", c->name, call);
@@ -956,61 +990,37 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
     bind_params(L, c->params, args, cur, "function", c->name);
     callargs_fini(L, args);
     const Expr *e = c->body;
-    Value result;
+    Value result = val_undef();
     size_t loops = 0;
+    Callee next;
     for (;;) {
-        if (!e) {
-            result = val_undef();
+        if (!e)
+            break;  /* assert() or echo() without a body: undef */
+        if (tail_step(L, &e, &cur))
+            continue;
+        /* a named call: another function is an ordinary call, itself loops */
+        if (e->kind != EX_CALL || !e->u.call.name || !resolve(L, e, cur, &next)) {
+            if (e->kind == EX_CALL && e->u.call.name)
+                val_release(L, next.hold);
+            result = eval_expr(L, e, cur);  /* other callees would run twice */
             break;
         }
-        if (e->kind == EX_TERNARY) {
-            Value v = eval_expr(L, e->u.tern.cond, cur);
-            e = val_truthy(v) ? e->u.tern.then : e->u.tern.els;
-            val_release(L, v);
-            continue;
+        CallArgs na;
+        callargs_eval(L, &e->u.call.args, cur, e->span, &na);
+        if (next.body != c->body || next.def != c->def) {
+            result = invoke(L, &next, &na, cur, e->span);
+            break;
         }
-        if (e->kind == EX_LET || e->kind == EX_ASSERT || e->kind == EX_ECHO) {
-            if (e->kind == EX_LET) {
-                Env *le = env_new(L, cur, cur, NULL);
-                bind_let(L, &e->u.let.args, le);
-                env_release(L, cur);
-                cur = le;
-            } else if (e->kind == EX_ASSERT) {
-                do_assert(L, &e->u.let.args, cur, e->span);
-            } else {
-                do_echo(L, &e->u.let.args, cur, e->span);
-            }
-            e = e->u.let.body;
-            continue;
-        }
-        if (e->kind == EX_CALL && e->u.call.name) {  /* other callees would run twice */
-            Callee next;
-            if (resolve(L, e, cur, &next)) {
-                CallArgs na;
-                callargs_eval(L, &e->u.call.args, cur, e->span, &na);
-                if (next.body != c->body || next.def != c->def) {
-                    /* another function: an ordinary call, as OpenSCAD loops only on itself */
-                    result = invoke(L, &next, &na, cur, e->span);
-                    break;
-                }
-                if (++loops > TAIL_MAX_ITERATIONS)
-                    lang_raise(L, e->span, "Recursion detected calling function '%s'",
-                               c->name->name);
-                /* the new scope replaces this one: neither the C stack nor the chain of
-                   scopes grows */
-                Env *fe = env_new(L, next.def, dyn_anchor(cur), NULL);
-                val_release(L, next.hold);
-                bind_params(L, c->params, &na, fe, "function", c->name);
-                callargs_fini(L, &na);
-                env_release(L, cur);
-                cur = fe;
-                e = c->body;
-                continue;
-            }
-            val_release(L, next.hold);
-        }
-        result = eval_expr(L, e, cur);
-        break;
+        if (++loops > TAIL_MAX_ITERATIONS)
+            lang_raise(L, e->span, "Recursion detected calling function '%s'", c->name->name);
+        /* the new scope replaces this one: neither the C stack nor the chain of scopes grows */
+        Env *fe = env_new(L, next.def, dyn_anchor(cur), NULL);
+        val_release(L, next.hold);
+        bind_params(L, c->params, &na, fe, "function", c->name);
+        callargs_fini(L, &na);
+        env_release(L, cur);
+        cur = fe;
+        e = c->body;
     }
     env_release(L, cur);
     val_release(L, c->hold);
