@@ -105,23 +105,23 @@ typedef struct Args {
     CallArgs *c;           /* names, spans, and the values read so far */
     const ArgList *list;   /* the expressions; NULL when c's values are all evaluated */
     Env *env;              /* where they are evaluated */
-    unsigned char *ready;  /* per argument: evaluated yet? */
 } Args;
+
+/* A slot the evaluator left unread holds this non-value type. */
+static bool unread(Value v) { return v.type == OBJ_ENV; }
 
 /* Argument i (i < a->n), evaluated now if it was not yet; borrowed from a. */
 static Value arg(Args *a, size_t i)
 {
-    if (a->list && !a->ready[i]) {
+    if (a->list && unread(a->c->vals[i]))
         a->c->vals[i] = eval_expr(a->L, a->list->items[i].expr, a->env);
-        a->ready[i] = 1;
-    }
     return a->c->vals[i];
 }
 
 /* Argument i evaluated once more (OpenSCAD's lookup() re-reads its key for its warning). */
 static Value reread(Args *a, size_t i)
 {
-    if (a->list && a->ready[i]) {
+    if (a->list && !unread(a->c->vals[i])) {
         Value v = eval_expr(a->L, a->list->items[i].expr, a->env);
         val_release(a->L, a->c->vals[i]);
         a->c->vals[i] = v;
@@ -968,45 +968,24 @@ bool builtin_call(Lang *L, const Atom *name, CallArgs *c, Env *env, Value *out)
 {
     const struct Builtin *f = find_builtin(name);
     if (f && c) {
-        Args a = {L, c->count, c->call, c, NULL, env, NULL};
+        Args a = {L, c->count, c->call, c, NULL, env};
         *out = call_builtin(L, f, &a, env);
     }
     return f != NULL;
 }
 
-/* Calls builtin name with the unevaluated arguments args, each evaluated in env when the
- * builtin first reads it.  Returns false, evaluating nothing, if there is no such builtin.
- * (The evaluator declares this itself: interp.h does not yet.) */
-bool builtin_call_lazy(Lang *L, const Atom *name, const ArgList *args, Span call, Env *env,
+/* Calls builtin name with the arguments in c unread: each is evaluated (its expression
+ * from args, in env) when the builtin first reads it.  Returns false if there is no such
+ * builtin.  (The evaluator declares this itself: interp.h does not yet.) */
+bool builtin_call_lazy(Lang *L, const Atom *name, CallArgs *c, const ArgList *args, Env *env,
                        Value *out);
-bool builtin_call_lazy(Lang *L, const Atom *name, const ArgList *args, Span call, Env *env,
+bool builtin_call_lazy(Lang *L, const Atom *name, CallArgs *c, const ArgList *args, Env *env,
                        Value *out)
 {
     const struct Builtin *f = find_builtin(name);
     if (!f)
         return false;
-    size_t n = args->count;
-    CallArgs c = {0};
-    c.call = call;
-    unsigned char *ready = NULL;
-    if (n) {
-        c.names = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *c.names);
-        c.vals = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *c.vals);
-        c.spans = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *c.spans);
-        ready = csg_mem_realloc(L->mem, NULL, 0, n);
-        if (!c.names || !c.vals || !c.spans || !ready)
-            lang_oom(L, call);
-        for (size_t i = 0; i < n; i++) {
-            c.names[i] = args->items[i].name;
-            c.spans[i] = args->items[i].expr->span;
-            c.vals[i] = val_undef();
-            ready[i] = 0;
-        }
-        c.count = n;
-    }
-    Args a = {L, n, call, &c, args, env, ready};
+    Args a = {L, c->count, c->call, c, args, env};
     *out = call_builtin(L, f, &a, env);
-    callargs_fini(L, &c);
-    csg_mem_free(L->mem, ready, n);
     return true;
 }

@@ -766,44 +766,70 @@ static Value eval_vector(Lang *L, const Expr *e, Env *env)
 
 /* ---- calls ------------------------------------------------------------------------------- */
 
-void callargs_eval(Lang *L, const ArgList *args, Env *env, Span call, CallArgs *out)
+/* Memory an error cannot leak: the cells of a vector object that holds no values (its
+ * count stays 0), with the holder itself in the cell before the block, so it is freed by
+ * tracked_free, or with every other object at the end of a run an error cut short. */
+static void *tracked_alloc(Lang *L, size_t bytes)
 {
+    Value h = val_vec(L, 1 + (bytes + sizeof(Value) - 1) / sizeof(Value));
+    h.u.v->items[0] = h;
+    return h.u.v->items + 1;
+}
+
+static void tracked_free(Lang *L, void *p)
+{
+    if (p)
+        val_release(L, ((Value *)p)[-1]);
+}
+
+/* A value slot builtins have not read yet (see builtins.c); never a language value. */
+static Value unread(void)
+{
+    Value v = val_undef();
+    v.type = OBJ_ENV;
+    v.u.o = NULL;
+    return v;
+}
+
+/* The arguments' names and places, their values all `fill`: in one tracked block. */
+static void callargs_alloc(Lang *L, const ArgList *args, Span call, Value fill, CallArgs *out)
+{
+    size_t n = args->count;
     out->count = 0;
     out->call = call;
     out->names = NULL;
     out->vals = NULL;
     out->spans = NULL;
-    if (!args->count)
+    if (!n)
         return;
-    size_t n = args->count;
-    out->names = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *out->names);
-    out->vals = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *out->vals);
-    out->spans = csg_mem_realloc(L->mem, NULL, 0, n * sizeof *out->spans);
-    if (!out->names || !out->vals || !out->spans) {
-        csg_mem_free(L->mem, out->names, n * sizeof *out->names);
-        csg_mem_free(L->mem, out->vals, n * sizeof *out->vals);
-        csg_mem_free(L->mem, out->spans, n * sizeof *out->spans);
-        lang_oom(L, call);
-    }
+    char *mem = tracked_alloc(L, n * (sizeof *out->vals + sizeof *out->names +
+                                      sizeof *out->spans));
+    out->vals = (Value *)mem;  /* values first: the block is aligned for them */
+    out->names = (const Atom **)(mem + n * sizeof *out->vals);
+    out->spans = (Span *)(mem + n * (sizeof *out->vals + sizeof *out->names));
     for (size_t i = 0; i < n; i++) {
         out->names[i] = args->items[i].name;
         out->spans[i] = args->items[i].expr->span;
-        out->vals[i] = val_undef();
+        out->vals[i] = fill;
     }
     out->count = n;
-    for (size_t i = 0; i < n; i++)
+}
+
+void callargs_eval(Lang *L, const ArgList *args, Env *env, Span call, CallArgs *out)
+{
+    callargs_alloc(L, args, call, val_undef(), out);
+    for (size_t i = 0; i < out->count; i++)
         out->vals[i] = eval_expr(L, args->items[i].expr, env);
 }
 
 void callargs_fini(Lang *L, CallArgs *a)
 {
-    size_t n = a->count;
-    for (size_t i = 0; i < n; i++)
-        val_release(L, a->vals[i]);
-    csg_mem_free(L->mem, a->names, n * sizeof *a->names);
-    csg_mem_free(L->mem, a->vals, n * sizeof *a->vals);
-    csg_mem_free(L->mem, a->spans, n * sizeof *a->spans);
+    for (size_t i = 0; i < a->count; i++)
+        if (a->vals[i].type != OBJ_ENV)  /* an argument never read holds nothing */
+            val_release(L, a->vals[i]);
+    tracked_free(L, a->vals);
     a->count = 0;
+    a->vals = NULL;
 }
 
 /* Is name bound in env itself (not in an enclosing scope)? */
@@ -1029,9 +1055,9 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
     return result;
 }
 
-/* Defined in builtins.c: a builtin called with its arguments unevaluated, each evaluated
- * when first read.  (To be declared in interp.h.) */
-bool builtin_call_lazy(Lang *L, const Atom *name, const ArgList *args, Span call, Env *env,
+/* Defined in builtins.c: calls builtin name with the arguments in a unread (their
+ * expressions args, evaluated in env when first read).  (To be declared in interp.h.) */
+bool builtin_call_lazy(Lang *L, const Atom *name, CallArgs *a, const ArgList *args, Env *env,
                        Value *out);
 
 static Value eval_call(Lang *L, const Expr *e, Env *env)
@@ -1045,11 +1071,16 @@ static Value eval_call(Lang *L, const Expr *e, Env *env)
     const Atom *name = e->u.call.name;
     if (name) {
         Value out;
-        if (builtin_call_lazy(L, name, &e->u.call.args, e->span, env, &out))
-            return out;
-        /* unknown: its arguments are not even evaluated, as in OpenSCAD */
-        warn(L, e->span, "Ignoring unknown function '%s'", name->name);
-        return val_undef();
+        if (!builtin_call(L, name, NULL, env, &out)) {
+            /* unknown: its arguments are not even evaluated, as in OpenSCAD */
+            warn(L, e->span, "Ignoring unknown function '%s'", name->name);
+            return val_undef();
+        }
+        CallArgs a;
+        callargs_alloc(L, &e->u.call.args, e->span, unread(), &a);
+        builtin_call_lazy(L, name, &a, &e->u.call.args, env, &out);
+        callargs_fini(L, &a);
+        return out;
     }
     warn(L, e->span, "Can't call function on %s", val_type_name(c.hold.type));
     val_release(L, c.hold);

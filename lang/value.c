@@ -235,6 +235,22 @@ size_t utf8_count(const char *s, size_t len)
 
 /* ---- printing ---------------------------------------------------------------------------- */
 
+/* A buffer's text lives in the cells of a vector object that holds no values (count 0),
+ * the holder itself in the cell before the text: a Buf an error unwinds past is freed with
+ * every other object at the end of the run instead of leaking. */
+static char *tracked_text(Lang *L, size_t bytes)
+{
+    Value h = val_vec(L, 1 + (bytes + sizeof(Value) - 1) / sizeof(Value));
+    h.u.v->items[0] = h;
+    return (char *)(h.u.v->items + 1);
+}
+
+static void tracked_free(Lang *L, char *p)
+{
+    if (p)
+        val_release(L, ((Value *)(void *)p)[-1]);
+}
+
 void buf_init(Buf *b, Lang *L)
 {
     b->p = NULL;
@@ -248,9 +264,10 @@ void buf_add(Buf *b, const char *s, size_t n)
         size_t ncap = b->cap ? b->cap : 64;
         while (ncap < b->len + n + 1)
             ncap *= 2;
-        char *p = csg_mem_realloc(b->L->mem, b->p, b->cap, ncap);
-        if (!p)
-            lang_oom(b->L, (Span){0});
+        char *p = tracked_text(b->L, ncap);
+        if (b->len)
+            memcpy(p, b->p, b->len);
+        tracked_free(b->L, b->p);
         b->p = p;
         b->cap = ncap;
     }
@@ -263,7 +280,7 @@ void buf_puts(Buf *b, const char *s) { buf_add(b, s, strlen(s)); }
 
 void buf_fini(Buf *b)
 {
-    csg_mem_free(b->L->mem, b->p, b->cap);
+    tracked_free(b->L, b->p);
     b->p = NULL;
     b->len = b->cap = 0;
 }
