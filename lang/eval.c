@@ -766,22 +766,6 @@ static Value eval_vector(Lang *L, const Expr *e, Env *env)
 
 /* ---- calls ------------------------------------------------------------------------------- */
 
-/* Memory an error cannot leak: the cells of a vector object that holds no values (its
- * count stays 0), with the holder itself in the cell before the block, so it is freed by
- * tracked_free, or with every other object at the end of a run an error cut short. */
-static void *tracked_alloc(Lang *L, size_t bytes)
-{
-    Value h = val_vec(L, 1 + (bytes + sizeof(Value) - 1) / sizeof(Value));
-    h.u.v->items[0] = h;
-    return h.u.v->items + 1;
-}
-
-static void tracked_free(Lang *L, void *p)
-{
-    if (p)
-        val_release(L, ((Value *)p)[-1]);
-}
-
 /* A value slot builtins have not read yet (see builtins.c); never a language value. */
 static Value unread(void)
 {

@@ -9,13 +9,15 @@
 enum { FOR_MAX_ELEMENTS = 10000 };  /* OpenSCAD: a module for() range yields at most 9,999 */
 
 
+/* Node lists live in tracked memory: an error unwinding past a half-built list frees it. */
 void nodes_push(Lang *L, NodeList *l, CsgNode *n)
 {
     if (l->count == l->cap) {
         size_t ncap = l->cap ? l->cap * 2 : 8;
-        CsgNode **p = csg_mem_realloc(L->mem, l->items, l->cap * sizeof *p, ncap * sizeof *p);
-        if (!p)
-            lang_oom(L, (Span){0});
+        CsgNode **p = tracked_alloc(L, ncap * sizeof *p);
+        if (l->count)
+            memcpy(p, l->items, l->count * sizeof *p);
+        tracked_free(L, l->items);
         l->items = p;
         l->cap = ncap;
     }
@@ -24,7 +26,7 @@ void nodes_push(Lang *L, NodeList *l, CsgNode *n)
 
 void nodes_fini(Lang *L, NodeList *l)
 {
-    csg_mem_free(L->mem, l->items, l->cap * sizeof *l->items);
+    tracked_free(L, l->items);
     l->items = NULL;
     l->count = l->cap = 0;
 }

@@ -184,6 +184,11 @@ bool val_equal(Value a, Value b);
 /* Number of UTF-8 code points in s. */
 size_t utf8_count(const char *s, size_t len);
 
+/* A block an error unwinding past its owner cannot leak (it is an object of the run):
+ * tracked_alloc unwinds on out of memory; tracked_free(NULL) is a no-op. */
+void *tracked_alloc(Lang *L, size_t bytes);
+void tracked_free(Lang *L, void *p);
+
 /* A growable text buffer for printing values. */
 typedef struct Buf { char *p; size_t len, cap; Lang *L; } Buf;
 void buf_init(Buf *b, Lang *L);

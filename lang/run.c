@@ -241,7 +241,7 @@ static int run(const char *name, char *text_in, size_t len, const LangOptions *o
             L->scene = NULL;
         }
     }
-    csg_mem_free(mem, job.roots.items, job.roots.cap * sizeof *job.roots.items);
+    nodes_fini(L, &job.roots);
     csg_scene_free(L->scene);
     free_all(L);
     for (size_t i = 0; i < L->nsources; i++)

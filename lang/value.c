@@ -235,20 +235,20 @@ size_t utf8_count(const char *s, size_t len)
 
 /* ---- printing ---------------------------------------------------------------------------- */
 
-/* A buffer's text lives in the cells of a vector object that holds no values (count 0),
- * the holder itself in the cell before the text: a Buf an error unwinds past is freed with
- * every other object at the end of the run instead of leaking. */
-static char *tracked_text(Lang *L, size_t bytes)
+/* Memory an error cannot leak: the cells of a vector object that holds no values (its count
+ * stays 0), the holder itself in the cell before the block.  tracked_free releases it; if an
+ * error unwinds past its owner, it goes with every other object at the end of the run. */
+void *tracked_alloc(Lang *L, size_t bytes)
 {
     Value h = val_vec(L, 1 + (bytes + sizeof(Value) - 1) / sizeof(Value));
     h.u.v->items[0] = h;
-    return (char *)(h.u.v->items + 1);
+    return h.u.v->items + 1;
 }
 
-static void tracked_free(Lang *L, char *p)
+void tracked_free(Lang *L, void *p)
 {
     if (p)
-        val_release(L, ((Value *)(void *)p)[-1]);
+        val_release(L, ((Value *)p)[-1]);
 }
 
 void buf_init(Buf *b, Lang *L)
@@ -264,7 +264,7 @@ void buf_add(Buf *b, const char *s, size_t n)
         size_t ncap = b->cap ? b->cap : 64;
         while (ncap < b->len + n + 1)
             ncap *= 2;
-        char *p = tracked_text(b->L, ncap);
+        char *p = tracked_alloc(b->L, ncap);
         if (b->len)
             memcpy(p, b->p, b->len);
         tracked_free(b->L, b->p);
