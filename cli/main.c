@@ -1,6 +1,7 @@
 /* main.c - the qcsg command line: the only code that ties lang/, csg/ and render/ together.
  * Parses options, runs the language, prints diagnostics to stderr in the compiler's format
- * (and ECHO lines to stdout), and writes outputs atomically. */
+ * (and ECHO lines to stdout, or to stderr when the tree goes there), and writes outputs
+ * atomically. */
 #include "csg.h"
 #include "lang.h"
 #include "render_cmd.h"
@@ -38,6 +39,7 @@ static const char usage[] =
 
 typedef struct Out {
     bool quiet;
+    bool echo_to_stderr; /* the tree goes to stdout: ECHO lines must not mix into it */
     bool color;
     char *log;          /* OpenSCAD-format echo log being collected */
     size_t loglen, logcap;
@@ -206,7 +208,7 @@ static void on_message(void *ctx, const LangMessage *m)
     log_message(o, m);
     if (m->level == LANG_ECHO) {
         if (!o->quiet)
-            printf("ECHO: %s\n", m->text);
+            fprintf(o->echo_to_stderr ? stderr : stdout, "ECHO: %s\n", m->text);
         return;
     }
     fflush(stdout);
@@ -497,6 +499,7 @@ int main(int argc, char **argv)
     out.keep_log = outpath && ends_with(outpath, ".echo") && !(g.cmd && !strcmp(g.cmd, "dump"));
     if (out.keep_log)
         out.quiet = true;
+    out.echo_to_stderr = dump && (!outpath || !strcmp(outpath, "-"));
     /* the main file's folder: messages in the echo log name files relative to it */
     char *dir = strdup(file);
     char *slash = dir ? strrchr(dir, '/') : NULL;

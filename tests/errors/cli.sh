@@ -167,6 +167,12 @@ ok include-depth-one-error [ "$(errors)" -eq 1 ]
 ok include-depth-outermost grep -qF "chain/c0.scad:1:1: note: included from here" err
 ok include-depth-chain-cut grep -qF "qcsg: note: ... 56 more levels of include ..." err
 
+# ---- qcsg dump to standard output keeps the tree clean: ECHO lines go to stderr
+printf 'echo("note");\ncube(1);\n' > echoing.scad
+expect dump-echo 0 "" -- dump echoing.scad
+ok dump-echo-not-in-tree [ "$(head -1 out)" = "cube(size = [1, 1, 1], center = false);" ]
+ok dump-echo-on-stderr grep -qxF 'ECHO: "note"' err
+
 # ---- write errors on standard output
 if [ -w /dev/full ]; then
     timeout 60 "$QCSG" dump ok.scad > /dev/full 2> err < /dev/null
