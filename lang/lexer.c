@@ -251,8 +251,8 @@ static Token lex_string(Lexer *lx, const char *start, uint32_t line, const char 
     uint32_t bad_line = 0;
     const char *bad_ls = NULL;
     while (q < p) {
-        if (*q == '\n') {
-            out[n++] = *q++;
+        if (*q == '\n') {  /* OpenSCAD drops a newline inside a string */
+            q++;
             lx->cur = q;
             newline(lx);
             continue;
@@ -287,25 +287,21 @@ static Token lex_string(Lexer *lx, const char *start, uint32_t line, const char 
             if (k == 2 && v <= 0x7F) {
                 out[n++] = v == 0 ? ' ' : (char)v;
                 q += 3;
-            } else {
-                out[n++] = '\\';
-            }
+            }  /* otherwise the backslash goes and the letters stay, as in OpenSCAD */
             break;
         case 'u':
         case 'U':
             k = read_hex(q + 1, p, *q == 'u' ? 4 : 6, &v);
-            if (k == (*q == 'u' ? 4 : 6) && v <= 0x10FFFF && !(v >= 0xD800 && v <= 0xDFFF)) {
-                if (v == 0)
+            if (k == (*q == 'u' ? 4 : 6)) {
+                /* NUL, a surrogate or a code point past U+10FFFF becomes a space */
+                if (v == 0 || v > 0x10FFFF || (v >= 0xD800 && v <= 0xDFFF))
                     v = ' ';
                 put_utf8(out, &n, v);
                 q += 1 + k;
-            } else {
-                out[n++] = '\\';
             }
             break;
         default:
-            out[n++] = '\\';
-            break;
+            break;  /* an unknown escape keeps only its character; \<newline> disappears */
         }
     }
     out[n] = '\0';
