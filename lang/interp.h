@@ -113,6 +113,9 @@ typedef struct Lang {
     const struct Atoms *a;  /* common names */
     uint64_t rand_state;    /* for rands() without a seed */
     size_t ndefines;
+    struct Overwrite *overwrites; /* "x was assigned ... overwritten", held until the file is
+                                     parsed so they come out in source order */
+    size_t noverwrites, capoverwrites;
     Obj **dead;             /* objects whose count reached zero, freed iteratively */
     size_t ndead, capdead;
     bool freeing;

@@ -51,6 +51,13 @@ enum {
     BINARY_SCAN = 4096,       /* bytes looked at to tell a binary file from a script */
 };
 
+/* An assignment that a later one in its scope replaces. */
+typedef struct Overwrite {
+    Span at;            /* the later assignment */
+    const Atom *name;
+    uint32_t prev;      /* line of the assignment it replaces */
+} Overwrite;
+
 /* Statements of one scope as written, before sorting into a Block. */
 typedef struct RawBlock {
     size_t nassigns, capassigns, nfuncs, capfuncs, nmods, capmods, ninsts, capinsts;
@@ -1187,14 +1194,36 @@ static Block *finish_block(Parser *p, RawBlock *rb)
         }
         Assign *first = &b->assigns[j];
         if (first->span.file == a->span.file &&
-            strncmp(L->sources[a->span.file]->display, "<-D", 3) != 0)
-            warn(L, a->span, "%s was assigned on line %u but was overwritten", a->name->name,
-                 (unsigned)first->span.line);
+            strncmp(L->sources[a->span.file]->display, "<-D", 3) != 0) {
+            Overwrite ow = {a->span, a->name, first->expr_span.line};
+            PUSH(p, L->overwrites, L->noverwrites, L->capoverwrites, ow);
+        }
         first->expr = a->expr;
         first->expr_span = a->span;
     }
     b->nassigns = n;
     return b;
+}
+
+static int by_place(const void *x, const void *y)
+{
+    const Span *a = &((const Overwrite *)x)->at, *b = &((const Overwrite *)y)->at;
+    if (a->file != b->file)
+        return a->file < b->file ? -1 : 1;
+    return a->off < b->off ? -1 : a->off > b->off;
+}
+
+/* OpenSCAD reports overwritten assignments in source order, each naming the line of the
+ * assignment it replaces; scopes finish inside out, so they are sorted here. */
+static void report_overwrites(Lang *L)
+{
+    qsort(L->overwrites, L->noverwrites, sizeof *L->overwrites, by_place);
+    for (size_t i = 0; i < L->noverwrites; i++) {
+        const Overwrite *o = &L->overwrites[i];
+        warn(L, o->at, "%s was assigned on line %u but was overwritten", o->name->name,
+             (unsigned)o->prev);
+    }
+    L->noverwrites = 0;
 }
 
 Block *parse_file(Lang *L, uint32_t file)
@@ -1206,7 +1235,9 @@ Block *parse_file(Lang *L, uint32_t file)
     lex_init(&p.lx, s->text, s->len, file, &L->parse);
     RawBlock rb = {0};
     parse_statements(&p, &rb);
-    return finish_block(&p, &rb);
+    Block *b = finish_block(&p, &rb);
+    report_overwrites(L);
+    return b;
 }
 
 Expr *parse_expression(Lang *L, uint32_t file)
