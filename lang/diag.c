@@ -64,12 +64,54 @@ static void include_chain(Lang *L, uint32_t f)
     }
 }
 
+enum { WARNING_REPEATS = 5 };  /* OpenSCAD shows an identical warning at most 5 times in a row */
+
+/* A key for a message's text and place (file and line, as OpenSCAD compares them). */
+static uint64_t message_key(const char *text, Span sp)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (const char *c = text; *c; c++)
+        h = (h ^ (unsigned char)*c) * 1099511628211ull;
+    return (h ^ ((uint64_t)sp.file << 40) ^ sp.line) * 1099511628211ull;
+}
+
+/* True if OpenSCAD would not show this message: a warning repeated more than 5 times in a
+ * row (other warnings break the run, echoes do not), or a DEPRECATED note already given. */
+static bool repeated(Lang *L, LangLevel lv, Span sp, const char *text)
+{
+    uint64_t k = message_key(text, sp);
+    if (lv == LANG_WARNING) {
+        L->last_warning_runs = k == L->last_warning ? L->last_warning_runs + 1 : 1;
+        L->last_warning = k;
+        return L->last_warning_runs > WARNING_REPEATS;
+    }
+    for (size_t i = 0; i < L->ndeprecated; i++)
+        if (L->deprecated[i] == k)
+            return true;
+    if (L->ndeprecated == L->capdeprecated) {
+        size_t ncap = L->capdeprecated ? L->capdeprecated * 2 : 16;
+        uint64_t *n = csg_arena_alloc(&L->parse, ncap * sizeof *n);
+        if (!n)
+            return false;
+        if (L->ndeprecated)
+            memcpy(n, L->deprecated, L->ndeprecated * sizeof *n);
+        L->deprecated = n;
+        L->capdeprecated = ncap;
+    }
+    L->deprecated[L->ndeprecated++] = k;
+    return false;
+}
+
 void diag_vat(Lang *L, LangLevel lv, Span sp, const char *fmt, va_list ap)
 {
     char text[1024];
     if (vsnprintf(text, sizeof text, fmt, ap) >= (int)sizeof text)
         memcpy(text + sizeof text - 4, "...", 4);  /* a 100,000-character name, say */
     bool strict_stop = false;
+    if ((lv == LANG_WARNING && !L->opt->strict) || lv == LANG_DEPRECATED) {
+        if (repeated(L, lv, sp, text))
+            return;
+    }
     if (lv == LANG_WARNING && L->opt->strict) {
         lv = LANG_ERROR;
         strict_stop = L->evaluating;

@@ -113,6 +113,11 @@ typedef struct Lang {
     const struct Atoms *a;  /* common names */
     uint64_t rand_state;    /* for rands() without a seed */
     size_t ndefines;
+    /* repeated messages, cut as OpenSCAD cuts them (diag.c) */
+    uint64_t last_warning;  /* key of the last warning: text and place */
+    int last_warning_runs;  /* how many times in a row it came */
+    uint64_t *deprecated;   /* keys of DEPRECATED messages already shown */
+    size_t ndeprecated, capdeprecated;
     struct Overwrite *overwrites; /* "x was assigned ... overwritten", held until the file is
                                      parsed so they come out in source order */
     size_t noverwrites, capoverwrites;
