@@ -86,11 +86,15 @@ static void log_message(Out *o, const LangMessage *m)
         return;
     char line[2048];
     int n;
+    /* the place goes after the message's own lines: the first, and continuation lines that
+       start with a tab; other lines (a "Please see" hint) follow it */
     const char *nl = strchr(m->text, '\n');
+    while (nl && nl[1] == '\t')
+        nl = strchr(nl + 1, '\n');
     int head = nl ? (int)(nl - m->text) : (int)strlen(m->text);
-    if (m->level == LANG_ECHO || !m->path)
+    if (m->level == LANG_ECHO || !m->path || m->log_unplaced)
         n = snprintf(line, sizeof line, "%s%s\n", prefix[m->level], m->text);
-    else  /* the location goes after the first line of a multi-line message */
+    else
         n = snprintf(line, sizeof line, "%s%.*s in file %s, line %d%s\n", prefix[m->level],
                      head, m->text, rel(o, m->path), m->line, nl ? nl : "");
     if (n > 0)

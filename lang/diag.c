@@ -16,6 +16,7 @@ static void emit(Lang *L, LangLevel lv, Span sp, const char *text)
     LangMessage m = {0};
     m.level = lv;
     m.text = text;
+    m.log_unplaced = L->unplaced;
     if (sp.line && sp.file < L->nsources) {
         const Source *s = L->sources[sp.file];
         m.path = s->display;
@@ -109,8 +110,10 @@ void diag_vat(Lang *L, LangLevel lv, Span sp, const char *fmt, va_list ap)
         memcpy(text + sizeof text - 4, "...", 4);  /* a 100,000-character name, say */
     bool strict_stop = false;
     if ((lv == LANG_WARNING && !L->opt->strict) || lv == LANG_DEPRECATED) {
-        if (repeated(L, lv, sp, text))
+        if (repeated(L, lv, sp, text)) {
+            L->unplaced = false;
             return;
+        }
     }
     if (lv == LANG_WARNING && L->opt->strict) {
         lv = LANG_ERROR;
@@ -121,6 +124,7 @@ void diag_vat(Lang *L, LangLevel lv, Span sp, const char *fmt, va_list ap)
     else if (lv == LANG_WARNING)
         L->nwarnings++;
     emit(L, lv, sp, text);
+    L->unplaced = false;
     if (lv != LANG_NOTE && lv != LANG_TRACE && lv != LANG_ECHO && sp.line)
         include_chain(L, sp.file);
     if (strict_stop) {

@@ -25,6 +25,7 @@ typedef struct LangMessage {
     int span;              /* columns under the caret, at least 1 */
     const char *src_line;  /* the source line (not NUL-terminated), or NULL */
     int src_len;
+    bool log_unplaced;     /* OpenSCAD's own log gives this message no place */
 } LangMessage;
 
 typedef void (*LangMessageFn)(void *ctx, const LangMessage *msg);

@@ -940,6 +940,7 @@ static void include_file(Parser *p, RawBlock *rb, const Token *t)
     const char *err = NULL;
     char *text = path ? source_read(L, path, &len, &err) : NULL;
     if (!text) {
+        L->unplaced = true;  /* OpenSCAD's log names no place for it */
         warn(L, t->span, "Can't open include file '%s'.", t->text);
         return;
     }
@@ -1053,10 +1054,12 @@ static void statement(Parser *p, RawBlock *rb)
         UseRef u = {0};
         u.span = t.span;
         u.path = source_find(p->L, p->file, t.text);
-        if (!u.path)
+        if (!u.path) {
+            p->L->unplaced = true;  /* OpenSCAD's log names no place for it */
             warn(p->L, t.span, "Can't open library '%s'.", t.text);
-        else
+        } else {
             PUSH(p, rb->uses, rb->nuses, rb->capuses, u);
+        }
         break;
     }
     case TOK_IDENT: {
