@@ -197,6 +197,8 @@ _Noreturn void lang_oom(Lang *L, Span sp)
     bool at_call = !sp.line && L->frame;  /* no place given: the innermost call is the best */
     if (at_call)
         sp = L->frame->call;
+    else if (!sp.line)
+        sp = L->here;  /* or else the statement being run */
     diag_at(L, LANG_ERROR, sp, "out of memory (limit %zu MiB; raise it with --max-memory)",
             L->mem->limit >> 20);
     trace(L, at_call);

@@ -110,10 +110,13 @@ void exec_block(Lang *L, const Block *b, Env *env, NodeList *out)
 {
     for (size_t i = 0; i < b->nassigns; i++) {
         const Assign *a = &b->assigns[i];
+        L->here = a->expr->span;
         env_set(L, env, a->name, eval_expr(L, a->expr, env));
     }
-    for (size_t i = 0; i < b->ninsts; i++)
+    for (size_t i = 0; i < b->ninsts; i++) {
+        L->here = b->insts[i]->span;
         exec_inst(L, b->insts[i], env, out);
+    }
     if (env->file && env->parent == L->builtins && L->roots_seen)  /* the main file */
         choose_root(L, b, out);
 }

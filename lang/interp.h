@@ -113,6 +113,7 @@ typedef struct Lang {
     const struct Atoms *a;  /* common names */
     uint64_t rand_state;    /* for rands() without a seed */
     size_t ndefines;
+    Span here;              /* the statement being run: the place of a placeless error */
     bool unplaced;          /* the next message has no place in OpenSCAD's log (diag.c) */
     /* repeated messages, cut as OpenSCAD cuts them (diag.c) */
     uint64_t last_warning;  /* key of the last warning: text and place */
