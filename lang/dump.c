@@ -240,10 +240,49 @@ static void dump_tree(FILE *f, const CsgNode *root)
     csg_mem_free(NULL, st, cap * sizeof *st);
 }
 
+/* qcsg's scene statements, after the tree, in the language's own syntax: a dump read back
+ * with qcsg gives the same scene.  OpenSCAD knows none of them, and a script without them
+ * dumps exactly as OpenSCAD's tree. */
+static void scene_statements(const CsgScene *s, FILE *f)
+{
+    if (s->has_camera) {
+        const CsgCamera *c = &s->camera;
+        bool ortho = c->kind == CSG_CAMERA_ORTHOGRAPHIC;
+        fputs("camera(eye = ", f);
+        vec(f, c->eye, 3, ", ");
+        fputs(", center = ", f);
+        vec(f, c->look_at, 3, ", ");
+        fputs(", up = ", f);
+        vec(f, c->up, 3, ", ");
+        fprintf(f, ", projection = \"%s\", %s = ", ortho ? "orthographic" : "perspective",
+                ortho ? "height" : "fov");
+        num(f, c->fov);
+        fputs(");\n", f);
+    }
+    for (size_t i = 0; i < s->nlights; i++) {
+        const CsgLight *l = &s->lights[i];
+        fprintf(f, "light(%s = ", l->kind == CSG_LIGHT_POINT ? "position" : "direction");
+        vec(f, l->position, 3, ", ");
+        fputs(", color = ", f);
+        vec(f, l->color, 3, ", ");
+        fprintf(f, ", shadowless = %s, fade_distance = ", l->shadowless ? "true" : "false");
+        num(f, l->fade_distance);
+        fputs(", fade_power = ", f);
+        num(f, l->fade_power);
+        fputs(");\n", f);
+    }
+    if (s->has_background) {
+        fputs("background(", f);
+        vec(f, s->background, 3, ", ");
+        fputs(");\n", f);
+    }
+}
+
 int lang_scene_dump(const CsgScene *s, FILE *f)
 {
     for (size_t i = 0; i < s->count; i++)
         dump_tree(f, s->roots[i]);
+    scene_statements(s, f);
     fputc('\n', f);  /* OpenSCAD ends the file with an empty line */
     return ferror(f) ? -1 : 0;
 }
