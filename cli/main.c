@@ -4,6 +4,7 @@
  * atomically. */
 #include "csg.h"
 #include "lang.h"
+#include "cli.h"
 #include "render_cmd.h"
 
 #include <errno.h>
@@ -18,11 +19,12 @@
 
 static const char usage[] =
     "usage: qcsg COMMAND [options] FILE\n"
-    "       qcsg FILE -o OUT.echo|OUT.csg [options]\n"
+    "       qcsg FILE -o OUT.echo|OUT.csg|OUT.png|OUT.ppm [options]\n"
     "\n"
     "commands:\n"
     "  check FILE       parse and evaluate; print ECHO lines, warnings and errors\n"
     "  dump FILE        print the evaluated tree in OpenSCAD's .csg format\n"
+    "  render FILE      ray-trace the scene to an image (see 'qcsg render --help')\n"
     "\n"
     "options:\n"
     "  -o FILE          write the output there (.echo: OpenSCAD's echo log; .csg: the tree)\n"
@@ -101,133 +103,11 @@ static void log_message(Out *o, const LangMessage *m)
         log_add(o, line, (size_t)n < sizeof line ? (size_t)n : sizeof line - 1);
 }
 
-/* Length in bytes of the character at s[i] of an n-byte text: a valid UTF-8 sequence, or 1
- * for a byte that starts none.  *safe is false for what must not reach a terminal as it is:
- * control characters (C0, DEL, C1), bytes that are not UTF-8, and the bidirectional
- * overrides that can make a line display differently from what it holds. */
-static int char_at(const unsigned char *s, int n, int i, bool *safe)
-{
-    static const unsigned long least[] = {0, 0, 0x80, 0x800, 0x10000};
-    unsigned c = s[i];
-    *safe = false;
-    if (c < 0x80) {
-        *safe = (c >= 0x20 && c != 0x7F) || c == '\t';
-        return 1;
-    }
-    int k = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
-          : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
-    if (k == 0 || i + k > n)
-        return 1;
-    unsigned long cp = c & (0x7Fu >> k);
-    for (int j = 1; j < k; j++) {
-        if ((s[i + j] & 0xC0) != 0x80)
-            return 1;
-        cp = cp << 6 | (s[i + j] & 0x3Fu);
-    }
-    if (cp < least[k] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
-        return 1;
-    *safe = cp >= 0xA0 && cp != 0xFEFF && !(cp >= 0x202A && cp <= 0x202E) &&
-            !(cp >= 0x2066 && cp <= 0x2069);
-    return k;
-}
-
-/* Writes n bytes of s, each unsafe character (see char_at) as U+FFFD; newlines are kept when
- * keep_newlines (multi-line messages). */
-static void put_clean(FILE *f, const char *text, int n, bool keep_newlines)
-{
-    const unsigned char *s = (const unsigned char *)text;
-    for (int i = 0; i < n;) {
-        bool safe;
-        int k = char_at(s, n, i, &safe);
-        if (safe || (keep_newlines && s[i] == '\n'))
-            fwrite(s + i, 1, (size_t)k, f);
-        else
-            fputs("\xEF\xBF\xBD", f);
-        i += k;
-    }
-}
-
-/* characters of a long source line shown, and of those the ones before the caret */
-enum { SRC_WINDOW = 100, SRC_LEAD = 40 };
-
-/* The source line and a caret line under the message's span.  Columns are bytes in the
- * message; here they become characters, so the caret stands under the right glyph of a
- * UTF-8 line.  A line longer than SRC_WINDOW characters shows a window around the caret. */
-static void print_source(FILE *f, const LangMessage *m)
-{
-    const unsigned char *s = (const unsigned char *)m->src_line;
-    int n = m->src_len, a = m->col - 1, b = m->col - 1 + (m->span > 0 ? m->span : 1);
-    int cells = 0, ca = -1, cb = -1;
-    for (int i = 0; i < n;) {
-        bool safe;
-        int k = char_at(s, n, i, &safe);
-        if (ca < 0 && i + k > a)
-            ca = cells;
-        if (cb < 0 && i >= b)
-            cb = cells;
-        cells++;
-        i += k;
-    }
-    if (ca < 0)
-        ca = cells;  /* just past the end of the line */
-    if (cb <= ca)
-        cb = cb < 0 ? (ca < cells ? cells : ca + 1) : ca + 1;
-    int from = 0, to = cells;
-    if (cells > SRC_WINDOW) {
-        from = ca > SRC_LEAD ? ca - SRC_LEAD : 0;
-        to = from + SRC_WINDOW < cells ? from + SRC_WINDOW : cells;
-        if (to - from < SRC_WINDOW)
-            from = to - SRC_WINDOW;
-        if (cb > to + 1)
-            cb = to + 1;
-    }
-    fprintf(f, "%5d | %s", m->line, from ? "..." : "");
-    int c = 0, start = 0;
-    for (int i = 0; i < n && c < to; c++) {
-        bool safe;
-        int k = char_at(s, n, i, &safe);
-        if (c == from)
-            start = i;
-        i += k;
-        if (c + 1 == to || i >= n)
-            put_clean(f, m->src_line + start, i - start, false);
-    }
-    fprintf(f, "%s\n      | %s", to < cells ? "..." : "", from ? "   " : "");
-    c = 0;
-    for (int i = 0; i < n && c < ca; c++) {
-        bool safe;
-        int k = char_at(s, n, i, &safe);
-        if (c >= from)
-            fputc(s[i] == '\t' ? '\t' : ' ', f);
-        i += k;
-    }
-    for (int i = ca; i < cb; i++)
-        fputc(i == ca ? '^' : '~', f);
-    fputc('\n', f);
-}
-
 static void on_message(void *ctx, const LangMessage *m)
 {
     Out *o = ctx;
     log_message(o, m);
-    if (m->level == LANG_ECHO) {
-        if (!o->quiet)
-            fprintf(o->echo_to_stderr ? stderr : stdout, "ECHO: %s\n", m->text);
-        return;
-    }
-    fflush(stdout);
-    static const char *const names[] = {"echo", "warning", "deprecated", "error", "note",
-                                        "note"};
-    if (m->path && m->line) {
-        put_clean(stderr, m->path, (int)strlen(m->path), false);
-        fprintf(stderr, ":%d:%d: %s: ", m->line, m->col, names[m->level]);
-    } else {
-        fprintf(stderr, "qcsg: %s: ", names[m->level]);
-    }
-    put_clean(stderr, m->text, (int)strlen(m->text), true);
-    fputc('\n', stderr);
-    if (m->src_line && m->level != LANG_TRACE)
-        print_source(stderr, m);
+    cli_print_message(m, o->echo_to_stderr ? stderr : stdout, o->quiet);
 }
 
 /* Writes data to path through a temporary file in the same folder, flushed to disk and then
@@ -291,20 +171,12 @@ static int put_csg(FILE *f, void *arg)
     return lang_scene_dump(arg, f);
 }
 
-static bool ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
-}
-
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static int usage_error(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    fputs("qcsg: error: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputs("\nTry 'qcsg --help'.\n", stderr);
+    cli_vusage_error("qcsg --help", fmt, ap);
     va_end(ap);
     return LANG_EX_USAGE;
 }
@@ -463,11 +335,10 @@ static int parse_args(int argc, char **argv, Args *g, LangOptions *opt, Out *out
                            g->file);
     const char *o = g->outpath;
     bool dump = g->cmd && !strcmp(g->cmd, "dump");
-    if (o && !dump && !ends_with(o, ".echo") && !ends_with(o, ".csg")) {
-        if (ends_with(o, ".png") || ends_with(o, ".ppm"))
-            return usage_error("'%s': rendering images is not built yet (see issue 4)", o);
-        return usage_error("cannot tell the output format of '%s' (use .echo or .csg)", o);
-    }
+    /* .png and .ppm never get here: they go to the render command */
+    if (o && !dump && !cli_ends_with(o, ".echo") && !cli_ends_with(o, ".csg"))
+        return usage_error("cannot tell the output format of '%s' (use .echo, .csg, .png or "
+                           ".ppm)", o);
     return 0;
 }
 
@@ -499,8 +370,9 @@ int main(int argc, char **argv)
         return prc < 0 ? check_stdout(LANG_OK) : prc;
     }
     const char *file = g.file, *outpath = g.outpath;
-    bool dump = (g.cmd && !strcmp(g.cmd, "dump")) || (outpath && ends_with(outpath, ".csg"));
-    out.keep_log = outpath && ends_with(outpath, ".echo") && !(g.cmd && !strcmp(g.cmd, "dump"));
+    bool dump = (g.cmd && !strcmp(g.cmd, "dump")) ||
+                (outpath && cli_ends_with(outpath, ".csg"));
+    out.keep_log = outpath && cli_ends_with(outpath, ".echo") && !(g.cmd && !strcmp(g.cmd, "dump"));
     if (out.keep_log)
         out.quiet = true;
     out.echo_to_stderr = dump && (!outpath || !strcmp(outpath, "-"));

@@ -5,6 +5,8 @@
  * POV-Ray-style statistics on request.  The only place where lang/ and render/ meet. */
 #include "render_cmd.h"
 
+#include "cli.h"
+
 #include "csg.h"
 #include "lang.h"
 #include "render.h"
@@ -69,22 +71,11 @@ static int usage_error(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    fputs("qcsg: error: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputs("\nTry 'qcsg render --help'.\n", stderr);
+    cli_vusage_error("qcsg render --help", fmt, ap);
     va_end(ap);
     return RENDER_EX_USAGE;
 }
 
-static bool ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
-}
-
-/* ---- dispatch ---------------------------------------------------------------------------- */
-
-/* Options of the other commands that take a value: their values are not the FILE. */
 static bool takes_value(const char *a)
 {
     static const char *const v[] = {"-o", "-D", "--max-memory", "--max-depth", "--max-nodes",
@@ -109,7 +100,7 @@ bool cli_render_wanted(int argc, char **argv)
             continue;
         }
         if (!strcmp(a, "-o") && i + 1 < argc)
-            image = ends_with(argv[i + 1], ".png") || ends_with(argv[i + 1], ".ppm");
+            image = cli_ends_with(argv[i + 1], ".png") || cli_ends_with(argv[i + 1], ".ppm");
         if (takes_value(a))
             i++;
     }
@@ -342,38 +333,10 @@ static int parse_args(int argc, char **argv, Cmd *c)
 
 /* ---- messages ---------------------------------------------------------------------------- */
 
-/* Writes n bytes of s with control characters shown as '?': a script's text must not drive
- * the terminal. */
-static void put_clean(FILE *f, const char *s, int n)
-{
-    for (int i = 0; i < n; i++) {
-        unsigned char ch = (unsigned char)s[i];
-        fputc(ch < 0x20 && ch != '\t' ? '?' : ch == 0x7f ? '?' : ch, f);
-    }
-}
-
 static void on_lang_message(void *ctx, const LangMessage *m)
 {
     const Cmd *c = ctx;
-    if (m->level == LANG_ECHO) {
-        if (!c->quiet)
-            printf("ECHO: %s\n", m->text);
-        return;
-    }
-    static const char *const names[] = {"echo", "warning", "deprecated", "error", "note",
-                                        "note"};
-    fflush(stdout);
-    if (m->path && m->line)
-        fprintf(stderr, "%s:%d:%d: %s: ", m->path, m->line, m->col, names[m->level]);
-    else
-        fprintf(stderr, "qcsg: %s: ", names[m->level]);
-    fputs(m->text, stderr);
-    fputc('\n', stderr);
-    if (m->src_line && m->level != LANG_TRACE) {
-        fprintf(stderr, "%5d | ", m->line);
-        put_clean(stderr, m->src_line, m->src_len);
-        fprintf(stderr, "\n      | %*s^\n", m->col > 1 ? m->col - 1 : 0, "");
-    }
+    cli_print_message(m, stdout, c->quiet);
 }
 
 static void on_render_message(void *ctx, RenderLevel level, const char *text)

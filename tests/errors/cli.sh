@@ -49,7 +49,7 @@ expect unknown-option 64 "qcsg: error: unknown option '--bogus'" -- check --bogu
 expect unknown-command 64 "qcsg: error: unknown command 'chek' (the commands are check and dump)" -- chek ok.scad
 expect two-files 64 "qcsg: error: unexpected argument 'ok.scad' (give one FILE)" -- check ok.scad ok.scad
 expect no-output 64 "give a command (check, dump) or -o OUT.echo|OUT.csg for 'ok.scad'" -- ok.scad
-expect bad-format 64 "cannot tell the output format of 'x.stl' (use .echo or .csg)" -- ok.scad -o x.stl
+expect bad-format 64 "cannot tell the output format of 'x.stl' (use .echo, .csg, .png or .ppm)" -- ok.scad -o x.stl
 expect empty-output 64 "qcsg: error: -o needs a file name" -- ok.scad -o ''
 expect option-no-value 64 "qcsg: error: option '-D' needs a value" -- check ok.scad -D
 expect define-no-equals 64 "qcsg: error: -D needs name=value, got 'x' (no '=')" -- check -D x ok.scad
