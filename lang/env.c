@@ -22,37 +22,74 @@ Env *env_new(Lang *L, Env *parent, Env *dyn, const Block *block)
     return e;
 }
 
-void env_set(Lang *L, Env *e, const Atom *name, Value v)
+/* A scope with many variables (a file of a million assignments) keeps a hash index of its
+ * bindings right after them in the same block: 2 * cap slots holding binding index + 1. */
+size_t env_vars_bytes(size_t cap)
 {
-    for (size_t i = 0; i < e->count; i++)
-        if (e->vars[i].name == name) {
-            val_release(L, e->vars[i].v);
-            e->vars[i].v = v;
-            return;
-        }
-    if (e->count == e->cap) {
-        size_t ncap = e->cap ? e->cap * 2 : 4;
-        Binding *n = csg_mem_realloc(L->mem, e->vars, e->cap * sizeof *n, ncap * sizeof *n);
-        if (!n) {
-            val_release(L, v);
-            lang_oom(L, (Span){0});
-        }
-        e->vars = n;
-        e->cap = ncap;
-    }
-    e->vars[e->count].name = name;
-    e->vars[e->count].v = v;
-    e->count++;
+    return cap * sizeof(Binding) + (cap >= ENV_INDEX_MIN ? 2 * cap * sizeof(uint32_t) : 0);
+}
+
+static uint32_t *env_index(const Env *e)
+{
+    return e->cap >= ENV_INDEX_MIN ? (uint32_t *)(void *)(e->vars + e->cap) : NULL;
+}
+
+/* The index slot for name: its binding's, or the empty one where it would go. */
+static uint32_t *index_slot(const Env *e, uint32_t *idx, const Atom *name)
+{
+    size_t mask = 2 * e->cap - 1, h = name->hash & mask;
+    while (idx[h] && e->vars[idx[h] - 1].name != name)
+        h = (h + 1) & mask;
+    return &idx[h];
 }
 
 static Binding *find_here(Env *e, const Atom *name)
 {
-    /* newest first: a scope's later binding of a name shadows nothing, but search order
-       does not matter since names are unique per scope */
-    for (size_t i = e->count; i-- > 0;)
+    uint32_t *idx = env_index(e);
+    if (idx) {
+        uint32_t k = *index_slot(e, idx, name);
+        return k ? &e->vars[k - 1] : NULL;
+    }
+    for (size_t i = e->count; i-- > 0;)  /* names are unique per scope */
         if (e->vars[i].name == name)
             return &e->vars[i];
     return NULL;
+}
+
+static void grow_vars(Lang *L, Env *e, Value pending)
+{
+    size_t ncap = e->cap ? e->cap * 2 : 4;
+    Binding *n = csg_mem_realloc(L->mem, e->vars, env_vars_bytes(e->cap), env_vars_bytes(ncap));
+    if (!n) {
+        val_release(L, pending);
+        lang_oom(L, (Span){0});
+    }
+    e->vars = n;
+    e->cap = ncap;
+    uint32_t *idx = env_index(e);
+    if (!idx)
+        return;
+    memset(idx, 0, 2 * ncap * sizeof *idx);
+    for (size_t i = 0; i < e->count; i++)
+        *index_slot(e, idx, e->vars[i].name) = (uint32_t)i + 1;
+}
+
+void env_set(Lang *L, Env *e, const Atom *name, Value v)
+{
+    Binding *b = find_here(e, name);
+    if (b) {
+        val_release(L, b->v);
+        b->v = v;
+        return;
+    }
+    if (e->count == e->cap)
+        grow_vars(L, e, v);
+    e->vars[e->count].name = name;
+    e->vars[e->count].v = v;
+    e->count++;
+    uint32_t *idx = env_index(e);
+    if (idx)
+        *index_slot(e, idx, name) = (uint32_t)e->count;
 }
 
 Binding *env_lookup(Env *e, const Atom *name)

@@ -212,6 +212,9 @@ void expr_print(Buf *b, const Expr *e);
 /* ---- Environments (env.c) ------------------------------------------------------------------ */
 
 Env *env_new(Lang *L, Env *parent, Env *dyn, const Block *block);
+/* Bytes of a scope's variable block of cap bindings (with its index from ENV_INDEX_MIN). */
+enum { ENV_INDEX_MIN = 32 };
+size_t env_vars_bytes(size_t cap);
 void env_set(Lang *L, Env *e, const Atom *name, Value v);   /* takes the reference to v */
 /* The binding of name along the lexical ($: dynamic) chain, or NULL. */
 Binding *env_lookup(Env *e, const Atom *name);

@@ -1220,6 +1220,8 @@ static int by_place(const void *x, const void *y)
  * assignment it replaces; scopes finish inside out, so they are sorted here. */
 static void report_overwrites(Lang *L)
 {
+    if (L->noverwrites == 0)
+        return;  /* (qsort may not be given the NULL of an empty list) */
     qsort(L->overwrites, L->noverwrites, sizeof *L->overwrites, by_place);
     for (size_t i = 0; i < L->noverwrites; i++) {
         const Overwrite *o = &L->overwrites[i];

@@ -167,7 +167,7 @@ static void free_all(Lang *L)
         if (o->type == VAL_VEC)
             csg_mem_free(L->mem, ((Vec *)o)->items, ((Vec *)o)->cap * sizeof(Value));
         if (o->type == OBJ_ENV)
-            csg_mem_free(L->mem, ((Env *)o)->vars, ((Env *)o)->cap * sizeof(Binding));
+            csg_mem_free(L->mem, ((Env *)o)->vars, env_vars_bytes(((Env *)o)->cap));
         csg_mem_free(L->mem, o, size);
         o = next;
     }

@@ -85,7 +85,7 @@ static void free_one(Lang *L, Obj *o)
         Env *e = (Env *)o;
         for (size_t i = 0; i < e->count; i++)
             drop(L, e->vars[i].v);
-        csg_mem_free(L->mem, e->vars, e->cap * sizeof *e->vars);
+        csg_mem_free(L->mem, e->vars, env_vars_bytes(e->cap));
         drop_obj(L, e->parent ? &e->parent->o : NULL);
         drop_obj(L, e->dyn ? &e->dyn->o : NULL);
         drop_obj(L, e->children_env ? &e->children_env->o : NULL);
