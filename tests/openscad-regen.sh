@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # openscad-regen.sh - regenerates the oracle files of script tests with OpenSCAD 2021.01:
 # FILE.echo (openscad -o FILE.echo) and FILE.csg (openscad -o FILE.csg) for every test that
-# already has them, or for the files named on the command line.  Run it on purpose only:
+# already has them in tests/lang (tests/ext holds qcsg-only expectations, written by hand),
+# or for the files named on the command line.  Run it on purpose only:
 # the committed outputs are what `make test` holds qcsg to.
 #   tests/openscad-regen.sh                 refresh every existing .echo/.csg oracle
 #   tests/openscad-regen.sh t.scad [...]    (re)make t.echo for these (add --csg for t.csg)
@@ -15,7 +16,7 @@ for a in "$@"; do
     case $a in --verify) mode=verify ;; --csg) csg=1 ;; *) files+=("$a") ;; esac
 done
 if [ ${#files[@]} -eq 0 ]; then
-    while IFS= read -r f; do files+=("${f%.*}.scad"); done < <(ls tests/*/*.echo tests/*/*.csg 2>/dev/null | sort -u)
+    while IFS= read -r f; do files+=("${f%.*}.scad"); done < <(ls tests/lang/*.echo tests/lang/*.csg 2>/dev/null | sort -u)
 fi
 bad=0
 for t in "${files[@]}"; do
