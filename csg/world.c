@@ -319,27 +319,27 @@ static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k
 
 enum { BVH_STACK = 128 };
 
-/* A large union: only the kids whose boxes the ray crosses, found through the BVH. */
-static int eval_bvh(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *acc)
+/* Calls visit on every kid of a BVH union whose box the ray may cross within (tmin, tmax):
+ * the unbounded kids, then the tree's leaves in no particular order.  A non-zero return from
+ * visit stops the walk and is returned. */
+typedef int (*KidFn)(const WNode *kid, void *ctx);
+static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, CsgStats *st,
+                    KidFn visit, void *ctx)
 {
     const Bvh *bvh = n->bvh;
-    size_t base = s->top;
-    acc->off = base;
-    acc->count = 0;
-    List k;
+    int rc;
     for (uint32_t i = 0; i < bvh->nloose; i++)
-        if (eval(n->kids[bvh->loose[i]], r, s, st, &k) || combine(s, WN_UNION, base, acc, k))
-            return -1;
-    if (!bvh->nnodes)
-        return 0;
+        if ((rc = visit(n->kids[bvh->loose[i]], ctx)))
+            return rc;
     uint32_t stack[BVH_STACK];
     int top = 0;
-    stack[top++] = 0;
+    if (bvh->nnodes)
+        stack[top++] = 0;
     while (top > 0) {
         const BvhNode *b = &bvh->nodes[stack[--top]];
         double t0, t1;
         st->box_tests++;
-        if (!box_hit(&b->box, r, &t0, &t1))
+        if (!box_hit(&b->box, r, &t0, &t1) || t1 < tmin || t0 > tmax)
             continue;
         if (b->count == 0) {
             stack[top++] = b->first;
@@ -347,11 +347,35 @@ static int eval_bvh(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, 
             continue;
         }
         for (uint32_t i = 0; i < b->count; i++)
-            if (eval(n->kids[bvh->items[b->first + i]], r, s, st, &k) ||
-                combine(s, WN_UNION, base, acc, k))
-                return -1;
+            if ((rc = visit(n->kids[bvh->items[b->first + i]], ctx)))
+                return rc;
     }
     return 0;
+}
+
+typedef struct UnionCtx {
+    const KRay *r;
+    CsgScratch *s;
+    CsgStats *st;
+    size_t base;
+    List *acc;
+} UnionCtx;
+
+static int union_kid(const WNode *kid, void *vctx)
+{
+    UnionCtx *c = vctx;
+    List k;
+    return eval(kid, c->r, c->s, c->st, &k) || combine(c->s, WN_UNION, c->base, c->acc, k)
+               ? -1 : 0;
+}
+
+/* A large union: only the kids whose boxes the ray crosses, found through the BVH. */
+static int eval_bvh(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *acc)
+{
+    acc->off = s->top;
+    acc->count = 0;
+    UnionCtx c = {r, s, st, s->top, acc};
+    return bvh_walk(n, r, -CSG_INF, CSG_INF, st, union_kid, &c);
 }
 
 /* Evaluates n, whose box r crosses over [t0, t1], into a list at the top of the scratch;
@@ -594,6 +618,19 @@ static bool occluded_kid(const WNode *kid, const KRay *r, double tmin, double tm
     return first_visible(view(s, k), tmin, tmax) != NULL;
 }
 
+typedef struct OccludeCtx {
+    const KRay *r;
+    double tmin, tmax;
+    CsgScratch *s;
+    CsgStats *st;
+} OccludeCtx;
+
+static int occlude_kid(const WNode *kid, void *vctx)
+{
+    const OccludeCtx *c = vctx;
+    return occluded_kid(kid, c->r, c->tmin, c->tmax, c->s, c->st);
+}
+
 bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,
                         CsgScratch *s, CsgStats *st)
 {
@@ -615,30 +652,8 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, doubl
                 return true;
         return false;
     }
-    const Bvh *bvh = n->bvh;
-    for (uint32_t i = 0; i < bvh->nloose; i++)
-        if (occluded_kid(n->kids[bvh->loose[i]], r, tmin, tmax, s, st))
-            return true;
-    uint32_t stack[BVH_STACK];
-    int top = 0;
-    double t0, t1;
-    if (bvh->nnodes)
-        stack[top++] = 0;
-    while (top > 0) {
-        const BvhNode *b = &bvh->nodes[stack[--top]];
-        st->box_tests++;
-        if (!box_window(&b->box, r, tmin, tmax, &t0, &t1))
-            continue;
-        if (b->count == 0) {
-            stack[top++] = b->first;
-            stack[top++] = b->first + 1;
-            continue;
-        }
-        for (uint32_t i = 0; i < b->count; i++)
-            if (occluded_kid(n->kids[bvh->items[b->first + i]], r, tmin, tmax, s, st))
-                return true;
-    }
-    return false;
+    OccludeCtx c = {r, tmin, tmax, s, st};
+    return bvh_walk(n, r, tmin, tmax, st, occlude_kid, &c) != 0;
 }
 
 /* ---- volume ------------------------------------------------------------------------------ */
