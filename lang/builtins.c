@@ -897,7 +897,8 @@ static Value type_test(Lang *L, Args *a, const char *name, ValType t)
 
 typedef enum {
     B_MATH1, B_MATH2, B_LOG, B_RANDS, B_MIN, B_MAX, B_NORM, B_CROSS, B_LEN, B_CONCAT,
-    B_LOOKUP, B_SEARCH, B_STR, B_CHR, B_ORD, B_VERSION, B_VERSION_NUM, B_PARENT, B_IS
+    B_LOOKUP, B_SEARCH, B_STR, B_CHR, B_ORD, B_VERSION, B_VERSION_NUM, B_PARENT, B_IS,
+    B_QUERY
 } BuiltinKind;
 
 static const struct Builtin {
@@ -927,7 +928,21 @@ static const struct Builtin {
     {"is_undef", B_IS, NULL, NULL, VAL_UNDEF}, {"is_bool", B_IS, NULL, NULL, VAL_BOOL},
     {"is_num", B_IS, NULL, NULL, VAL_NUM}, {"is_string", B_IS, NULL, NULL, VAL_STR},
     {"is_list", B_IS, NULL, NULL, VAL_VEC}, {"is_function", B_IS, NULL, NULL, VAL_FUNC},
+    /* qcsg's geometry queries (query.c) */
+    {"bbox", B_QUERY, NULL, NULL, 0}, {"inside", B_QUERY, NULL, NULL, 0},
+    {"ray_hit", B_QUERY, NULL, NULL, 0}, {"volume", B_QUERY, NULL, NULL, 0},
 };
+
+enum { QUERY_MAX_ARGS = 3 };
+
+static Value query(Lang *L, const struct Builtin *f, Args *a, Env *env)
+{
+    Value v[QUERY_MAX_ARGS];
+    size_t n = a->n < QUERY_MAX_ARGS ? a->n : QUERY_MAX_ARGS;
+    for (size_t i = 0; i < n; i++)
+        v[i] = arg(a, i);
+    return geometry_query(L, f->name, v, n, env, a->call);
+}
 
 static Value call_builtin(Lang *L, const struct Builtin *f, Args *a, Env *env)
 {
@@ -951,6 +966,7 @@ static Value call_builtin(Lang *L, const struct Builtin *f, Args *a, Env *env)
     case B_VERSION_NUM: return f_version_num(a);
     case B_PARENT: return f_parent_module(L, a, env);
     case B_IS: return type_test(L, a, f->name, f->type);
+    case B_QUERY: return query(L, f, a, env);
     }
     return val_undef();
 }

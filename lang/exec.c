@@ -314,6 +314,31 @@ static bool exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
     return group;
 }
 
+/* The nodes of the enclosing module's children (all of them when index < 0, else child
+ * index), for the geometry queries; false outside a module. */
+bool children_nodes(Lang *L, Env *env, double index, NodeList *out)
+{
+    Env *m = env;
+    while (m && !m->is_module)
+        m = m->parent;
+    if (!m)
+        return false;
+    const Block *cb = m->children;
+    if (!cb)
+        return true;
+    Env *ce = env_new(L, m->children_env, env, cb);
+    for (size_t i = 0; i < cb->nassigns; i++)
+        env_set(L, ce, cb->assigns[i].name, eval_expr(L, cb->assigns[i].expr, ce));
+    ChildSel sel = {cb, ce, out};
+    if (index < 0)
+        for (size_t i = 0; i < cb->ninsts; i++)
+            exec_inst(L, cb->insts[i], ce, out);
+    else
+        child_at(L, &sel, index);
+    env_release(L, ce);
+    return true;
+}
+
 /* ---- for and intersection_for ---------------------------------------------------------- */
 
 typedef struct LoopCtx {

@@ -255,6 +255,13 @@ CsgNode *node_make(Lang *L, CsgKind k, NodeList *children, Span sp);
 
 /* Runs a scope: its assignments, then its instantiations, appending geometry to out. */
 void exec_block(Lang *L, const Block *b, Env *env, NodeList *out);
+/* The nodes of the enclosing module's children (all when index < 0, else that child) for the
+ * geometry queries; false outside a module. */
+bool children_nodes(Lang *L, Env *env, double index, NodeList *out);
+/* bbox(), inside(), ray_hit(), volume(): queries of a module's children (query.c).  v holds
+ * the n evaluated arguments. */
+Value geometry_query(Lang *L, const char *name, const Value *v, size_t n, Env *env, Span sp);
+
 /* Instantiates builtin module name; returns false if there is no such builtin. */
 bool module_builtin(Lang *L, const Inst *in, Env *env, NodeList *out);
 /* Runs a child block in a new scope under env (for builtin modules). */
