@@ -109,7 +109,7 @@ demo: all
 
 $(BUILD)/bench/kernel: bench/kernel.c $(BUILD)/libqcsg.a
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS_ALL) $(INC_csg) $^ $(LDLIBS_ALL) -o $@
+	$(CC) $(CFLAGS_ALL) $(INC_csg) $(filter %.c %.a,$^) $(LDLIBS_ALL) -o $@
 
 bench: all $(BUILD)/tests/pngdiff $(BUILD)/bench/kernel
 	@$(BUILD)/bench/kernel && bench/run.sh && bench/render.sh

@@ -5,7 +5,8 @@
 # threads.  Times are each program's own trace time (qcsg --stats, POV-Ray's statistics),
 # best of N runs; the table gives the ratios and whether the two images are bit-identical.
 # Not a test: nothing here asserts a time.
-#   usage: bench/render.sh [--runs N] [--size WxH]
+#   usage: bench/render.sh [--runs N] [--size WxH] [--scenes DIR]
+#   --scenes DIR writes the scenes' .scad and .pov files to DIR and stops (for profiling).
 #   env:   QCSG (default build/qcsg), PNGDIFF (default build/tests/pngdiff), POVRAY
 set -eu
 cd "$(dirname "$0")/.."
@@ -13,13 +14,15 @@ QCSG=${QCSG:-build/qcsg}
 PNGDIFF=${PNGDIFF:-build/tests/pngdiff}
 POVRAY=${POVRAY:-povray}
 runs=3
+scenes=
 W=800
 H=600
 while [ $# -gt 0 ]; do
     case $1 in
         --runs) runs=$2; shift 2 ;;
         --size) W=${2%x*}; H=${2#*x}; shift 2 ;;
-        *) echo "usage: bench/render.sh [--runs N] [--size WxH]"; exit 64 ;;
+        --scenes) scenes=$2; shift 2 ;;
+        *) echo "usage: bench/render.sh [--runs N] [--size WxH] [--scenes DIR]"; exit 64 ;;
     esac
 done
 command -v "$POVRAY" >/dev/null || { echo "bench/render.sh: povray not found (make deps)"; exit 1; }
@@ -116,6 +119,12 @@ spheres() {  # (c) a union of 10,000 random spheres (fixed seed: the same in bot
       echo "pigment { rgb <0.9, 0.4, 0.3> } }"
     } >"$work/spheres.pov"
 }
+
+if [ -n "$scenes" ]; then
+    mkdir -p "$scenes"
+    for n in logo grid spheres; do $n; cp "$work/$n.scad" "$work/$n.pov" "$scenes/"; done
+    exit 0
+fi
 
 # ---- timing -------------------------------------------------------------------------------
 

@@ -139,12 +139,17 @@ void kray_init(KRay *k, const CsgRay *r)
         k->inv[i] = 1.0 / r->d[i];
     k->dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
     k->dlen = sqrt(k->dd);
+    k->idd = 1.0 / k->dd;
+    k->idlen = 1.0 / k->dlen;
+    for (int i = 0; i < 3; i++)
+        k->neg[i] = k->inv[i] < 0;
+    k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
 }
 
-/* The slab test with the precomputed inverse direction.  A ray lying in a slab's face plane
- * and parallel to it gives 0 * inf = NaN there; that side then does not constrain (written
- * as comparisons: fmin and fmax are library calls). */
-bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t1)
+/* The slab test for a ray parallel to some slab.  A ray lying in a slab's face plane gives
+ * 0 * inf = NaN there; that side then does not constrain (written as comparisons: fmin and
+ * fmax are library calls).  Other rays take the inline box_hit of kernel.h. */
+bool box_hit_axial(const CsgBox *b, const KRay *r, double *t0, double *t1)
 {
     double lo = -CSG_INF, hi = CSG_INF;
     for (int i = 0; i < 3; i++) {

@@ -5,6 +5,8 @@
 #include "csg.h"
 #include "tolerance.h"
 
+#include <math.h>
+
 enum { PRIM_MAX_PLANES = 6 };
 
 /* A ray with what every box and primitive test needs, computed once per query. */
@@ -12,6 +14,9 @@ typedef struct KRay {
     CsgRay r;
     double inv[3];   /* 1 / d, per axis (infinite for a zero component) */
     double dd, dlen; /* |d|^2 and |d| */
+    double idd, idlen; /* 1 / |d|^2 and 1 / |d| */
+    bool axial;      /* some component of d is zero: box tests take the careful path */
+    bool neg[3];     /* d[i] < 0: a box's near face on axis i is its hi face */
 } KRay;
 
 void kray_init(KRay *k, const CsgRay *r);
@@ -20,7 +25,14 @@ void kray_init(KRay *k, const CsgRay *r);
  * f(p) = [p 1] Q [p 1]' (if has_quadric) and h_k(p) = plane[k] . [p 1].  Every primitive
  * kind (box, sphere, cylinder, cone, paraboloid, hyperboloid, half-space, general quadric)
  * is one of these, so transforms only rewrite Q (M^-T Q M^-1) and the planes (M^-T h). */
+/* How a primitive's intervals are found: every kind is also a full clipped quadric (Q,
+ * planes), which normals and bounds use; the fast kinds answer ray queries from a few
+ * numbers instead.  A sphere under a similarity transform stays a sphere. */
+typedef enum PrimKind { PK_GENERIC, PK_SPHERE } PrimKind;
+
 struct CsgPrim {
+    PrimKind kind;
+    double center[3], r2;              /* PK_SPHERE: world centre and squared radius */
     bool has_quadric;
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */
@@ -44,9 +56,13 @@ typedef struct BvhNode {
     CsgBox box;
     uint32_t first, count;
 } BvhNode;
+/* A sphere kid's numbers copied into the BVH in item order, so a leaf tests its spheres
+ * without following pointers to the kids (r2 is NaN for a kid that is not a sphere). */
+typedef struct BvhSphere { double c[3], r2; } BvhSphere;
 typedef struct Bvh {
     BvhNode *nodes;
     uint32_t *items;   /* kid indices */
+    BvhSphere *sph;    /* per item; filled by the owner of the kids (world.c) */
     uint32_t nnodes;
     uint32_t *loose;   /* unbounded kids, tested on every ray */
     uint32_t nloose;
@@ -63,6 +79,26 @@ struct WNode {
 };
 
 enum { BVH_MIN_KIDS = 8 };  /* unions with fewer kids are scanned in order */
+
+/* The line of r inside the sphere |p - c|^2 <= r2: from the point f of the line closest to
+ * c, the half chord is sqrt(r2 - |f|^2).  Measuring from f rather than expanding
+ * |o + t d - c|^2 = r2 keeps far rays exact (the squared distance to the sphere never
+ * enters).  False for a miss or a tangent touch (no volume). */
+static inline bool sphere_roots(const double c[3], double r2, const KRay *kr, double *t0,
+                                double *t1)
+{
+    const double *o = kr->r.o, *d = kr->r.d;
+    double oc[3] = {o[0] - c[0], o[1] - c[1], o[2] - c[2]};
+    double tc = -(oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2]) * kr->idd;
+    double f[3] = {oc[0] + tc * d[0], oc[1] + tc * d[1], oc[2] + tc * d[2]};
+    double h2 = r2 - (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    if (!(h2 > 0))
+        return false;
+    double h = sqrt(h2) * kr->idlen;
+    *t0 = tc - h;
+    *t1 = tc + h;
+    return true;
+}
 
 /* ---- bvh.c ------------------------------------------------------------------------------- */
 
@@ -86,6 +122,9 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
  * the ray's crossing of p->box, which the caller has already found (any values if the box is
  * unbounded). */
 int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2]);
+/* As prim_spans, testing p's box first where that is cheaper than the primitive (counted in
+ * st->box_tests). */
+int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
 bool prim_inside(const CsgPrim *p, const double x[3]);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
@@ -103,7 +142,28 @@ CsgBox box_infinite(void);
 bool box_is_empty(const CsgBox *b);
 void box_extend(CsgBox *b, const CsgBox *c);
 void box_clip(CsgBox *b, const CsgBox *c);
-/* Does the line of r meet b?  The parameter range of the crossing goes to t0..t1. */
-bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t1);
+/* Does the line of r meet b?  The parameter range of the crossing goes to t0..t1.
+ * box_hit_axial is the path for a ray with a zero direction component (interval.c). */
+bool box_hit_axial(const CsgBox *b, const KRay *r, double *t0, double *t1);
+static inline bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t1)
+{
+    if (r->axial)
+        return box_hit_axial(b, r, t0, t1);
+    /* the slab test, choosing each axis's near and far face by the sign of d (no NaN can
+     * arise: every inverse component is finite) */
+    const double *o = r->r.o, *inv = r->inv;
+    double n0 = ((r->neg[0] ? b->hi : b->lo)[0] - o[0]) * inv[0];
+    double f0 = ((r->neg[0] ? b->lo : b->hi)[0] - o[0]) * inv[0];
+    double n1 = ((r->neg[1] ? b->hi : b->lo)[1] - o[1]) * inv[1];
+    double f1 = ((r->neg[1] ? b->lo : b->hi)[1] - o[1]) * inv[1];
+    double n2 = ((r->neg[2] ? b->hi : b->lo)[2] - o[2]) * inv[2];
+    double f2 = ((r->neg[2] ? b->lo : b->hi)[2] - o[2]) * inv[2];
+    double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
+    lo = n2 > lo ? n2 : lo;
+    hi = f2 < hi ? f2 : hi;
+    *t0 = lo;
+    *t1 = hi;
+    return lo <= hi;
+}
 
 #endif

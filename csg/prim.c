@@ -261,6 +261,28 @@ static void world_box(const Local *l, const CsgMat4 *m, CsgBox *b)
     }
 }
 
+/* A sphere under a similarity transform becomes PK_SPHERE: its centre is where the local
+ * origin goes, its radius the local one times the scale. */
+static void sphere_fast_path(const Local *l, const CsgMat4 *m, CsgPrim *p)
+{
+    if (!l->ellipsoid || l->radii[0] != l->radii[1] || l->radii[0] != l->radii[2])
+        return;
+    const double (*a)[4] = m->m;
+    double g[3][3];  /* L L^T */
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            g[i][j] = a[i][0] * a[j][0] + a[i][1] * a[j][1] + a[i][2] * a[j][2];
+    double s2 = (g[0][0] + g[1][1] + g[2][2]) / 3;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (fabs(g[i][j] - (i == j ? s2 : 0.0)) > CSG_EPS_SIMILAR * s2)
+                return;
+    p->kind = PK_SPHERE;
+    for (int i = 0; i < 3; i++)
+        p->center[i] = a[i][3];
+    p->r2 = l->radii[0] * l->radii[0] * s2;
+}
+
 bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err)
 {
     Local l;
@@ -314,6 +336,7 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
                  a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                  a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
     p->volume = l.volume * fabs(det);
+    sphere_fast_path(&l, m, p);
     return true;
 }
 
@@ -406,11 +429,39 @@ static int quadric_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 
 static int spans_local(const CsgPrim *p, const KRay *r, CsgInterval out[2]);
 
+static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[1])
+{
+    double t0, t1;
+    if (!sphere_roots(p->center, p->r2, kr, &t0, &t1))
+        return 0;
+    out[0].in = (CsgEnd){t0, p, 0, 0};
+    out[0].out = (CsgEnd){t1, p, 0, 0};
+    return 1;
+}
+
+int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
+{
+    if (p->kind == PK_SPHERE) {
+        st->prim_tests++;
+        return sphere_spans(p, r, out);
+    }
+    double t0 = 0, t1 = 0;
+    if (p->bounded) {
+        st->box_tests++;
+        if (!box_hit(&p->box, r, &t0, &t1))
+            return 0;
+    }
+    st->prim_tests++;
+    return prim_spans(p, r, t0, t1, out);
+}
+
 /* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
  * the quadric's constant term is then of the order of the solid's size, not of the squared
  * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
 int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
 {
+    if (p->kind == PK_SPHERE)
+        return sphere_spans(p, r, out);
     if (!p->bounded)
         return spans_local(p, r, out);
     double shift = (t0 + t1) / 2;
@@ -466,6 +517,10 @@ static int spans_local(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 
 bool prim_inside(const CsgPrim *p, const double x[3])
 {
+    if (p->kind == PK_SPHERE) {
+        double v[3] = {x[0] - p->center[0], x[1] - p->center[1], x[2] - p->center[2]};
+        return v[0] * v[0] + v[1] * v[1] + v[2] * v[2] <= p->r2;
+    }
     for (int k = 0; k < p->nplanes; k++)
         if (dot4(p->plane[k], x, 1.0) > 0)
             return false;

@@ -18,6 +18,13 @@
  * that differ only by rounding, and the sliver between them would show as speckles. */
 #define CSG_EPS_SLIVER 1e-9
 
+/* A linear map L is a similarity (rotation and uniform scale, perhaps a mirror) when L L^T
+ * is s^2 I to this fraction of s^2 (unitless): a sphere under it is kept as a sphere (centre
+ * and radius), which is faster to intersect.  The cost of a false positive is a sphere off
+ * by this relative amount from the ellipsoid written; rotations by angles whose sines and
+ * cosines are rounded pass at about 1e-16. */
+#define CSG_EPS_SIMILAR 1e-12
+
 /* Parameters t beyond this magnitude (world units along a unit ray) are infinite: the far
  * root of a nearly linear quadric. */
 #define CSG_T_HUGE 1e30

@@ -42,10 +42,21 @@ static WNode *op_node(Build *b, WNodeKind k, WNode **kids, size_t count)
         }
         for (size_t i = 0; i < count; i++)
             boxes[i] = &kids[i]->box;
-        w->bvh = bvh_build(&b->w->arena, boxes, (uint32_t)count);
+        Bvh *bvh = bvh_build(&b->w->arena, boxes, (uint32_t)count);
         csg_mem_free(b->w->arena.mem, boxes, count * sizeof *boxes);
-        if (!w->bvh)
+        if (!bvh || !(bvh->sph = balloc(b, (count - bvh->nloose + 1) * sizeof *bvh->sph))) {
             b->oom = true;
+            return NULL;
+        }
+        for (size_t j = 0; j < count - bvh->nloose; j++) {
+            const WNode *kid = kids[bvh->items[j]];
+            BvhSphere *q = &bvh->sph[j];
+            bool sphere = kid->kind == WN_PRIM && kid->prim->kind == PK_SPHERE;
+            for (int i = 0; i < 3; i++)
+                q->c[i] = sphere ? kid->prim->center[i] : 0.0;
+            q->r2 = sphere ? kid->prim->r2 : (double)NAN;
+        }
+        w->bvh = bvh;
     }
     /* bounds: union of the kids; intersection: their overlap; difference: the first kid */
     w->box = k == WN_UNION ? box_empty() : kids[0]->box;
@@ -319,17 +330,41 @@ static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k
 
 enum { BVH_STACK = 128 };
 
+/* Item j of BVH union n into a list at the top of the scratch: a sphere from the BVH's own
+ * copy of its numbers (the kid is only touched on a hit), any other kid evaluated. */
+static int eval_item(const WNode *n, uint32_t j, const KRay *r, CsgScratch *s, CsgStats *st,
+                     List *out)
+{
+    const BvhSphere *q = &n->bvh->sph[j];
+    if (!(q->r2 == q->r2))
+        return eval(n->kids[n->bvh->items[j]], r, s, st, out);
+    st->prim_tests++;
+    out->off = s->top;
+    out->count = 0;
+    double t0, t1;
+    if (!sphere_roots(q->c, q->r2, r, &t0, &t1))
+        return 0;
+    if (reserve(s, 1))
+        return -1;
+    const CsgPrim *p = n->kids[n->bvh->items[j]]->prim;
+    s->buf[s->top].in = (CsgEnd){t0, p, 0, 0};
+    s->buf[s->top].out = (CsgEnd){t1, p, 0, 0};
+    s->top++;
+    out->count = 1;
+    return 0;
+}
+
 /* Calls visit on every kid of a BVH union whose box the ray may cross within (tmin, tmax):
- * the unbounded kids, then the tree's leaves in no particular order.  A non-zero return from
- * visit stops the walk and is returned. */
-typedef int (*KidFn)(const WNode *kid, void *ctx);
+ * the unbounded kids (kid given), then the tree's items in no particular order (kid NULL,
+ * j the item).  A non-zero return from visit stops the walk and is returned. */
+typedef int (*KidFn)(const WNode *n, const WNode *kid, uint32_t j, void *ctx);
 static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, CsgStats *st,
                     KidFn visit, void *ctx)
 {
     const Bvh *bvh = n->bvh;
     int rc;
     for (uint32_t i = 0; i < bvh->nloose; i++)
-        if ((rc = visit(n->kids[bvh->loose[i]], ctx)))
+        if ((rc = visit(n, n->kids[bvh->loose[i]], 0, ctx)))
             return rc;
     uint32_t stack[BVH_STACK];
     int top = 0;
@@ -347,7 +382,7 @@ static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, Csg
             continue;
         }
         for (uint32_t i = 0; i < b->count; i++)
-            if ((rc = visit(n->kids[bvh->items[b->first + i]], ctx)))
+            if ((rc = visit(n, NULL, b->first + i, ctx)))
                 return rc;
     }
     return 0;
@@ -361,12 +396,12 @@ typedef struct UnionCtx {
     List *acc;
 } UnionCtx;
 
-static int union_kid(const WNode *kid, void *vctx)
+static int union_kid(const WNode *n, const WNode *kid, uint32_t j, void *vctx)
 {
     UnionCtx *c = vctx;
     List k;
-    return eval(kid, c->r, c->s, c->st, &k) || combine(c->s, WN_UNION, c->base, c->acc, k)
-               ? -1 : 0;
+    int rc = kid ? eval(kid, c->r, c->s, c->st, &k) : eval_item(n, j, c->r, c->s, c->st, &k);
+    return rc || combine(c->s, WN_UNION, c->base, c->acc, k) ? -1 : 0;
 }
 
 /* A large union: only the kids whose boxes the ray crosses, found through the BVH. */
@@ -386,7 +421,7 @@ static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScrat
     out->off = s->top;
     out->count = 0;
     if (n->kind == WN_PRIM) {
-        st->prim_tests++;
+        st->prim_tests++;  /* the box is known crossed: no second box test */
         if (reserve(s, 2))
             return -1;
         out->count = (size_t)prim_spans(n->prim, r, t0, t1, s->buf + s->top);
@@ -412,9 +447,22 @@ static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScrat
     return 0;
 }
 
+/* A primitive's intervals onto the top of the scratch (its box tested where that helps). */
+static int eval_prim(const CsgPrim *p, const KRay *r, CsgScratch *s, CsgStats *st, List *out)
+{
+    out->off = s->top;
+    if (reserve(s, 2))
+        return -1;
+    out->count = (size_t)prim_query(p, r, st, s->buf + s->top);
+    s->top += out->count;
+    return 0;
+}
+
 /* As eval_in, after testing n's box (a miss gives an empty list). */
 static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *out)
 {
+    if (n->kind == WN_PRIM)
+        return eval_prim(n->prim, r, s, st, out);
     out->off = s->top;
     out->count = 0;
     st->box_tests++;
@@ -511,7 +559,7 @@ static const CsgEnd *first_visible(CsgSpans sp, double tmin, double tmax)
 }
 
 /* Does the line of r cross box b within (tmin, tmax)?  The crossing goes to t0..t1. */
-static bool box_window(const CsgBox *b, const KRay *r, double tmin, double tmax, double *t0,
+static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, double tmax, double *t0,
                        double *t1)
 {
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
@@ -519,9 +567,47 @@ static bool box_window(const CsgBox *b, const KRay *r, double tmin, double tmax,
 
 typedef struct Pending { uint32_t node; double t0; } Pending;
 
+/* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
+ * cut to the best visible end so far; -1 when out of memory. */
+static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const KRay *r,
+                          double tmin, CsgScratch *s, CsgStats *st, List *acc, double *cut)
+{
+    const Bvh *bvh = n->bvh;
+    for (uint32_t j = first; j < first + count; j++) {
+        List k;
+        const BvhSphere *q = &bvh->sph[j];
+        if (q->r2 == q->r2) {
+            if (eval_item(n, j, r, s, st, &k))
+                return -1;
+        } else {
+            const WNode *kid = n->kids[bvh->items[j]];
+            double t0, t1;
+            if (kid->kind == WN_PRIM) {
+                if (eval_prim(kid->prim, r, s, st, &k))
+                    return -1;
+            } else {
+                st->box_tests++;
+                if (!box_window(&kid->box, r, tmin, *cut, &t0, &t1))
+                    continue;
+                if (eval_in(kid, r, t0, t1, s, st, &k))
+                    return -1;
+            }
+        }
+        if (k.count == 0)
+            continue;
+        if (combine(s, WN_UNION, 0, acc, k))
+            return -1;
+        const CsgEnd *best = first_visible(view(s, *acc), tmin, CSG_INF);
+        if (best)
+            *cut = best->t;
+    }
+    return 0;
+}
+
 /* The first hit through a BVH union at the root, front to back: a kid whose box the ray
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
- * wholly behind tmin cannot either, so both are skipped. */
+ * wholly behind tmin cannot either, so both are skipped.  The nearer child of a node is
+ * visited at once, the farther one pushed. */
 static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                           CsgStats *st, CsgEnd *hit)
 {
@@ -538,42 +624,36 @@ static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch
     int top = 0;
     double t0, t1;
     st->box_tests++;
-    if (bvh->nnodes && box_window(&bvh->nodes[0].box, r, tmin, cut, &t0, &t1))
-        stack[top++] = (Pending){0, t0};
-    while (top > 0) {
-        Pending p = stack[--top];
-        if (p.t0 > cut)
-            continue;
-        const BvhNode *b = &bvh->nodes[p.node];
+    if (!bvh->nnodes || !box_window(&bvh->nodes[0].box, r, tmin, cut, &t0, &t1))
+        goto done;
+    for (uint32_t node = 0;;) {
+        const BvhNode *b = &bvh->nodes[node];
         if (b->count == 0) {
-            Pending c[2];
-            int nc = 0;
-            for (uint32_t j = 0; j < 2; j++) {
-                st->box_tests++;
-                if (box_window(&bvh->nodes[b->first + j].box, r, tmin, cut, &t0, &t1))
-                    c[nc++] = (Pending){b->first + j, t0};
-            }
-            if (nc == 2 && c[0].t0 < c[1].t0) {  /* the nearer child is popped first */
-                Pending t = c[0];
-                c[0] = c[1];
-                c[1] = t;
-            }
-            for (int j = 0; j < nc; j++)
-                stack[top++] = c[j];
-            continue;
-        }
-        for (uint32_t i = 0; i < b->count; i++) {
-            const WNode *kid = n->kids[bvh->items[b->first + i]];
-            st->box_tests++;
-            if (!box_window(&kid->box, r, tmin, cut, &t0, &t1))
+            const BvhNode *c = &bvh->nodes[b->first];
+            double a0, a1, b0, b1;
+            bool ha = box_window(&c[0].box, r, tmin, cut, &a0, &a1);
+            bool hb = box_window(&c[1].box, r, tmin, cut, &b0, &b1);
+            st->box_tests += 2;
+            if (ha && hb) {
+                bool near0 = a0 <= b0;
+                stack[top++] = near0 ? (Pending){b->first + 1, b0} : (Pending){b->first, a0};
+                node = near0 ? b->first : b->first + 1;
                 continue;
-            if (eval_in(kid, r, t0, t1, s, st, &k) || combine(s, WN_UNION, 0, &acc, k))
-                return false;
-            best = first_visible(view(s, acc), tmin, CSG_INF);
-            if (best)
-                cut = best->t;
+            }
+            if (ha || hb) {
+                node = ha ? b->first : b->first + 1;
+                continue;
+            }
+        } else if (first_hit_leaf(n, b->first, b->count, r, tmin, s, st, &acc, &cut)) {
+            return false;
         }
+        do {
+            if (top == 0)
+                goto done;
+        } while (stack[--top].t0 > cut);
+        node = stack[top].node;
     }
+done:
     best = first_visible(view(s, acc), tmin, CSG_INF);
     if (best)
         *hit = *best;
@@ -607,14 +687,19 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
 static bool occluded_kid(const WNode *kid, const KRay *r, double tmin, double tmax,
                          CsgScratch *s, CsgStats *st)
 {
-    double t0, t1;
-    st->box_tests++;
-    if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
-        return false;
     s->top = 0;
     List k;
-    if (eval_in(kid, r, t0, t1, s, st, &k))
-        return false;
+    if (kid->kind == WN_PRIM) {
+        if (eval_prim(kid->prim, r, s, st, &k))
+            return false;
+    } else {
+        double t0, t1;
+        st->box_tests++;
+        if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
+            return false;
+        if (eval_in(kid, r, t0, t1, s, st, &k))
+            return false;
+    }
     return first_visible(view(s, k), tmin, tmax) != NULL;
 }
 
@@ -625,10 +710,18 @@ typedef struct OccludeCtx {
     CsgStats *st;
 } OccludeCtx;
 
-static int occlude_kid(const WNode *kid, void *vctx)
+static int occlude_kid(const WNode *n, const WNode *kid, uint32_t j, void *vctx)
 {
     const OccludeCtx *c = vctx;
-    return occluded_kid(kid, c->r, c->tmin, c->tmax, c->s, c->st);
+    if (kid)
+        return occluded_kid(kid, c->r, c->tmin, c->tmax, c->s, c->st);
+    const BvhSphere *q = &n->bvh->sph[j];
+    if (!(q->r2 == q->r2))
+        return occluded_kid(n->kids[n->bvh->items[j]], c->r, c->tmin, c->tmax, c->s, c->st);
+    double t0, t1;  /* a sphere's surface is visible everywhere */
+    c->st->prim_tests++;
+    return sphere_roots(q->c, q->r2, c->r, &t0, &t1) &&
+           ((t0 > c->tmin && t0 < c->tmax) || (t1 > c->tmin && t1 < c->tmax));
 }
 
 bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,

@@ -428,7 +428,10 @@ Test(kernel, bvh_matches_brute_force)
             cr_assert_eq(b.items[i].out.t, ends[2 * i + 1]);
         }
     }
-    cr_assert_eq(sb.prim_tests, sc.prim_tests, "both test exactly the primitives whose boxes the ray meets");
+    /* pruning: a ray meets few of the 600 spheres' leaves (spheres are tested without their
+     * own box, so the count is of spheres in the leaves the ray crosses) */
+    cr_assert_lt(sb.prim_tests, 2000u * N / 20, "the BVH prunes: %llu sphere tests",
+                 (unsigned long long)sb.prim_tests);
     /* the front-to-back first hit and the early-out shadow test agree with the full lists */
     CsgStats fb = {0}, fc = {0};
     for (int k = 0; k < 2000; k++) {
