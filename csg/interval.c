@@ -6,7 +6,7 @@
 
 #include <math.h>
 
-static bool tiny(double t0, double t1)
+static inline bool tiny(double t0, double t1)
 {
     if (isinf(t0) || isinf(t1))
         return false;
@@ -14,19 +14,25 @@ static bool tiny(double t0, double t1)
     return t1 - t0 <= CSG_EPS_SLIVER * s;
 }
 
-/* Appends [in, out] to out[0..n), merging with the last interval across a tiny gap and
- * dropping a sliver.  Returns the new count. */
-static size_t emit(CsgInterval *out, size_t n, CsgEnd in, CsgEnd outend)
+/* Appends [*in, *outend] (flipped as asked) to out[0..n), merging with the last interval
+ * across a tiny gap and dropping a sliver.  Returns the new count.  Ends are passed by
+ * pointer and copied once: this is the inner loop of every boolean. */
+static inline size_t emit(CsgInterval *out, size_t n, const CsgEnd *in, int fin,
+                          const CsgEnd *outend, int fout)
 {
-    if (!(in.t < outend.t) || tiny(in.t, outend.t))
+    if (!(in->t < outend->t) || tiny(in->t, outend->t))
         return n;
-    if (n > 0 && (in.t <= out[n - 1].out.t || tiny(out[n - 1].out.t, in.t))) {
-        if (outend.t > out[n - 1].out.t)
-            out[n - 1].out = outend;
+    if (n > 0 && (in->t <= out[n - 1].out.t || tiny(out[n - 1].out.t, in->t))) {
+        if (outend->t > out[n - 1].out.t) {
+            out[n - 1].out = *outend;
+            out[n - 1].out.flip ^= (uint8_t)fout;
+        }
         return n;
     }
-    out[n].in = in;
-    out[n].out = outend;
+    out[n].in = *in;
+    out[n].in.flip ^= (uint8_t)fin;
+    out[n].out = *outend;
+    out[n].out.flip ^= (uint8_t)fout;
     return n + 1;
 }
 
@@ -39,7 +45,7 @@ size_t spans_union(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
             x = &a->items[i++];
         else
             x = &b->items[j++];
-        n = emit(out, n, x->in, x->out);
+        n = emit(out, n, &x->in, 0, &x->out, 0);
     }
     return n;
 }
@@ -49,9 +55,9 @@ size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out
     size_t i = 0, j = 0, n = 0;
     while (i < a->count && j < b->count) {
         const CsgInterval *x = &a->items[i], *y = &b->items[j];
-        CsgEnd lo = x->in.t >= y->in.t ? x->in : y->in;
-        CsgEnd hi = x->out.t <= y->out.t ? x->out : y->out;
-        n = emit(out, n, lo, hi);
+        const CsgEnd *lo = x->in.t >= y->in.t ? &x->in : &y->in;
+        const CsgEnd *hi = x->out.t <= y->out.t ? &x->out : &y->out;
+        n = emit(out, n, lo, 0, hi, 0);
         if (x->out.t <= y->out.t)
             i++;
         else
@@ -60,31 +66,29 @@ size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out
     return n;
 }
 
-static CsgEnd flipped(CsgEnd e)
-{
-    e.flip ^= 1;
-    return e;
-}
-
+/* a minus b: each interval of a, cut by the intervals of b that overlap it.  A cut's ends
+ * are b's surfaces, flipped (the solid is on their outer side). */
 size_t spans_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
 {
     size_t j = 0, n = 0;
     for (size_t i = 0; i < a->count; i++) {
-        CsgEnd in = a->items[i].in, end = a->items[i].out;
-        while (j < b->count && b->items[j].out.t <= in.t)
+        const CsgEnd *in = &a->items[i].in, *end = &a->items[i].out;
+        int fin = 0;
+        while (j < b->count && b->items[j].out.t <= in->t)
             j++;
-        size_t k = j;
-        for (; k < b->count && b->items[k].in.t < end.t; k++) {
+        for (size_t k = j; k < b->count && b->items[k].in.t < end->t; k++) {
             const CsgInterval *y = &b->items[k];
-            if (y->in.t > in.t)
-                n = emit(out, n, in, flipped(y->in));
-            if (y->out.t > in.t)
-                in = flipped(y->out);
-            if (!(in.t < end.t))
+            if (y->in.t > in->t)
+                n = emit(out, n, in, fin, &y->in, 1);
+            if (y->out.t > in->t) {
+                in = &y->out;
+                fin = 1;
+            }
+            if (!(in->t < end->t))
                 break;
         }
-        if (in.t < end.t)
-            n = emit(out, n, in, end);
+        if (in->t < end->t)
+            n = emit(out, n, in, fin, end, 0);
     }
     return n;
 }
@@ -143,6 +147,8 @@ void kray_init(KRay *k, const CsgRay *r)
     k->idlen = 1.0 / k->dlen;
     for (int i = 0; i < 3; i++)
         k->neg[i] = k->inv[i] < 0;
+    k->wlo = -CSG_INF;
+    k->whi = CSG_INF;
     k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
 }
 

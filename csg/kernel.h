@@ -17,6 +17,9 @@ typedef struct KRay {
     double idd, idlen; /* 1 / |d|^2 and 1 / |d| */
     bool axial;      /* some component of d is zero: box tests take the careful path */
     bool neg[3];     /* d[i] < 0: a box's near face on axis i is its hi face */
+    double wlo, whi; /* the query's window: an interval wholly outside it cannot change the
+                        answer (a first hit past wlo, a shadow between wlo and whi), so it is
+                        dropped as soon as it is found; infinite for a full list */
 } KRay;
 
 void kray_init(KRay *k, const CsgRay *r);
@@ -27,12 +30,18 @@ void kray_init(KRay *k, const CsgRay *r);
  * is one of these, so transforms only rewrite Q (M^-T Q M^-1) and the planes (M^-T h). */
 /* How a primitive's intervals are found: every kind is also a full clipped quadric (Q,
  * planes), which normals and bounds use; the fast kinds answer ray queries from a few
- * numbers instead.  A sphere under a similarity transform stays a sphere. */
-typedef enum PrimKind { PK_GENERIC, PK_SPHERE } PrimKind;
+ * numbers instead.  A sphere under a similarity transform stays a sphere; a box whose faces
+ * are the world's axis planes is a slab test; a quadric with no cross terms between axis
+ * planes (a cylinder or cone standing along an axis) skips the general form's products. */
+typedef enum PrimKind { PK_GENERIC, PK_SPHERE, PK_BOX, PK_AXIS } PrimKind;
 
 struct CsgPrim {
     PrimKind kind;
     double center[3], r2;              /* PK_SPHERE: world centre and squared radius */
+    uint8_t face[3][2];                /* PK_BOX: surface (plane + 1) of each axis's lo, hi
+                                          face; the box is `box` */
+    uint8_t pax[PRIM_MAX_PLANES];      /* PK_AXIS: the axis plane k is normal to */
+    double pc[PRIM_MAX_PLANES];        /* PK_AXIS: plane k is x[pax[k]] = pc[k] */
     bool has_quadric;
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */

@@ -283,6 +283,54 @@ static void sphere_fast_path(const Local *l, const CsgMat4 *m, CsgPrim *p)
     p->r2 = l->radii[0] * l->radii[0] * s2;
 }
 
+/* Six planes whose normals are exactly the world axes, one each way, make PK_BOX: the box
+ * is then its own bounds, and the slab test finds its intervals. */
+static void box_fast_path(CsgPrim *p)
+{
+    if (p->has_quadric || p->nplanes != 6)
+        return;
+    int seen = 0;
+    CsgBox b = box_empty();
+    for (int k = 0; k < 6; k++) {
+        const double *h = p->plane[k];
+        int axis = h[0] != 0 ? 0 : h[1] != 0 ? 1 : 2;
+        int side = h[axis] > 0;  /* 0: the lo face (-e_i), 1: the hi face (+e_i) */
+        if (fabs(h[axis]) != 1.0 || h[(axis + 1) % 3] != 0 || h[(axis + 2) % 3] != 0 ||
+            (seen & (1 << (2 * axis + side))))
+            return;
+        seen |= 1 << (2 * axis + side);
+        p->face[axis][side] = (uint8_t)(k + 1);
+        if (side)
+            b.hi[axis] = -h[3] / h[axis];
+        else
+            b.lo[axis] = h[3];
+    }
+    if (box_is_empty(&b))
+        return;
+    p->kind = PK_BOX;
+    p->box = b;
+}
+
+/* A quadric without cross terms clipped by planes normal to world axes makes PK_AXIS. */
+static void axis_fast_path(CsgPrim *p)
+{
+    if (p->kind != PK_GENERIC || !p->has_quadric)
+        return;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (i != j && p->Q[i][j] != 0)
+                return;
+    for (int k = 0; k < p->nplanes; k++) {
+        const double *h = p->plane[k];
+        int ax = h[0] != 0 ? 0 : h[1] != 0 ? 1 : 2;
+        if (fabs(h[ax]) != 1.0 || h[(ax + 1) % 3] != 0 || h[(ax + 2) % 3] != 0)
+            return;
+        p->pax[k] = (uint8_t)ax;
+        p->pc[k] = -h[3] * h[ax];  /* the plane is x_ax = pc (h[ax] = +-1) */
+    }
+    p->kind = PK_AXIS;
+}
+
 bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err)
 {
     Local l;
@@ -337,12 +385,15 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
                  a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
     p->volume = l.volume * fabs(det);
     sphere_fast_path(&l, m, p);
+    box_fast_path(p);
+    axis_fast_path(p);
     return true;
 }
 
 /* ---- ray intervals ----------------------------------------------------------------------- */
 
-int csg_solve_quadratic(double a, double b, double c, double t[2])
+/* The stable quadratic (see csg_solve_quadratic), inlined into the primitive tests. */
+static inline int solve_quadratic(double a, double b, double c, double t[2])
 {
     if (a == 0.0) {
         if (b == 0.0)
@@ -364,7 +415,12 @@ int csg_solve_quadratic(double a, double b, double c, double t[2])
     return 2;
 }
 
-static CsgEnd end_at(double t, const CsgPrim *p, int surface)
+int csg_solve_quadratic(double a, double b, double c, double t[2])
+{
+    return solve_quadratic(a, b, c, t);
+}
+
+static inline CsgEnd end_at(double t, const CsgPrim *p, int surface)
 {
     CsgEnd e;
     e.t = t;
@@ -374,27 +430,19 @@ static CsgEnd end_at(double t, const CsgPrim *p, int surface)
     return e;
 }
 
-static double dot4(const double h[4], const double v[3], double w)
+static inline double dot4(const double h[4], const double v[3], double w)
 {
     return h[0] * v[0] + h[1] * v[1] + h[2] * v[2] + h[3] * w;
 }
 
-/* The quadric's intervals on the whole line, at most 2. */
-static int quadric_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
+/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2. */
+static int quadric_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
+                             CsgInterval out[2])
 {
-    const CsgRay *r = &kr->r;
-    double Qd[4], Qo[4];
-    for (int i = 0; i < 4; i++) {
-        Qd[i] = p->Q[i][0] * r->d[0] + p->Q[i][1] * r->d[1] + p->Q[i][2] * r->d[2];
-        Qo[i] = p->Q[i][0] * r->o[0] + p->Q[i][1] * r->o[1] + p->Q[i][2] * r->o[2] + p->Q[i][3];
-    }
-    double a = Qd[0] * r->d[0] + Qd[1] * r->d[1] + Qd[2] * r->d[2];
-    double b = Qd[0] * r->o[0] + Qd[1] * r->o[1] + Qd[2] * r->o[2] + Qd[3];
-    double c = Qo[0] * r->o[0] + Qo[1] * r->o[1] + Qo[2] * r->o[2] + Qo[3];
     if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
         a = 0.0;
     double t[2];
-    int n = csg_solve_quadratic(a, b, c, t);
+    int n = solve_quadratic(a, b, c, t);
     if (a == 0.0) {
         if (n == 0) {  /* constant: inside everywhere or nowhere */
             if (c > 0)
@@ -427,62 +475,87 @@ static int quadric_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     return 2;
 }
 
-static int spans_local(const CsgPrim *p, const KRay *r, CsgInterval out[2]);
-
-static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[1])
+/* The quadric's intervals on the whole line o + t d (d from kr), at most 2. */
+static int quadric_spans(const CsgPrim *p, const double o[3], const KRay *kr,
+                         CsgInterval out[2])
 {
-    double t0, t1;
-    if (!sphere_roots(p->center, p->r2, kr, &t0, &t1))
-        return 0;
-    out[0].in = (CsgEnd){t0, p, 0, 0};
-    out[0].out = (CsgEnd){t1, p, 0, 0};
-    return 1;
+    const double *d = kr->r.d;
+    double Qd[4], Qo[4];
+    for (int i = 0; i < 4; i++) {
+        Qd[i] = p->Q[i][0] * d[0] + p->Q[i][1] * d[1] + p->Q[i][2] * d[2];
+        Qo[i] = p->Q[i][0] * o[0] + p->Q[i][1] * o[1] + p->Q[i][2] * o[2] + p->Q[i][3];
+    }
+    double a = Qd[0] * d[0] + Qd[1] * d[1] + Qd[2] * d[2];
+    double b = Qd[0] * o[0] + Qd[1] * o[1] + Qd[2] * o[2] + Qd[3];
+    double c = Qo[0] * o[0] + Qo[1] * o[1] + Qo[2] * o[2] + Qo[3];
+    return quadric_intervals(p, a, b, c, kr, out);
 }
 
-int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
+/* The quadric's intervals inside the planes' window [lo, hi]. */
+static int clip_window(const CsgPrim *p, const CsgInterval q[2], int nq, CsgEnd lo, CsgEnd hi,
+                       CsgInterval out[2])
 {
-    if (p->kind == PK_SPHERE) {
-        st->prim_tests++;
-        return sphere_spans(p, r, out);
-    }
-    double t0 = 0, t1 = 0;
-    if (p->bounded) {
-        st->box_tests++;
-        if (!box_hit(&p->box, r, &t0, &t1))
-            return 0;
-    }
-    st->prim_tests++;
-    return prim_spans(p, r, t0, t1, out);
-}
-
-/* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
- * the quadric's constant term is then of the order of the solid's size, not of the squared
- * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
-int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
-{
-    if (p->kind == PK_SPHERE)
-        return sphere_spans(p, r, out);
-    if (!p->bounded)
-        return spans_local(p, r, out);
-    double shift = (t0 + t1) / 2;
-    KRay m = *r;
-    for (int i = 0; i < 3; i++)
-        m.r.o[i] = r->r.o[i] + shift * r->r.d[i];
-    int n = spans_local(p, &m, out);
-    for (int i = 0; i < n; i++) {
-        out[i].in.t += shift;
-        out[i].out.t += shift;
+    int n = 0;
+    (void)p;
+    for (int i = 0; i < nq; i++) {
+        CsgEnd a = q[i].in.t > lo.t ? q[i].in : lo;
+        CsgEnd b = q[i].out.t < hi.t ? q[i].out : hi;
+        if (a.t < b.t) {
+            out[n].in = a;
+            out[n].out = b;
+            n++;
+        }
     }
     return n;
 }
 
-static int spans_local(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
+/* PK_AXIS: a quadric with no cross terms (its axes are the world's) clipped by planes
+ * normal to world axes: a cylinder, cone, paraboloid or hyperboloid standing along an axis,
+ * as OpenSCAD scripts mostly place them.  A third of the general form's products, and the
+ * planes cut by the ray's inverse direction instead of a division each. */
+static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgInterval out[2])
 {
-    const CsgRay *r = &kr->r;
+    const double *d = kr->r.d, *inv = kr->inv;
+    CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
+    for (int k = 0; k < p->nplanes; k++) {
+        int ax = p->pax[k];
+        const double *h = p->plane[k];
+        if (fabs(d[ax]) <= CSG_EPS_PARALLEL * kr->dlen) {
+            if (h[ax] * o[ax] + h[3] > 0)
+                return 0;
+            continue;
+        }
+        double t = (p->pc[k] - o[ax]) * inv[ax];
+        if (h[ax] * d[ax] > 0) {
+            if (t < hi.t)
+                hi = end_at(t, p, k + 1);
+        } else if (t > lo.t) {
+            lo = end_at(t, p, k + 1);
+        }
+    }
+    if (!(lo.t < hi.t))
+        return 0;
+    double A = p->Q[0][0], B = p->Q[1][1], C = p->Q[2][2];
+    double G = p->Q[0][3], H = p->Q[1][3], I = p->Q[2][3];
+    double a = A * d[0] * d[0] + B * d[1] * d[1] + C * d[2] * d[2];
+    double b = (A * o[0] + G) * d[0] + (B * o[1] + H) * d[1] + (C * o[2] + I) * d[2];
+    double c = (A * o[0] + 2 * G) * o[0] + (B * o[1] + 2 * H) * o[1] +
+               (C * o[2] + 2 * I) * o[2] + p->Q[3][3];
+    CsgInterval q[2];
+    int nq = quadric_intervals(p, a, b, c, kr, q);
+    return clip_window(p, q, nq, lo, hi, out);
+}
+
+/* The clipped quadric's intervals on the line o + t d: the planes cut the line to one
+ * window [lo, hi], inside which the quadric's intervals lie. */
+static int spans_local(const CsgPrim *p, const double o[3], const KRay *kr,
+                       CsgInterval out[2])
+{
+    const double *d = kr->r.d;
     CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
     for (int k = 0; k < p->nplanes; k++) {
         const double *h = p->plane[k];
-        double nd = dot4(h, r->d, 0.0), no = dot4(h, r->o, 1.0);
+        double nd = dot4(h, d, 0.0), no = dot4(h, o, 1.0);
         if (fabs(nd) <= CSG_EPS_PARALLEL * kr->dlen) {  /* |n| = 1 */
             if (no > 0)
                 return 0;
@@ -502,17 +575,86 @@ static int spans_local(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
         return 1;
     }
     CsgInterval q[2];
-    int nq = quadric_spans(p, kr, q), n = 0;
-    for (int i = 0; i < nq; i++) {
-        CsgEnd a = q[i].in.t > lo.t ? q[i].in : lo;
-        CsgEnd b = q[i].out.t < hi.t ? q[i].out : hi;
-        if (a.t < b.t) {
-            out[n].in = a;
-            out[n].out = b;
-            n++;
+    int nq = quadric_spans(p, o, kr, q);
+    return clip_window(p, q, nq, lo, hi, out);
+}
+
+static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
+{
+    double t0, t1;
+    if (!sphere_roots(p->center, p->r2, kr, &t0, &t1))
+        return 0;
+    out[0].in = (CsgEnd){t0, p, 0, 0};
+    out[0].out = (CsgEnd){t1, p, 0, 0};
+    return 1;
+}
+
+/* An axis-aligned box: the slab test, remembering which face gave the entry and the exit.
+ * A ray with a zero direction component takes the general path, which handles it. */
+static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
+{
+    if (kr->axial)
+        return spans_local(p, kr->r.o, kr, out);
+    const double *o = kr->r.o, *inv = kr->inv;
+    double tn = -CSG_INF, tf = CSG_INF;
+    int sn = 0, sf = 0;
+    for (int i = 0; i < 3; i++) {
+        bool neg = kr->neg[i];
+        double a = ((neg ? p->box.hi : p->box.lo)[i] - o[i]) * inv[i];
+        double b = ((neg ? p->box.lo : p->box.hi)[i] - o[i]) * inv[i];
+        if (a > tn) {
+            tn = a;
+            sn = neg ? p->face[i][1] : p->face[i][0];
+        }
+        if (b < tf) {
+            tf = b;
+            sf = neg ? p->face[i][0] : p->face[i][1];
         }
     }
+    if (!(tn < tf))
+        return 0;
+    out[0].in = (CsgEnd){tn, p, (uint8_t)sn, 0};
+    out[0].out = (CsgEnd){tf, p, (uint8_t)sf, 0};
+    return 1;
+}
+
+/* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
+ * the quadric's constant term is then of the order of the solid's size, not of the squared
+ * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
+int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
+{
+    if (p->kind == PK_SPHERE)
+        return sphere_spans(p, r, out);
+    if (p->kind == PK_BOX)
+        return box_spans(p, r, out);
+    if (!p->bounded)
+        return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
+    double shift = (t0 + t1) / 2;
+    double o[3];
+    for (int i = 0; i < 3; i++)
+        o[i] = r->r.o[i] + shift * r->r.d[i];
+    int n = p->kind == PK_AXIS ? axis_spans(p, o, r, out) : spans_local(p, o, r, out);
+    for (int i = 0; i < n; i++) {
+        out[i].in.t += shift;
+        out[i].out.t += shift;
+    }
     return n;
+}
+
+int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
+{
+    if (p->kind == PK_SPHERE || p->kind == PK_BOX) {
+        st->prim_tests++;
+        return p->kind == PK_SPHERE ? sphere_spans(p, r, out) : box_spans(p, r, out);
+    }
+    double t0 = 0, t1 = 0;
+    if (p->bounded) {
+        st->box_tests++;
+        if (!box_hit(&p->box, r, &t0, &t1))
+            return 0;
+    }
+    st->prim_tests++;
+    return prim_spans(p, r, t0, t1, out);
 }
 
 bool prim_inside(const CsgPrim *p, const double x[3])

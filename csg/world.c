@@ -305,6 +305,16 @@ static CsgSpans view(const CsgScratch *s, List l)
 
 static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *out);
 
+/* Keeps the n intervals at iv that reach into the query's window; returns how many. */
+static size_t windowed(const KRay *r, CsgInterval *iv, int n)
+{
+    size_t m = 0;
+    for (int i = 0; i < n; i++)
+        if (iv[i].out.t >= r->wlo && iv[i].in.t <= r->whi)
+            iv[m++] = iv[i];
+    return m;
+}
+
 /* acc op= k, where k lies right after acc at the top of the scratch and acc starts at base. */
 static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k)
 {
@@ -321,7 +331,8 @@ static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k
     size_t m = kind == WN_UNION ? spans_union(&a, &b, res)
                : kind == WN_INTERSECTION ? spans_intersection(&a, &b, res)
                : spans_difference(&a, &b, res);
-    memmove(s->buf + base, res, m * sizeof *res);
+    for (size_t i = 0; i < m; i++)  /* down to base: forward, as the lists are short */
+        s->buf[base + i] = res[i];
     acc->off = base;
     acc->count = m;
     s->top = base + m;
@@ -424,7 +435,8 @@ static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScrat
         st->prim_tests++;  /* the box is known crossed: no second box test */
         if (reserve(s, 2))
             return -1;
-        out->count = (size_t)prim_spans(n->prim, r, t0, t1, s->buf + s->top);
+        CsgInterval *iv = s->buf + s->top;
+        out->count = windowed(r, iv, prim_spans(n->prim, r, t0, t1, iv));
         s->top += out->count;
         return 0;
     }
@@ -453,7 +465,8 @@ static int eval_prim(const CsgPrim *p, const KRay *r, CsgScratch *s, CsgStats *s
     out->off = s->top;
     if (reserve(s, 2))
         return -1;
-    out->count = (size_t)prim_query(p, r, st, s->buf + s->top);
+    CsgInterval *iv = s->buf + s->top;
+    out->count = windowed(r, iv, prim_query(p, r, st, iv));
     s->top += out->count;
     return 0;
 }
@@ -467,7 +480,7 @@ static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List
     out->count = 0;
     st->box_tests++;
     double t0, t1;
-    if (!box_hit(&n->box, r, &t0, &t1))
+    if (!box_hit(&n->box, r, &t0, &t1) || t1 < r->wlo || t0 > r->whi)
         return 0;
     return eval_in(n, r, t0, t1, s, st, out);
 }
@@ -671,12 +684,18 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
         s->top = 0;
         KRay kr;
         kray_init(&kr, r);
+        kr.wlo = tmin;
         return first_hit_bvh(w->root, &kr, tmin, s, st, hit);
     }
-    CsgSpans sp;
-    if (csg_world_spans(w, r, s, st, &sp))
+    KRay kr;
+    kray_init(&kr, r);
+    kr.wlo = tmin;
+    st->rays++;
+    s->top = 0;
+    List l = {0, 0};
+    if (w->root && eval(w->root, &kr, s, st, &l))
         return false;
-    const CsgEnd *e = first_visible(sp, tmin, CSG_INF);
+    const CsgEnd *e = first_visible(view(s, l), tmin, CSG_INF);
     if (e)
         *hit = *e;
     return e != NULL;
@@ -729,6 +748,8 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, doubl
 {
     KRay kr;
     kray_init(&kr, ray);
+    kr.wlo = tmin;
+    kr.whi = tmax;
     const KRay *r = &kr;
     CsgStats dummy;
     if (!st)

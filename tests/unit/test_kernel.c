@@ -253,7 +253,11 @@ static CsgNode *random_prim(unsigned *seed)
 {
     CsgNode *n;
     double u[5];
-    int kind = rand_r(seed) % 4, flag = rand_r(seed) % 2;
+    int kind = rand_r(seed) % 5, flag = rand_r(seed) % 2;
+    /* half the primitives are placed by a quarter turn and a uniform scale, so spheres, boxes
+     * and axis-standing cylinders take the kernel's fast paths (PK_SPHERE, PK_BOX, PK_AXIS)
+     * and meet the general ones in the same trees */
+    int axial = rand_r(seed) % 2;
     for (int i = 0; i < 5; i++)
         u[i] = rnd(seed);
     switch (kind) {
@@ -266,18 +270,34 @@ static CsgNode *random_prim(unsigned *seed)
         n->u.cylinder.r2 = u[2];
         n->u.cylinder.center = true;
         break;
-    default:
+    case 3:
         n = node(CSG_ELLIPSOID, 0, NULL);
         for (int i = 0; i < 3; i++)
             n->u.ellipsoid.r[i] = 0.2 + u[i];
         break;
+    default:  /* a half-space: unbounded, so -inf and +inf ends meet the booleans */
+        n = node(CSG_PLANE, 0, NULL);
+        n->u.plane.n[0] = u[0] - 0.5;
+        n->u.plane.n[1] = u[1] - 0.5;
+        n->u.plane.n[2] = u[2] + 0.1;
+        n->u.plane.d = u[3] - 0.5;
+        break;
     }
-    double a = u[3] * 6.283, c = cos(a), s = sin(a), k = 0.5 + u[4];
+    double a = u[3] * 6.283, c = cos(a), s = sin(a), k = 0.5 + u[4], ky = 1, kz = 1;
+    if (axial) {
+        static const double cs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+        int q = (int)(u[3] * 4) % 4;
+        c = cs[q][0] * k;
+        s = cs[q][1] * k;
+        ky = kz = k;
+        k = 1;
+    }
     double t[3];
     for (int i = 0; i < 3; i++)
         t[i] = rnd(seed) - 0.5;
     int mirror = rand_r(seed) % 2;
-    const double m[3][4] = {{c * k, -s, 0, t[0]}, {s, c, 0, t[1]}, {0, 0, mirror ? -1 : 1, t[2]}};
+    const double m[3][4] = {{c * k, -s, 0, t[0]}, {s, c * ky, 0, t[1]},
+                            {0, 0, mirror ? -kz : kz, t[2]}};
     return xform(m, n);
 }
 
@@ -298,6 +318,11 @@ static void random_ray(unsigned *seed, CsgRay *r)
         r->o[i] = 4 * rnd(seed) - 2;
         r->d[i] = 2 * rnd(seed) - 1;
     }
+    int zero = rand_r(seed) % 8;  /* a quarter of the rays run parallel to an axis plane */
+    if (zero < 3)
+        r->d[zero] = 0;
+    if (zero == 0)
+        r->d[1] = 0;
 }
 
 Test(kernel, random_trees_are_consistent)
