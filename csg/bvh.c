@@ -55,14 +55,25 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox 
             cnt[k]++;
             box_extend(&bb[k], &b->items[i].box);
         }
+        /* the right side of every split, swept once from the top bin down */
+        double rarea[BINS];
+        uint32_t rcount[BINS];
+        CsgBox r = box_empty();
+        uint32_t nr = 0;
+        for (int k = BINS - 1; k > 0; k--) {
+            box_extend(&r, &bb[k]);
+            nr += cnt[k];
+            rarea[k] = area(&r);
+            rcount[k] = nr;
+        }
+        CsgBox l = box_empty();
+        uint32_t nl = 0;
         for (int split = 1; split < BINS; split++) {
-            CsgBox l = box_empty(), r = box_empty();
-            uint32_t nl = 0, nr = 0;
-            for (int k = 0; k < split; k++) { box_extend(&l, &bb[k]); nl += cnt[k]; }
-            for (int k = split; k < BINS; k++) { box_extend(&r, &bb[k]); nr += cnt[k]; }
-            if (!nl || !nr)
+            box_extend(&l, &bb[split - 1]);
+            nl += cnt[split - 1];
+            if (!nl || !rcount[split])
                 continue;
-            double cost = 2 * COST_BOX + COST_KID * (area(&l) * nl + area(&r) * nr) /
+            double cost = 2 * COST_BOX + COST_KID * (area(&l) * nl + rarea[split] * rcount[split]) /
                                              (parea > 0 ? parea : 1.0);
             if (cost < best) {
                 best = cost;

@@ -203,6 +203,8 @@ typedef struct CsgScratch {
     CsgMem *mem;
     CsgInterval *buf;
     size_t top, cap;
+    bool failed;   /* set (and left set) when a query could not grow the scratch: that
+                      query answered "nothing found", so its caller must report the error */
 } CsgScratch;
 
 /* Counters per thread, as POV-Ray's statistics (add them up across threads). */
@@ -225,14 +227,16 @@ void csg_scratch_init(CsgScratch *s, CsgMem *mem);
 void csg_scratch_fini(CsgScratch *s);
 
 /* The intervals of the whole line of r inside the world's solids.  out->items point into the
- * scratch, valid until the next query with it.  Returns 0, or -1 when out of memory. */
+ * scratch, valid until the next query with it.  Returns 0, or -1 (and sets s->failed) when
+ * out of memory. */
 int csg_world_spans(const CsgWorld *w, const CsgRay *r, CsgScratch *s, CsgStats *st,
                     CsgSpans *out);
 /* True if p is inside some solid of the world (boundary points may go either way). */
 bool csg_world_inside(const CsgWorld *w, const double p[3]);
 /* The outward unit normal of the surface at an interval end, at the point p on it. */
 void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
-/* The first crossing of r's surfaces with t > tmin: returns true and fills *hit. */
+/* The first crossing of r's surfaces with t > tmin: returns true and fills *hit.  Out of
+ * memory it returns false and sets s->failed (as csg_world_occluded does). */
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 

@@ -208,7 +208,12 @@ static WNode *build(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMater
     WNode **kids;
     size_t cnt = build_kids(b, n, m, mat, &kids, k != WN_UNION);
     WNode *w = NULL;
-    if (k == WN_DIFFERENCE && cnt > 0 && kids[0])
+    if (k == WN_DIFFERENCE && cnt > BVH_MIN_KIDS && kids[0]) {
+        /* a - b1 - ... - bn = a - (b1 u ... u bn): the union gets a BVH, so a ray tests only
+         * the cutters near it (a plate with a hundred holes written out one by one) */
+        WNode *cut[2] = {kids[0], op_node(b, WN_UNION, kids + 1, cnt - 1)};
+        w = cut[1] ? op_node(b, k, cut, 2) : NULL;
+    } else if (k == WN_DIFFERENCE && cnt > 0 && kids[0])
         w = cnt == 1 ? kids[0] : op_node(b, k, kids, cnt);
     else if (k == WN_INTERSECTION && cnt > 0 && kids[0] && cnt == n->count)
         w = cnt == 1 ? kids[0] : op_node(b, k, kids, cnt);
@@ -269,6 +274,7 @@ void csg_scratch_init(CsgScratch *s, CsgMem *mem)
     s->mem = mem;
     s->buf = NULL;
     s->top = s->cap = 0;
+    s->failed = false;
 }
 
 void csg_scratch_fini(CsgScratch *s)
@@ -501,8 +507,10 @@ int csg_world_spans(const CsgWorld *w, const CsgRay *ray, CsgScratch *s, CsgStat
     if (!w->root)
         return 0;
     List l;
-    if (eval(w->root, r, s, st, &l))
+    if (eval(w->root, r, s, st, &l)) {
+        s->failed = true;
         return -1;
+    }
     *out = view(s, l);
     return 0;
 }
@@ -621,7 +629,7 @@ static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const 
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
  * wholly behind tmin cannot either, so both are skipped.  The nearer child of a node is
  * visited at once, the farther one pushed. */
-static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
+static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                           CsgStats *st, CsgEnd *hit)
 {
     const Bvh *bvh = n->bvh;
@@ -629,7 +637,7 @@ static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch
     double cut = CSG_INF;
     for (uint32_t i = 0; i < bvh->nloose; i++)
         if (eval(n->kids[bvh->loose[i]], r, s, st, &k) || combine(s, WN_UNION, 0, &acc, k))
-            return false;
+            return -1;
     const CsgEnd *best = first_visible(view(s, acc), tmin, CSG_INF);
     if (best)
         cut = best->t;
@@ -658,7 +666,7 @@ static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch
                 continue;
             }
         } else if (first_hit_leaf(n, b->first, b->count, r, tmin, s, st, &acc, &cut)) {
-            return false;
+            return -1;
         }
         do {
             if (top == 0)
@@ -685,7 +693,10 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
         KRay kr;
         kray_init(&kr, r);
         kr.wlo = tmin;
-        return first_hit_bvh(w->root, &kr, tmin, s, st, hit);
+        int rc = first_hit_bvh(w->root, &kr, tmin, s, st, hit);
+        if (rc < 0)
+            s->failed = true;
+        return rc > 0;
     }
     KRay kr;
     kray_init(&kr, r);
@@ -693,8 +704,10 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     st->rays++;
     s->top = 0;
     List l = {0, 0};
-    if (w->root && eval(w->root, &kr, s, st, &l))
+    if (w->root && eval(w->root, &kr, s, st, &l)) {
+        s->failed = true;
         return false;
+    }
     const CsgEnd *e = first_visible(view(s, l), tmin, CSG_INF);
     if (e)
         *hit = *e;
@@ -703,21 +716,21 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the
  * window: POV-Ray's union keeps every child's surfaces, so any of them blocks. */
-static bool occluded_kid(const WNode *kid, const KRay *r, double tmin, double tmax,
+static int occluded_kid(const WNode *kid, const KRay *r, double tmin, double tmax,
                          CsgScratch *s, CsgStats *st)
 {
     s->top = 0;
     List k;
     if (kid->kind == WN_PRIM) {
         if (eval_prim(kid->prim, r, s, st, &k))
-            return false;
+            return -1;
     } else {
         double t0, t1;
         st->box_tests++;
         if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
-            return false;
+            return 0;
         if (eval_in(kid, r, t0, t1, s, st, &k))
-            return false;
+            return -1;
     }
     return first_visible(view(s, k), tmin, tmax) != NULL;
 }
@@ -756,18 +769,21 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, doubl
         st = &dummy;
     st->rays++;
     const WNode *n = w->root;
+    int rc = 0;
     if (!n)
         return false;
-    if (n->kind != WN_UNION)
-        return occluded_kid(n, r, tmin, tmax, s, st);
-    if (!n->bvh) {
-        for (uint32_t i = 0; i < n->count; i++)
-            if (occluded_kid(n->kids[i], r, tmin, tmax, s, st))
-                return true;
-        return false;
+    if (n->kind != WN_UNION) {
+        rc = occluded_kid(n, r, tmin, tmax, s, st);
+    } else if (!n->bvh) {
+        for (uint32_t i = 0; i < n->count && !rc; i++)
+            rc = occluded_kid(n->kids[i], r, tmin, tmax, s, st);
+    } else {
+        OccludeCtx c = {r, tmin, tmax, s, st};
+        rc = bvh_walk(n, r, tmin, tmax, st, occlude_kid, &c);
     }
-    OccludeCtx c = {r, tmin, tmax, s, st};
-    return bvh_walk(n, r, tmin, tmax, st, occlude_kid, &c) != 0;
+    if (rc < 0)
+        s->failed = true;
+    return rc > 0;
 }
 
 /* ---- volume ------------------------------------------------------------------------------ */

@@ -69,7 +69,8 @@ static Value q_bbox(Lang *L, CsgWorld *w)
 
 /* ray_hit(o, d, i): [t, point, normal] of the first surface with t > 0, or undef.  The
  * normal is the surface's outward normal (a cavity's wall faces into the cavity). */
-static Value q_ray_hit(Lang *L, CsgWorld *w, const double o[3], const double d[3])
+static Value q_ray_hit(Lang *L, CsgWorld *w, const double o[3], const double d[3],
+                       bool *failed)
 {
     CsgRay r;
     memcpy(r.o, o, sizeof r.o);
@@ -78,6 +79,7 @@ static Value q_ray_hit(Lang *L, CsgWorld *w, const double o[3], const double d[3
     csg_scratch_init(&s, L->mem);
     CsgEnd e;
     bool hit = csg_world_first_hit(w, &r, 0.0, &s, NULL, &e);
+    *failed = s.failed;  /* out of memory: the caller frees the world, then unwinds */
     csg_scratch_fini(&s);
     if (!hit)
         return val_undef();
@@ -135,10 +137,13 @@ Value geometry_query(Lang *L, const char *name, const Value *v, size_t n, Env *e
     CsgWorld *w = children_world(L, name, env, index, sp);
     if (!w)
         return val_undef();
+    bool failed = false;
     Value r = is_inside ? val_bool(csg_world_inside(w, o))
-              : is_ray ? q_ray_hit(L, w, o, d)
+              : is_ray ? q_ray_hit(L, w, o, d, &failed)
               : !strcmp(name, "bbox") ? q_bbox(L, w)
               : q_volume(L, w, v, n, sp);
     csg_world_free(w);
+    if (failed)
+        lang_oom(L, sp);
     return r;
 }

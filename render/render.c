@@ -476,7 +476,15 @@ int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
     trace_all(&jb, &st);
     if (stats)
         *stats = st;
+    bool failed = false;  /* a kernel query ran out of scratch: its pixel is wrong */
+    for (int i = 0; i < jb.nw; i++)
+        failed |= jb.w[i].t.scratch.failed;
     job_fini(&jb);
     csg_mem_free(o->mem, lights, nl * sizeof *lights);
+    if (failed) {
+        render_image_fini(out);
+        return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory for the ray queries' "
+                           "interval lists");
+    }
     return RENDER_OK;
 }

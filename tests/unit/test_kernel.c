@@ -592,3 +592,81 @@ Test(kernel, volume_closed_forms_match_sampling)
         csg_world_free(w);
     }
 }
+
+/* A scratch that cannot grow: every query answers "nothing" and says so in s.failed, so a
+ * caller can tell a miss from an error. */
+Test(kernel, scratch_out_of_memory_is_reported)
+{
+    set_root(sphere(1));
+    CsgWorld *w = world();
+    CsgMem tight = {0};
+    tight.limit = 1;  /* no interval list fits */
+    CsgScratch s;
+    csg_scratch_init(&s, &tight);
+    CsgRay r = {{0, 0, -5}, {0, 0, 1}};
+    CsgEnd e;
+    CsgSpans sp;
+    cr_assert_not(s.failed);
+    cr_assert_eq(csg_world_spans(w, &r, &s, NULL, &sp), -1);
+    cr_assert(s.failed);
+    s.failed = false;
+    cr_assert_not(csg_world_first_hit(w, &r, 0.0, &s, NULL, &e));
+    cr_assert(s.failed, "a first hit that ran out of memory is not a plain miss");
+    s.failed = false;
+    cr_assert_not(csg_world_occluded(w, &r, 0.0, 10.0, &s, NULL));
+    cr_assert(s.failed, "a shadow ray that ran out of memory is not a plain pass");
+    csg_scratch_fini(&s);
+    /* with room, the same queries hit and leave failed clear */
+    csg_scratch_init(&s, &mem);
+    cr_assert(csg_world_first_hit(w, &r, 0.0, &s, NULL, &e));
+    cr_assert_float_eq(e.t, 4.0, 1e-12);
+    cr_assert(csg_world_occluded(w, &r, 0.0, 10.0, &s, NULL));
+    cr_assert_not(s.failed);
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
+/* A difference with many cutters subtracts their union (which gets a BVH): the same
+ * intervals, to the bit, as subtracting them one at a time. */
+Test(kernel, many_cutters_match_one_at_a_time)
+{
+    unsigned seed = 4242;
+    enum { CUTS = 20 };
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    for (int tree = 0; tree < 30; tree++) {
+        CsgNode *kids[CUTS + 1];
+        kids[0] = cube(3, 3, 3, true);
+        for (int i = 1; i <= CUTS; i++)
+            kids[i] = random_prim(&seed);
+        set_root(node(CSG_DIFFERENCE, CUTS + 1, kids));
+        CsgWorld *wf = world();
+        CsgNode *chain = kids[0];
+        for (int i = 1; i <= CUTS; i++)
+            chain = op2(CSG_DIFFERENCE, chain, kids[i]);
+        set_root(chain);
+        CsgWorld *wc = world();
+        for (int k = 0; k < 200; k++) {
+            CsgRay r;
+            random_ray(&seed, &r);
+            CsgSpans a, b;
+            cr_assert_eq(csg_world_spans(wf, &r, &s, NULL, &a), 0);
+            size_t na = a.count;
+            double ends[2 * (CUTS + 2)];
+            cr_assert_leq(na, CUTS + 2);
+            for (size_t i = 0; i < na; i++) {
+                ends[2 * i] = a.items[i].in.t;
+                ends[2 * i + 1] = a.items[i].out.t;
+            }
+            cr_assert_eq(csg_world_spans(wc, &r, &s, NULL, &b), 0);
+            cr_assert_eq(b.count, na, "tree %d ray %d", tree, k);
+            for (size_t i = 0; i < na; i++) {
+                cr_assert_eq(b.items[i].in.t, ends[2 * i]);
+                cr_assert_eq(b.items[i].out.t, ends[2 * i + 1]);
+            }
+        }
+        csg_world_free(wf);
+        csg_world_free(wc);
+    }
+    csg_scratch_fini(&s);
+}
