@@ -3,6 +3,7 @@
 #   make test       unit tests (Criterion) and script tests through the real binary
 #   make check      the same tests under ASan + UBSan (build/asan/)
 #   make demo       the default example (examples/logo.scad)
+#   make examples   render every examples/*.scad into docs/gallery/NAME.png
 #   make bench      benchmarks side by side with OpenSCAD / POV-Ray
 #   make deps       install what building and testing need (Debian; idempotent, quiet)
 #   make install PREFIX=/usr/local
@@ -40,7 +41,7 @@ CLI_OBJ := $(call obj,$(cli_SRC))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
 
 .PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs \
-        test-render
+        test-render examples test-examples
 all: $(BUILD)/qcsg
 
 $(BUILD)/csg/%.o: csg/%.c
@@ -97,7 +98,20 @@ test-render: $(BUILD)/qcsg $(BUILD)/tests/pngdiff
 	@QCSG=$(BUILD)/qcsg PNGDIFF=$(BUILD)/tests/pngdiff tests/render/run.sh
 	@QCSG=$(BUILD)/qcsg tests/render/cli.sh
 
-test: depcheck all test-unit test-scripts test-docs test-render
+# The gallery (issue 7): every examples/*.scad passes `qcsg check --strict` and renders a
+# non-blank picture at 160x120 (tests/examples.sh).  `make examples` renders them at 640x480
+# into docs/gallery/, whose PNGs are committed; new examples join by their file name alone.
+test-examples: $(BUILD)/qcsg
+	@QCSG=$(BUILD)/qcsg tests/examples.sh -W 160 -H 120
+
+GALLERY := $(patsubst examples/%.scad,docs/gallery/%.png,$(wildcard examples/*.scad))
+GALLERY_OPTS ?= -W 640 -H 480 --aa=adaptive
+examples: $(GALLERY)
+docs/gallery/%.png: examples/%.scad $(BUILD)/qcsg
+	@mkdir -p $(@D)
+	$(BUILD)/qcsg render -q $< -o $@ $(GALLERY_OPTS)
+
+test: depcheck all test-unit test-scripts test-docs test-render test-examples
 
 check:
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \

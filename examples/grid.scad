@@ -28,7 +28,7 @@ for (i = [0 : n - 1], j = [0 : n - 1], k = [0 : n - 1])
 
 c = (n - 1) * spacing / 2;          // the grid's centre
 camera(eye = [c + 2.2 * n * spacing, c - 2.8 * n * spacing, c + 2 * n * spacing],
-       center = [c, c, c - 0.5], fov = 30);
+       center = [c, c, c - 0.5], fov = 24);
 light(position = [c + 80, c - 50, c + 100]);
 light(position = [c - 80, c - 60, c + 20], color = [0.4, 0.4, 0.45], shadowless = true);
 background([0.12, 0.12, 0.15]);
