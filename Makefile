@@ -126,7 +126,7 @@ $(BUILD)/bench/kernel: bench/kernel.c $(BUILD)/libqcsg.a
 	$(CC) $(CFLAGS_ALL) $(INC_csg) $^ $(LDLIBS_ALL) -o $@
 
 bench: all $(BUILD)/tests/pngdiff $(BUILD)/bench/kernel
-	@$(BUILD)/bench/kernel && bench/run.sh && bench/render.sh
+	@$(BUILD)/bench/kernel && bench/run.sh && bench/render.sh && bench/examples.sh
 
 deps:
 	@tools/deps.sh
