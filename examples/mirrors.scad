@@ -40,7 +40,7 @@ for (i = [-9 : 8], j = [-5 : 4])
 
 // The camera stands between the mirrors, near one, and looks across at the other at a slant,
 // so that the images of images recede into the distance.
-camera(eye = [-17, -9, 13], center = [5, 10, 3], fov = 52);
+camera(eye = [-18, -9, 11], center = [5, 10, 5], fov = 54);
 light(position = [-10, -2, 40]);
 light(position = [-30, 0, 10], color = [0.3, 0.3, 0.3], shadowless = true);
 background([0.1, 0.1, 0.12]);

@@ -32,7 +32,7 @@ module chimney(h = 95, r0 = 4, r1 = 2.5, bands = 6) {
     for (i = [0 : bands - 1])
         material(color = i % 2 == 0 ? [0.8, 0.8, 0.78] : [0.75, 0.12, 0.08], diffuse = 0.7)
             translate([0, 0, i * h / bands])
-                cylinder(h = h / bands + 0.01, r1 = r0 + (r1 - r0) * i / bands,
+                cylinder(h = h / bands, r1 = r0 + (r1 - r0) * i / bands,
                          r2 = r0 + (r1 - r0) * (i + 1) / bands);
 }
 
@@ -56,7 +56,7 @@ translate([40, -5, 0]) rotate([0, 0, -10]) hall();
 
 material(color = [0.42, 0.5, 0.3], diffuse = 0.8) plane(n = [0, 0, 1], d = 0);   // fields
 
-camera(eye = [130, -210, 110], center = [5, 30, 22], fov = 36);
+camera(eye = [140, -220, 85], center = [5, 30, 30], fov = 36);
 light(position = [600, -300, 600], color = [1, 0.95, 0.85]);
 light(position = [-500, -400, 200], color = [0.3, 0.33, 0.4], shadowless = true);
 background([0.62, 0.75, 0.9]);
