@@ -6,8 +6,8 @@
 //   qcsg render examples/castle.scad -o castle.png -W 640 -H 480
 //   openscad -o castle-openscad.png --imgsize=640,480 examples/castle.scad
 //
-// Things to try: more towers (`towers`), taller walls, `$fn` has no effect in qcsg (its
-// cylinders and spheres are exact), but it does in OpenSCAD.
+// Things to try: taller walls (wall_h), a bigger plan (side), fatter towers (tower_r).
+// `$fn` makes OpenSCAD's circles smoother; qcsg has no facets, so it ignores it.
 
 wall_h   = 12;      // height of the curtain walls
 wall_t   = 2;       // their thickness

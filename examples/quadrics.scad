@@ -29,8 +29,8 @@ translate([-0.5 * gap, gap, 0])
 translate([0.5 * gap, gap, 3])
     paint([0.15, 0.6, 0.6])
         intersection() {
-            // z = (x^2 - y^2) / 4: the saddle's inside is below it.  quadric() is inside where
-            // a x^2 + b y^2 + ... + i z + j <= 0, here x^2/4 - y^2/4 - z <= 0.
+            // The saddle z = (x^2 - y^2) / 4, solid below it.  quadric() is inside where
+            // a x^2 + b y^2 + ... + i z + j <= 0: here -x^2/4 + y^2/4 + z <= 0.
             quadric(a = -0.25, b = 0.25, i = 1);
             cylinder(h = 6, r = 2.5, center = true);
         }

@@ -44,7 +44,7 @@ material(color = wood, phong = 0.6, phong_size = 60)
         rotate([0, 0, (t + 0.5) * turn])
             translate([outer - 0.5, 0, t * rise + tread + post_h]) sphere(0.35);
 
-// the column, the landing at the top and the floor
+// the column, with a ball on top, and the floor
 material(color = steel, specular = 0.5, roughness = 0.02, metallic = 0.8)
     union() {
         cylinder(h = top + post_h, r = inner);
