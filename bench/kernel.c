@@ -48,6 +48,13 @@ static CsgNode *placed(CsgScene *s, CsgNode *kid, double x, double y, double z)
 
 enum { NRAYS = 1 << 16 };
 
+static long rounds;  /* 0: run each benchmark for a second */
+
+static bool more(long done, double t0, double t1)
+{
+    return rounds ? done < rounds * NRAYS : t1 - t0 < 1.0;
+}
+
 static void bench_quadric(void)
 {
     CsgMem mem = {0};
@@ -78,7 +85,7 @@ static void bench_quadric(void)
             hits += prim_spans(&p, &kr[i], 0, 0, out);
         tests += NRAYS;
         t1 = now();
-    } while (t1 - t0 < 1.0);
+    } while (more(tests, t0, t1));
     printf("| ray vs general quadric, 1 core | %.0f M tests/s | (%ld intervals) |\n",
            (double)tests / (t1 - t0) / 1e6, hits);
     free(rays);
@@ -127,7 +134,7 @@ static void bench_spheres(void)
             hits += csg_world_first_hit(w, &rays[i], 1e-4, &sc, &st, &h);
         n += NRAYS;
         t1 = now();
-    } while (t1 - t0 < 1.0);
+    } while (more(n, t0, t1));
     printf("| first hit through the BVH of 10,000 spheres, 1 core | %.0f ns/ray | %.0f%% hit, "
            "%.1f box and %.1f sphere tests per ray; BVH built in %.0f ms |\n",
            (t1 - t0) / (double)n * 1e9, 100.0 * (double)hits / (double)n,
@@ -138,10 +145,17 @@ static void bench_spheres(void)
     csg_scene_free(s);
 }
 
-int main(void)
+/* usage: kernel [quadric|spheres [ROUNDS]]: one benchmark only, and with ROUNDS a fixed
+ * number of rounds of 65536 rays instead of one second (for cachegrind and callgrind, whose
+ * instruction and branch-miss counts do not depend on the machine's load). */
+int main(int argc, char **argv)
 {
+    const char *only = argc > 1 ? argv[1] : NULL;
+    rounds = argc > 2 ? atol(argv[2]) : 0;
     printf("| kernel benchmark | figure | notes |\n|---|---|---|\n");
-    bench_quadric();
-    bench_spheres();
+    if (!only || !strcmp(only, "quadric"))
+        bench_quadric();
+    if (!only || !strcmp(only, "spheres"))
+        bench_spheres();
     return 0;
 }

@@ -435,6 +435,9 @@ static inline double dot4(const double h[4], const double v[3], double w)
     return h[0] * v[0] + h[1] * v[1] + h[2] * v[2] + h[3] * w;
 }
 
+/* An infinite end: no surface. */
+#define NO_END(t) ((CsgEnd){(t), NULL, 0, 0})
+
 /* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2. */
 static int quadric_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
                              CsgInterval out[2])
@@ -447,8 +450,8 @@ static int quadric_intervals(const CsgPrim *p, double a, double b, double c, con
         if (n == 0) {  /* constant: inside everywhere or nowhere */
             if (c > 0)
                 return 0;
-            out[0].in = end_at(-CSG_INF, p, 0);
-            out[0].out = end_at(CSG_INF, p, 0);
+            out[0].in = NO_END(-CSG_INF);
+            out[0].out = NO_END(CSG_INF);
             return 1;
         }
         bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
@@ -464,14 +467,14 @@ static int quadric_intervals(const CsgPrim *p, double a, double b, double c, con
         return 1;
     }
     if (n == 0 || !(t[0] < t[1])) {
-        out[0].in = end_at(-CSG_INF, p, 0);
-        out[0].out = end_at(CSG_INF, p, 0);
+        out[0].in = NO_END(-CSG_INF);
+        out[0].out = NO_END(CSG_INF);
         return 1;
     }
-    out[0].in = end_at(-CSG_INF, p, 0);
+    out[0].in = NO_END(-CSG_INF);
     out[0].out = end_at(t[0], p, 0);
     out[1].in = end_at(t[1], p, 0);
-    out[1].out = end_at(CSG_INF, p, 0);
+    out[1].out = NO_END(CSG_INF);
     return 2;
 }
 
@@ -479,15 +482,21 @@ static int quadric_intervals(const CsgPrim *p, double a, double b, double c, con
 static int quadric_spans(const CsgPrim *p, const double o[3], const KRay *kr,
                          CsgInterval out[2])
 {
+    /* straight-line code over the ten distinct entries (the loop form compiled to twice
+     * the instructions): u = Q3 d, v = Q3 o + g, a = d.u, b = o.u + g.d, c = o.v + g.o + J */
     const double *d = kr->r.d;
-    double Qd[4], Qo[4];
-    for (int i = 0; i < 4; i++) {
-        Qd[i] = p->Q[i][0] * d[0] + p->Q[i][1] * d[1] + p->Q[i][2] * d[2];
-        Qo[i] = p->Q[i][0] * o[0] + p->Q[i][1] * o[1] + p->Q[i][2] * o[2] + p->Q[i][3];
-    }
-    double a = Qd[0] * d[0] + Qd[1] * d[1] + Qd[2] * d[2];
-    double b = Qd[0] * o[0] + Qd[1] * o[1] + Qd[2] * o[2] + Qd[3];
-    double c = Qo[0] * o[0] + Qo[1] * o[1] + Qo[2] * o[2] + Qo[3];
+    const double (*Q)[4] = p->Q;
+    double A = Q[0][0], B = Q[1][1], C = Q[2][2], D = Q[0][1], E = Q[0][2], F = Q[1][2];
+    double G = Q[0][3], H = Q[1][3], I = Q[2][3];
+    double u0 = A * d[0] + D * d[1] + E * d[2];
+    double u1 = D * d[0] + B * d[1] + F * d[2];
+    double u2 = E * d[0] + F * d[1] + C * d[2];
+    double v0 = A * o[0] + D * o[1] + E * o[2] + G;
+    double v1 = D * o[0] + B * o[1] + F * o[2] + H;
+    double v2 = E * o[0] + F * o[1] + C * o[2] + I;
+    double a = u0 * d[0] + u1 * d[1] + u2 * d[2];
+    double b = v0 * d[0] + v1 * d[1] + v2 * d[2];
+    double c = v0 * o[0] + v1 * o[1] + v2 * o[2] + (G * o[0] + H * o[1] + I * o[2] + Q[3][3]);
     return quadric_intervals(p, a, b, c, kr, out);
 }
 
@@ -551,6 +560,8 @@ static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgIn
 static int spans_local(const CsgPrim *p, const double o[3], const KRay *kr,
                        CsgInterval out[2])
 {
+    if (p->nplanes == 0)
+        return quadric_spans(p, o, kr, out);  /* a bare quadric: no window to clip to */
     const double *d = kr->r.d;
     CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
     for (int k = 0; k < p->nplanes; k++) {
