@@ -92,14 +92,18 @@ enum { SAH_DEPTH = 40 };
 static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int depth)
 {
     BvhNode *n = &b->nodes[node];
-    n->box = box_empty();
+    CsgBox box = box_empty();
     for (uint32_t i = lo; i < hi; i++)
-        box_extend(&n->box, &b->items[i].box);
+        box_extend(&box, &b->items[i].box);
+    for (int k = 0; k < 3; k++) {
+        n->bb[k] = box.lo[k];
+        n->bb[3 + k] = box.hi[k];
+    }
     int axis = 0;
     double pos = 0;
     if (hi - lo > LEAF_MAX && depth >= SAH_DEPTH) {
         axis = -1;
-    } else if (hi - lo <= LEAF_MAX || !best_split(b, lo, hi, &n->box, &axis, &pos)) {
+    } else if (hi - lo <= LEAF_MAX || !best_split(b, lo, hi, &box, &axis, &pos)) {
         if (hi - lo > LEAF_MAX) {  /* no useful split (all centroids equal): halve anyway */
             axis = -1;
         } else {

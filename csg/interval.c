@@ -145,8 +145,11 @@ void kray_init(KRay *k, const CsgRay *r)
     k->dlen = sqrt(k->dd);
     k->idd = 1.0 / k->dd;
     k->idlen = 1.0 / k->dlen;
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         k->neg[i] = k->inv[i] < 0;
+        k->near[i] = (uint32_t)(k->neg[i] ? 3 + i : i);
+        k->far[i] = (uint32_t)(k->neg[i] ? i : 3 + i);
+    }
     k->wlo = -CSG_INF;
     k->whi = CSG_INF;
     k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */

@@ -17,6 +17,8 @@ typedef struct KRay {
     double idd, idlen; /* 1 / |d|^2 and 1 / |d| */
     bool axial;      /* some component of d is zero: box tests take the careful path */
     bool neg[3];     /* d[i] < 0: a box's near face on axis i is its hi face */
+    uint32_t near[3], far[3]; /* the same as indices into a BvhNode's bb: i or 3 + i (not
+                                char-sized: a char type aliases every store) */
     double wlo, whi; /* the query's window: an interval wholly outside it cannot change the
                         answer (a first hit past wlo, a shadow between wlo and whi), so it is
                         dropped as soon as it is found; infinite for a full list */
@@ -62,7 +64,7 @@ typedef enum { WN_UNION, WN_INTERSECTION, WN_DIFFERENCE, WN_PRIM } WNodeKind;
  * with count > 0 is a leaf holding items[first .. first+count), otherwise its children are
  * nodes[first] and nodes[first+1]. */
 typedef struct BvhNode {
-    CsgBox box;
+    double bb[6];      /* the node's box: lo x, y, z then hi x, y, z (see KRay.near, far) */
     uint32_t first, count;
 } BvhNode;
 /* A sphere kid's numbers copied into the BVH in item order, so a leaf tests its spheres
@@ -167,6 +169,27 @@ static inline bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t
     double f1 = ((r->neg[1] ? b->lo : b->hi)[1] - o[1]) * inv[1];
     double n2 = ((r->neg[2] ? b->hi : b->lo)[2] - o[2]) * inv[2];
     double f2 = ((r->neg[2] ? b->lo : b->hi)[2] - o[2]) * inv[2];
+    double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
+    lo = n2 > lo ? n2 : lo;
+    hi = f2 < hi ? f2 : hi;
+    *t0 = lo;
+    *t1 = hi;
+    return lo <= hi;
+}
+
+/* box_hit for a BVH node, whose faces are indexed by the ray's near and far tables: the
+ * inner loop of every traversal, so it is written out for the three axes. */
+static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, double *t1)
+{
+    const double *bb = n->bb;
+    if (r->axial) {
+        CsgBox b = {{bb[0], bb[1], bb[2]}, {bb[3], bb[4], bb[5]}};
+        return box_hit_axial(&b, r, t0, t1);
+    }
+    const double *o = r->r.o, *inv = r->inv;
+    double n0 = (bb[r->near[0]] - o[0]) * inv[0], f0 = (bb[r->far[0]] - o[0]) * inv[0];
+    double n1 = (bb[r->near[1]] - o[1]) * inv[1], f1 = (bb[r->far[1]] - o[1]) * inv[1];
+    double n2 = (bb[r->near[2]] - o[2]) * inv[2], f2 = (bb[r->far[2]] - o[2]) * inv[2];
     double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
     lo = n2 > lo ? n2 : lo;
     hi = f2 < hi ? f2 : hi;

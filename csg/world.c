@@ -391,7 +391,7 @@ static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, Csg
         const BvhNode *b = &bvh->nodes[stack[--top]];
         double t0, t1;
         st->box_tests++;
-        if (!box_hit(&b->box, r, &t0, &t1) || t1 < tmin || t0 > tmax)
+        if (!bvh_node_hit(b, r, &t0, &t1) || t1 < tmin || t0 > tmax)
             continue;
         if (b->count == 0) {
             stack[top++] = b->first;
@@ -586,6 +586,13 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
+/* As box_window, for a BVH node. */
+static inline bool node_window(const BvhNode *n, const KRay *r, double tmin, double tmax,
+                               double *t0, double *t1)
+{
+    return bvh_node_hit(n, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
+}
+
 typedef struct Pending { uint32_t node; double t0; } Pending;
 
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
@@ -645,15 +652,15 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
     int top = 0;
     double t0, t1;
     st->box_tests++;
-    if (!bvh->nnodes || !box_window(&bvh->nodes[0].box, r, tmin, cut, &t0, &t1))
+    if (!bvh->nnodes || !node_window(&bvh->nodes[0], r, tmin, cut, &t0, &t1))
         goto done;
     for (uint32_t node = 0;;) {
         const BvhNode *b = &bvh->nodes[node];
         if (b->count == 0) {
             const BvhNode *c = &bvh->nodes[b->first];
             double a0, a1, b0, b1;
-            bool ha = box_window(&c[0].box, r, tmin, cut, &a0, &a1);
-            bool hb = box_window(&c[1].box, r, tmin, cut, &b0, &b1);
+            bool ha = node_window(&c[0], r, tmin, cut, &a0, &a1);
+            bool hb = node_window(&c[1], r, tmin, cut, &b0, &b1);
             st->box_tests += 2;
             if (ha && hb) {
                 bool near0 = a0 <= b0;
