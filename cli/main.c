@@ -25,6 +25,8 @@ static const char usage[] =
     "  check FILE       parse and evaluate; print ECHO lines, warnings and errors\n"
     "  dump FILE        print the evaluated tree in OpenSCAD's .csg format\n"
     "  render FILE      ray-trace the scene to an image (see 'qcsg render --help')\n"
+    "  pov FILE         write the scene as POV-Ray 3.7 SDL (see 'qcsg pov --help')\n"
+    "  compare FILE     render with qcsg and POV-Ray, measure the difference\n"
     "\n"
     "options:\n"
     "  -o FILE          write the output there (.echo: OpenSCAD's echo log; .csg: the tree)\n"
@@ -323,7 +325,7 @@ static int parse_args(int argc, char **argv, Args *g, LangOptions *opt, Out *out
             if (!g->cmd)
                 first = a;
         } else if (first && !g->outpath) {
-            return usage_error("unknown command '%s' (the commands are check and dump)", first);
+            return usage_error("unknown command '%s' (the commands are check, dump, render, pov and compare)", first);
         } else {
             return usage_error("unexpected argument '%s' (give one FILE)", a);
         }
@@ -354,7 +356,7 @@ static int check_stdout(int rc)
 
 int main(int argc, char **argv)
 {
-    if (cli_render_wanted(argc, argv))  /* qcsg render ..., qcsg FILE -o OUT.png */
+    if (cli_render_wanted(argc, argv))  /* qcsg render|pov|compare ..., qcsg FILE -o OUT.png */
         return cli_render_main(argc - 1, argv + 1);
     Args g = {0};
     g.defines = calloc((size_t)argc + 1, sizeof *g.defines);

@@ -6,6 +6,7 @@
 #include "render_cmd.h"
 
 #include "cli.h"
+#include "compare_cmd.h"
 
 #include "csg.h"
 #include "lang.h"
@@ -53,7 +54,38 @@ static const char usage[] =
     "  --stats              print render statistics (POV-Ray's layout) on stderr\n"
     "  -h, --help           show this help\n";
 
+static const char pov_usage[] =
+    "usage: qcsg pov FILE [-o OUT.pov] [options]\n"
+    "\n"
+    "Writes the scene as POV-Ray 3.7 SDL that renders the picture 'qcsg render' renders\n"
+    "(see docs/pov.md): the camera for a W x H image, the lights and colours qcsg uses.\n"
+    "  -o FILE              the .pov file (default: standard output)\n"
+    "  -W N, -H N, --imgsize=W,H   the image the camera is framed for (default 512x512)\n"
+    "  --camera=..., --viewall, --autocenter, --projection=o|p   as 'qcsg render'\n"
+    "  --max-trace-level N  POV-Ray's max_trace_level (default 5)\n"
+    "  -D name=value, --strict, --max-memory MIB, -q   as 'qcsg render'\n";
+
+static const char compare_usage[] =
+    "usage: qcsg compare FILE [-o DIR] [options]\n"
+    "\n"
+    "Renders the scene with qcsg and with POV-Ray ('povray' from PATH) at the same size\n"
+    "without anti-aliasing, and reports how the two 8-bit images differ.  Writes to DIR\n"
+    "(default FILE's name + '.compare'): qcsg.png, povray.png, diff.png (differences x32),\n"
+    "scene.pov and index.html (the three side by side, with the numbers).\n"
+    "Exit 0 when every threshold holds, 1 when one does not.\n"
+    "  -W N, -H N, --imgsize=W,H   image size (default 512x512)\n"
+    "  --camera=..., --viewall, --autocenter, --projection=o|p   as 'qcsg render'\n"
+    "  --max-trace-level N  max_trace_level for both (default 5)\n"
+    "  --threads N          qcsg's threads (default: every core)\n"
+    "thresholds (default: bit-identical images and silhouettes):\n"
+    "  --max-channels N     channels (pixel x r,g,b) allowed to differ (default 0)\n"
+    "  --max-diff N         largest allowed channel difference, 0-255 (default 0)\n"
+    "  --min-psnr DB        smallest allowed PSNR in dB (default: no limit)\n"
+    "  --max-silhouette N   pixels whose object masks may disagree (default 0)\n"
+    "  -D name=value, --strict, --max-memory MIB, -q   as 'qcsg render'\n";
+
 enum { MAX_THREADS = 1024, MAX_LIB = 255 };
+enum { MODE_RENDER, MODE_POV, MODE_COMPARE };
 
 typedef struct Cmd {
     const char *file, *out, *depth, *normals, *ids;
@@ -64,6 +96,8 @@ typedef struct Cmd {
     RenderOptions ro;
     RenderView view;
     const char *where;  /* what render messages are about: "qcsg", then the script */
+    int mode;           /* MODE_*: render, pov or compare */
+    CliCompare cmp;     /* compare's thresholds */
 } Cmd;
 
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -71,7 +105,7 @@ static int usage_error(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    cli_vusage_error("qcsg render --help", fmt, ap);
+    cli_vusage_error("qcsg render|pov|compare --help", fmt, ap);
     va_end(ap);
     return RENDER_EX_USAGE;
 }
@@ -80,16 +114,23 @@ static bool takes_value(const char *a)
 {
     static const char *const v[] = {"-o", "-D", "--max-memory", "--max-depth", "--max-nodes",
                                     "-W", "-H", "--threads", "--depth", "--normals", "--ids",
-                                    "--aa-samples", "--aa-threshold", "--max-trace-level"};
+                                    "--aa-samples", "--aa-threshold", "--max-trace-level",
+                                    "--max-channels", "--max-diff", "--min-psnr",
+                                    "--max-silhouette"};
     for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
         if (!strcmp(a, v[k]))
             return true;
     return false;
 }
 
+static bool is_command(const char *a)
+{
+    return !strcmp(a, "render") || !strcmp(a, "pov") || !strcmp(a, "compare");
+}
+
 bool cli_render_wanted(int argc, char **argv)
 {
-    if (argc > 1 && !strcmp(argv[1], "render"))
+    if (argc > 1 && is_command(argv[1]))
         return true;
     bool image = false;
     for (int i = 1; i < argc; i++) {
@@ -276,7 +317,21 @@ static int valued(const char *name, const char *v, Cmd *c)
         return parse_int(name, v, 0, MAX_THREADS, &c->ro.threads) ? 1 : -1;
     else if (!strcmp(name, "--max-trace-level"))
         return parse_int(name, v, 1, 256, &c->ro.max_trace_level) ? 1 : -1;
-    else if (!strcmp(name, "--max-memory")) {
+    else if (!strcmp(name, "--max-channels") || !strcmp(name, "--max-silhouette")) {
+        if (!parse_int(name, v, 0, INT32_MAX, &n))
+            return -1;
+        *(name[6] == 'c' ? &c->cmp.max_channels : &c->cmp.max_silhouette) = n;
+    } else if (!strcmp(name, "--max-diff"))
+        return parse_int(name, v, 0, 255, &c->cmp.max_diff) ? 1 : -1;
+    else if (!strcmp(name, "--min-psnr")) {
+        char *end;
+        double x = strtod(v, &end);
+        if (end == v || *end || !(x >= 0) || isnan(x)) {
+            usage_error("--min-psnr needs a number of dB >= 0 (inf allowed), got '%s'", v);
+            return -1;
+        }
+        c->cmp.min_psnr = x;
+    } else if (!strcmp(name, "--max-memory")) {
         if (!parse_int(name, v, 1, 1 << 30, &n))
             return -1;
         c->mem_mib = (size_t)n;
@@ -302,8 +357,11 @@ static int parse_args(int argc, char **argv, Cmd *c)
     static const char *const names[] = {
         "-o", "-D", "-W", "-H", "--imgsize", "--camera", "--projection", "--aa-samples",
         "--aa-threshold", "--aa", "--threads", "--max-trace-level", "--max-memory",
-        "--depth", "--normals", "--ids"};
-    for (int i = strcmp(argv[0], "render") ? 0 : 1; i < argc; i++) {
+        "--depth", "--normals", "--ids", "--max-channels", "--max-diff", "--min-psnr",
+        "--max-silhouette"};
+    c->mode = !strcmp(argv[0], "pov") ? MODE_POV : !strcmp(argv[0], "compare") ? MODE_COMPARE
+                                                                               : MODE_RENDER;
+    for (int i = is_command(argv[0]) ? 1 : 0; i < argc; i++) {
         const char *a = argv[i];
         int done = 0;
         for (size_t k = 0; !done && k < sizeof names / sizeof names[0]; k++) {
@@ -326,7 +384,12 @@ static int parse_args(int argc, char **argv, Cmd *c)
         return 0;
     if (!c->file)
         return usage_error("missing FILE");
-    if (!c->out)
+    bool extra = c->depth || c->normals || c->ids || c->ro.aa != RENDER_AA_OFF;
+    if (c->mode != MODE_RENDER && extra)
+        return usage_error("--depth, --normals, --ids and --aa are options of 'qcsg render'");
+    if (c->mode == MODE_POV && c->out && strcmp(c->out, "-") && !cli_ends_with(c->out, ".pov"))
+        return usage_error("the POV-Ray scene '%s' must end in .pov", c->out);
+    if (c->mode == MODE_RENDER && !c->out)
         return usage_error("give -o OUT.png or -o OUT.ppm for '%s'", c->file);
     return 0;
 }
@@ -400,6 +463,8 @@ static double seconds(void)
 /* Every output can be written, checked before the work starts. */
 static int check_outputs(const Cmd *c, RenderDiag *d)
 {
+    if (c->mode != MODE_RENDER)
+        return 0;  /* pov writes through render_pov_export; compare checks its folder */
     const char *outs[] = {c->out, c->depth, c->normals, c->ids};
     for (int k = 0; k < 4; k++) {
         if (!outs[k])
@@ -478,6 +543,35 @@ static int render_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag
     return rc;
 }
 
+/* qcsg pov: the camera resolved as for rendering, the scene exported. */
+static int pov_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag *d)
+{
+    RenderCamera cam;
+    int rc = render_camera_resolve(s, w, &c->view, c->ro.width, c->ro.height, &cam, d);
+    if (rc)
+        return rc;
+    RenderPovOptions po;
+    render_pov_options_init(&po);
+    po.width = c->ro.width;
+    po.height = c->ro.height;
+    po.max_trace_level = c->ro.max_trace_level;
+    po.source = c->file;
+    po.world = w;
+    return render_pov_export(s, &cam, &po, c->out ? c->out : "-", d);
+}
+
+static int compare_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag *d)
+{
+    RenderCamera cam;
+    int rc = render_camera_resolve(s, w, &c->view, c->ro.width, c->ro.height, &cam, d);
+    if (rc)
+        return rc;
+    c->cmp.dir = c->out;
+    c->cmp.source = c->file;
+    c->cmp.quiet = c->quiet;
+    return cli_compare_scene(&c->cmp, s, w, &cam, &c->ro, d);
+}
+
 static int pipeline(Cmd *c)
 {
     RenderDiag d = {on_render_message, c, 0, 0};
@@ -501,9 +595,13 @@ static int pipeline(Cmd *c)
     if (!w) {
         fprintf(stderr, "qcsg: error: out of memory building the scene\n");
         rc = LANG_EX_INTERNAL;
-    } else if (err) {
+    } else if (err && c->mode != MODE_POV) {
         fprintf(stderr, "%s: error: %s\n", c->file, err);
         rc = LANG_EX_SCENE;
+    } else if (c->mode == MODE_POV) {
+        rc = pov_scene(c, scene, err ? NULL : w, &d);  /* POV-Ray can draw what qcsg can't */
+    } else if (c->mode == MODE_COMPARE) {
+        rc = compare_scene(c, scene, w, &d);
     } else {
         rc = render_scene(c, scene, w, &d, t1 - t0, t2 - t1);
     }
@@ -522,12 +620,14 @@ int cli_render_main(int argc, char **argv)
     c.ro.width = c.ro.height = 512;  /* OpenSCAD's default image */
     render_view_init(&c.view);
     c.where = "qcsg";
+    cli_compare_init(&c.cmp);
     c.defines = calloc((size_t)argc + 1, sizeof *c.defines);
     if (!c.defines)
         return RENDER_EX_INTERNAL;
     int rc = parse_args(argc, argv, &c);
     if (!rc && c.help)
-        fputs(usage, stdout);
+        fputs(c.mode == MODE_POV ? pov_usage : c.mode == MODE_COMPARE ? compare_usage : usage,
+              stdout);
     else if (!rc)
         rc = pipeline(&c);
     free(c.defines);

@@ -31,6 +31,8 @@ typedef struct Rows {
     const RenderImage *img;
     RenderLayer layer;
     float dmin, dmax;   /* finite depth range, for the depth layer */
+    const unsigned char *raw;  /* instead of img: ready 8-bit rows */
+    int width, height;
 } Rows;
 
 /* A distinct, stable colour per object id (a hash; never black, which marks misses). */
@@ -46,6 +48,10 @@ static void id_color(uint32_t id, uint8_t out[3])
 
 static void row_of(const Rows *r, int y, uint8_t *out)
 {
+    if (r->raw) {
+        memcpy(out, r->raw + 3 * (size_t)y * (size_t)r->width, 3 * (size_t)r->width);
+        return;
+    }
     const RenderImage *img = r->img;
     size_t base = (size_t)y * (size_t)img->width;
     for (int x = 0; x < img->width; x++) {
@@ -85,12 +91,11 @@ static void row_of(const Rows *r, int y, uint8_t *out)
 
 static int put_ppm(FILE *f, const Rows *r, uint8_t *row)
 {
-    const RenderImage *img = r->img;
-    if (fprintf(f, "P6\n%d %d\n255\n", img->width, img->height) < 0)
+    if (fprintf(f, "P6\n%d %d\n255\n", r->width, r->height) < 0)
         return -1;
-    for (int y = 0; y < img->height; y++) {
+    for (int y = 0; y < r->height; y++) {
         row_of(r, y, row);
-        if (fwrite(row, 3, (size_t)img->width, f) != (size_t)img->width)
+        if (fwrite(row, 3, (size_t)r->width, f) != (size_t)r->width)
             return -1;
     }
     return 0;
@@ -124,9 +129,8 @@ static int put_png(FILE *f, const Rows *r, uint8_t *row)
         png_destroy_write_struct(&png, &info);
         return -1;
     }
-    const RenderImage *img = r->img;
     png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
+    png_set_IHDR(png, info, (png_uint_32)r->width, (png_uint_32)r->height, 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     if (r->layer == RENDER_LAYER_COLOR) {
@@ -134,7 +138,7 @@ static int put_png(FILE *f, const Rows *r, uint8_t *row)
         png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     }
     png_write_info(png, info);
-    for (int y = 0; y < img->height; y++) {
+    for (int y = 0; y < r->height; y++) {
         row_of(r, y, row);
         png_write_row(png, row);
     }
@@ -232,28 +236,19 @@ static int write_file(int fd, const Rows *r, int fmt, uint8_t *row)
     return rc;
 }
 
-int render_image_write(const RenderImage *img, RenderLayer layer, const char *path,
-                       RenderDiag *d)
+/* Writes the rows of r to path (format fmt) through a temporary file renamed into place. */
+static int write_rows(const Rows *r, int fmt, const char *path, CsgMem *mem, RenderDiag *d)
 {
-    int fmt = format_of(path);
-    if (fmt < 0)
-        return rdiag_error(d, RENDER_EX_USAGE, "cannot tell the image format of '%s' (use "
-                           ".png or .ppm)", path);
-    int rc = layer_check(img, layer, d);
-    if (rc)
-        return rc;
-    Rows r = {img, layer, 0, 0};
-    depth_range(img, &r);
-    uint8_t *row = csg_mem_realloc(img->mem, NULL, 0, 3 * (size_t)img->width);
+    uint8_t *row = csg_mem_realloc(mem, NULL, 0, 3 * (size_t)r->width);
     char *tmp = temp_name(path);
     if (!row || !tmp) {
-        csg_mem_free(img->mem, row, 3 * (size_t)img->width);
+        csg_mem_free(mem, row, 3 * (size_t)r->width);
         free(tmp);
         return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory writing '%s'", path);
     }
     int fd = mkstemp(tmp);
     int e = errno;
-    rc = fd < 0 ? -1 : write_file(fd, &r, fmt, row);
+    int rc = fd < 0 ? -1 : write_file(fd, r, fmt, row);
     if (fd >= 0)
         e = errno;
     /* mkstemp makes the file 0600; an image is as readable as any file the user writes */
@@ -268,9 +263,95 @@ int render_image_write(const RenderImage *img, RenderLayer layer, const char *pa
     if (rc != 0 && fd >= 0)
         remove(tmp);
     free(tmp);
-    csg_mem_free(img->mem, row, 3 * (size_t)img->width);
+    csg_mem_free(mem, row, 3 * (size_t)r->width);
     if (rc != 0)
         return rdiag_error(d, RENDER_EX_IO, "cannot write '%s': %s", path,
                            strerror(e ? e : EIO));
+    return RENDER_OK;
+}
+
+int render_image_write(const RenderImage *img, RenderLayer layer, const char *path,
+                       RenderDiag *d)
+{
+    int fmt = format_of(path);
+    if (fmt < 0)
+        return rdiag_error(d, RENDER_EX_USAGE, "cannot tell the image format of '%s' (use "
+                           ".png or .ppm)", path);
+    int rc = layer_check(img, layer, d);
+    if (rc)
+        return rc;
+    Rows r = {img, layer, 0, 0, NULL, img->width, img->height};
+    depth_range(img, &r);
+    return write_rows(&r, fmt, path, img->mem, d);
+}
+
+int render_png_write_rgb8(const char *path, const unsigned char *rgb, int width, int height,
+                          RenderDiag *d)
+{
+    Rows r = {NULL, RENDER_LAYER_ID, 0, 0, rgb, width, height};  /* no colour chunks */
+    return write_rows(&r, 0, path, NULL, d);
+}
+
+/* ---- reading ----------------------------------------------------------------------------- */
+
+typedef struct PngIn {
+    png_structp png;
+    png_infop info;
+    unsigned char *pix;
+    png_bytep *rows;
+} PngIn;
+
+/* Decodes the open file f into in->pix; libpng's errors longjmp back here, so everything
+ * that must be freed lives in *in, not in this frame.  0, or -1 on a bad file. */
+static int png_decode(FILE *f, PngIn *in, int *width, int *height)
+{
+    if (setjmp(png_jmpbuf(in->png)))
+        return -1;
+    png_init_io(in->png, f);
+    png_read_info(in->png, in->info);
+    png_uint_32 w = png_get_image_width(in->png, in->info);
+    png_uint_32 h = png_get_image_height(in->png, in->info);
+    if (w < 1 || h < 1 || w > RENDER_MAX_SIDE || h > RENDER_MAX_SIDE)
+        return -1;
+    png_set_expand(in->png);          /* palette, low-bit grey, tRNS: to 8-bit channels */
+    png_set_strip_16(in->png);
+    png_set_strip_alpha(in->png);
+    png_set_gray_to_rgb(in->png);
+    png_read_update_info(in->png, in->info);
+    if (png_get_rowbytes(in->png, in->info) != 3 * (size_t)w)
+        return -1;
+    in->pix = malloc(3 * (size_t)w * (size_t)h);
+    in->rows = malloc((size_t)h * sizeof *in->rows);
+    if (!in->pix || !in->rows)
+        return -1;
+    for (png_uint_32 y = 0; y < h; y++)
+        in->rows[y] = in->pix + 3 * (size_t)w * y;
+    png_read_image(in->png, in->rows);
+    *width = (int)w;
+    *height = (int)h;
+    return 0;
+}
+
+int render_png_read(const char *path, unsigned char **out, int *width, int *height,
+                    RenderDiag *d)
+{
+    *out = NULL;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return rdiag_error(d, RENDER_EX_IO, "cannot read '%s': %s", path, strerror(errno));
+    PngIn in = {NULL, NULL, NULL, NULL};
+    in.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, png_fail, png_warn);
+    if (in.png)
+        in.info = png_create_info_struct(in.png);
+    int rc = in.info ? png_decode(f, &in, width, height) : -1;
+    png_destroy_read_struct(in.png ? &in.png : NULL, in.info ? &in.info : NULL, NULL);
+    fclose(f);
+    free(in.rows);
+    if (rc != 0) {
+        free(in.pix);
+        return rdiag_error(d, RENDER_EX_IO, "cannot read '%s': not a readable PNG image",
+                           path);
+    }
+    *out = in.pix;
     return RENDER_OK;
 }

@@ -200,4 +200,42 @@ int render_image_write(const RenderImage *img, RenderLayer layer, const char *pa
  * file; its ending is known): RENDER_OK, or RENDER_EX_USAGE / RENDER_EX_IO with the error. */
 int render_output_check(const char *path, RenderDiag *d);
 
+/* Reads an 8-bit picture (PNG of any colour type and depth, converted to 8-bit RGB) into
+ * *out: width*height*3 bytes, row 0 at the top, allocated with malloc (the caller frees it).
+ * Returns RENDER_OK, or RENDER_EX_IO (unreadable, not a PNG) with the error in d. */
+int render_png_read(const char *path, unsigned char **out, int *width, int *height,
+                    RenderDiag *d);
+
+/* Writes 8-bit RGB pixels (3 per pixel, row 0 at the top) as a PNG, atomically as
+ * render_image_write: RENDER_OK, RENDER_EX_IO or RENDER_EX_INTERNAL with the error in d. */
+int render_png_write_rgb8(const char *path, const unsigned char *rgb, int width, int height,
+                          RenderDiag *d);
+
+/* ---- POV-Ray export (pov_export.c) ------------------------------------------------------- */
+
+typedef struct RenderPovOptions {
+    int width, height;       /* the image the camera was resolved for (named in a comment) */
+    int max_trace_level;     /* written to global_settings */
+    bool mask;               /* a silhouette: solids flat white, background black, no lights */
+    const char *source;      /* the script's name for the header comment, or NULL */
+    const CsgWorld *world;   /* for the camera-inside-a-solid warning; may be NULL */
+    CsgMem *mem;             /* charged for the export's tables; may be NULL */
+} RenderPovOptions;
+
+/* 800x600, trace level 5, not a mask. */
+void render_pov_options_init(RenderPovOptions *o);
+
+/* Writes scene s, seen through camera c (render_camera_resolve's), as POV-Ray 3.7 SDL that
+ * renders the picture render_image() renders: the renderer's lights, colours and finishes
+ * written out, qcsg's coordinates unchanged (docs/pov.md).  Constructs POV-Ray cannot
+ * represent exactly get a warning in d.  Returns RENDER_OK, RENDER_EX_SCENE (camera vectors
+ * not finite), RENDER_EX_INTERNAL (out of memory) or RENDER_EX_IO (a write failed). */
+int render_pov_write(const CsgScene *s, const RenderCamera *c, const RenderPovOptions *o,
+                     FILE *f, RenderDiag *d);
+
+/* The same to path ("-": standard output) through a temporary file renamed into place when
+ * complete: no partial file is ever left. */
+int render_pov_export(const CsgScene *s, const RenderCamera *c, const RenderPovOptions *o,
+                      const char *path, RenderDiag *d);
+
 #endif

@@ -46,7 +46,7 @@ printf 'echo(x);\n' > echo-x.scad
 expect no-args 64 "qcsg: error: missing COMMAND or FILE" --
 expect no-file 64 "qcsg: error: missing FILE" -- check
 expect unknown-option 64 "qcsg: error: unknown option '--bogus'" -- check --bogus ok.scad
-expect unknown-command 64 "qcsg: error: unknown command 'chek' (the commands are check and dump)" -- chek ok.scad
+expect unknown-command 64 "qcsg: error: unknown command 'chek' (the commands are check, dump, render, pov and compare)" -- chek ok.scad
 expect two-files 64 "qcsg: error: unexpected argument 'ok.scad' (give one FILE)" -- check ok.scad ok.scad
 expect no-output 64 "give a command (check, dump) or -o OUT.echo|OUT.csg for 'ok.scad'" -- ok.scad
 expect bad-format 64 "cannot tell the output format of 'x.stl' (use .echo, .csg, .png or .ppm)" -- ok.scad -o x.stl
