@@ -40,7 +40,7 @@ CLI_OBJ := $(call obj,$(cli_SRC))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
 
 .PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs \
-        test-render
+        test-render test-pov
 all: $(BUILD)/qcsg
 
 $(BUILD)/csg/%.o: csg/%.c
@@ -97,7 +97,13 @@ test-render: $(BUILD)/qcsg $(BUILD)/tests/pngdiff
 	@QCSG=$(BUILD)/qcsg PNGDIFF=$(BUILD)/tests/pngdiff tests/render/run.sh
 	@QCSG=$(BUILD)/qcsg tests/render/cli.sh
 
-test: depcheck all test-unit test-scripts test-docs test-render
+# The POV-Ray reference suite: qcsg compare on every tests/pov/*.scad and tests/render/*.scad
+# against the real POV-Ray (bit-identical images), then pov/compare's own cases and bad input.
+test-pov: $(BUILD)/qcsg
+	@QCSG=$(BUILD)/qcsg tests/pov/run.sh
+	@QCSG=$(BUILD)/qcsg tests/pov/cli.sh
+
+test: depcheck all test-unit test-scripts test-docs test-render test-pov
 
 check:
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \

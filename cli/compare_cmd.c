@@ -38,6 +38,7 @@ typedef struct Job {
     char *tmp[6];           /* temporary files to remove at the end */
     int ntmp;
     int width, height;
+    const CsgWorld *world;  /* for the exporter's camera-inside warning */
     char *pov_warnings;     /* POV-Ray's warning lines, newline-separated (malloc) */
     size_t nwarn;
 } Job;
@@ -130,7 +131,7 @@ static int make_dir(Job *j)
 
 static bool is_warning(const char *line)
 {
-    return strstr(line, "Warning") || strstr(line, "Possible Parse Error");
+    return strstr(line, "Warning:") || strstr(line, "Possible Parse Error");
 }
 
 /* Reads POV-Ray's log: keeps its warning lines; on failure shows the error part. */
@@ -248,6 +249,7 @@ static int pov_image(Job *j, const CsgScene *s, const RenderCamera *cam, int tra
     po.max_trace_level = trace_level;
     po.mask = mask;
     po.source = j->c->source;
+    po.world = j->world;
     int rc = render_pov_export(s, cam, &po, pov, mask ? NULL : j->d);
     if (!rc)
         rc = run_povray(j, pov, png);
@@ -511,6 +513,7 @@ int cli_compare_scene(const CliCompare *c, const CsgScene *s, const CsgWorld *w,
     j.c = c;
     j.d = d;
     j.width = ro->width;
+    j.world = w;
     j.height = ro->height;
     int rc = make_dir(&j);
     if (!rc)

@@ -1,0 +1,165 @@
+#!/usr/bin/env bash
+# cli.sh - `qcsg pov` and `qcsg compare` beyond the suite: the mesh2 export checked by
+# POV-Ray itself (the kernel cannot trace meshes yet), compare's thresholds and exit status,
+# and bad input: povray missing from PATH, povray failing, unwritable outputs, bad options.
+# Every case gets its exit status and message, and never a partial or temporary file.
+#   usage: tests/pov/cli.sh      env: QCSG (default build/qcsg); povray from PATH
+set -u
+cd "$(dirname "$0")/../.."
+QCSG=${QCSG:-build/qcsg}
+QCSG=$(cd "$(dirname "$QCSG")" && pwd)/$(basename "$QCSG")
+TIMEOUT=$(command -v timeout)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+
+# check NAME CONDITION...: one assertion
+check() {
+    local name=$1
+    shift
+    if "$@"; then
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1))
+        echo "FAIL: $name"
+        sed 's/^/    /' "$work/err" 2>/dev/null | head -20
+    fi
+}
+
+# run [ENV=V...] -- ARGS: qcsg with ARGS, status in $rc, output in $work/out and $work/err
+run() {
+    local envs=()
+    while [ "$1" != -- ]; do envs+=("$1"); shift; done
+    shift
+    env "${envs[@]}" "$TIMEOUT" 120 "$QCSG" "$@" >"$work/out" 2>"$work/err"
+    rc=$?
+}
+has() { grep -qF -- "$2" "$1"; }
+# POV-Ray's warnings ("Parse Warning:", "Possible Parse Error"), not its option listing
+no_pov_warning() { ! grep -qE 'Warning:|Possible Parse Error' "$1"; }
+no_temp() { ! find "$work" -name '.qcsg-*' -o -name '*.tmp*' | grep -q .; }
+
+s=$work/s.scad
+echo 'light(position = [5, -5, 5]); sphere(1);' >"$s"
+
+# --- the mesh2 export: POV-Ray parses and renders it without a warning
+run -- pov tests/pov/other/polyhedron.scad -o "$work/poly.pov" -W 64 -H 48
+check "pov polyhedron exits 0" [ "$rc" = 0 ]
+check "pov polyhedron writes mesh2" has "$work/poly.pov" 'mesh2 {'
+check "pov polyhedron has inside_vector" has "$work/poly.pov" 'inside_vector <0, 0, 1>'
+check "pov polyhedron warns about fans" has "$work/err" 'triangle fans'
+povray -D -GR -GS +FN +W64 +H48 -A +I"$work/poly.pov" +O"$work/poly.png" >/dev/null \
+    2>"$work/err"
+check "povray renders the mesh2 export" [ $? = 0 -a -s "$work/poly.png" ]
+check "povray has no warning for the mesh2 export" no_pov_warning "$work/err"
+run -- compare tests/pov/other/polyhedron.scad -o "$work/polycmp" -W 16 -H 12
+check "compare on a mesh is a scene error" [ "$rc" = 65 ]
+check "compare on a mesh says why" has "$work/err" 'polyhedron() cannot be ray-traced'
+
+# --- repeated subtrees are declared once
+run -- pov tests/pov/declare-shared.scad -o "$work/decl.pov"
+check "pov declare-shared exits 0" [ "$rc" = 0 ]
+check "one #declare for the repeated bolt" [ "$(grep -c '^#declare' "$work/decl.pov")" = 1 ]
+check "the bolt is used 16 times" [ "$(grep -c 'object { Qcsg_1' "$work/decl.pov")" = 16 ]
+
+# --- to standard output by default, the camera written exactly
+run -- pov "$s" -W 30 -H 20
+check "pov to stdout exits 0" [ "$rc" = 0 ]
+check "pov to stdout starts with the version" has "$work/out" '#version 3.7;'
+check "pov writes assumed_gamma" has "$work/out" 'assumed_gamma 1.0'
+
+# --- compare's report and thresholds
+run -- compare "$s" -o "$work/c1" -W 24 -H 18
+check "compare identical exits 0" [ "$rc" = 0 ]
+for f in qcsg.png povray.png diff.png scene.pov index.html; do
+    check "compare writes $f" [ -s "$work/c1/$f" ]
+done
+check "the page holds its images" has "$work/c1/index.html" 'data:image/png;base64,'
+check "the summary counts channels" has "$work/out" '0 of 1296 channels differ'
+check "compare leaves no temporary files" no_temp
+run -- compare tests/pov/other/inside-overlap.scad -o "$work/c2" -W 40 -H 30
+check "compare outside the thresholds exits 1" [ "$rc" = 1 ]
+check "compare says it is outside" has "$work/out" 'OUTSIDE THE THRESHOLDS'
+check "the exporter warns about the camera inside" has "$work/err" 'top-level solids'
+run -- compare tests/pov/other/inside-overlap.scad -o "$work/c3" -W 40 -H 30 \
+    --max-channels 100000 --max-diff 255 --min-psnr 10
+check "compare within loose thresholds exits 0" [ "$rc" = 0 ]
+run -- compare tests/pov/other/inside-overlap.scad -o "$work/c4" -W 40 -H 30 \
+    --max-channels 100000 --max-diff 255 --min-psnr 40
+check "compare below --min-psnr exits 1" [ "$rc" = 1 ]
+
+# --- povray missing from PATH
+mkdir -p "$work/emptybin"
+run PATH="$work/emptybin" -- compare "$s" -o "$work/c5" -W 8 -H 8
+check "missing povray exits 70" [ "$rc" = 70 ]
+check "missing povray is named" has "$work/err" 'povray is not in PATH'
+check "missing povray names the command" has "$work/err" "cannot run 'povray -D"
+check "missing povray leaves no povray.png" [ ! -e "$work/c5/povray.png" ]
+check "missing povray leaves no temporary files" no_temp
+
+# --- povray failing: its own error output is shown
+mkdir -p "$work/fakebin"
+cat >"$work/fakebin/povray" <<'FAKE'
+#!/bin/sh
+echo "Persistence of Vision(tm) Ray Tracer (fake)" >&2
+echo "File 'x.pov' line 3: Parse Error: a fake failure for the test" >&2
+echo "Fatal error in parser: Cannot parse input." >&2
+exit 1
+FAKE
+chmod +x "$work/fakebin/povray"
+run PATH="$work/fakebin:$PATH" -- compare "$s" -o "$work/c6" -W 8 -H 8
+check "failing povray exits 70" [ "$rc" = 70 ]
+check "failing povray's status is reported" has "$work/err" 'povray failed (exit status 1)'
+check "failing povray's error is shown" has "$work/err" 'povray: File '"'"'x.pov'"'"' line 3: Parse Error: a fake failure'
+check "failing povray leaves no temporary files" no_temp
+cat >"$work/fakebin/povray" <<'FAKE'
+#!/bin/sh
+kill -9 $$
+FAKE
+run PATH="$work/fakebin:$PATH" -- compare "$s" -o "$work/c7" -W 8 -H 8
+check "killed povray exits 70" [ "$rc" = 70 ]
+check "killed povray is reported" has "$work/err" 'killed by signal 9'
+check "killed povray leaves no temporary files" no_temp
+
+# --- a POV-Ray warning fails the comparison (the export promises warning-free SDL)
+real_povray=$(command -v povray)
+cat >"$work/fakebin/povray" <<FAKE
+#!/bin/sh
+echo "File 'scene.pov' line 1: Parse Warning: a fake warning for the test" >&2
+exec "$real_povray" "\$@"
+FAKE
+run PATH="$work/fakebin:$PATH" -- compare "$s" -o "$work/c8" -W 8 -H 8
+check "a POV-Ray warning exits 1" [ "$rc" = 1 ]
+check "the warning is shown" has "$work/err" 'povray: File '"'"'scene.pov'"'"' line 1: Parse Warning'
+check "the warning is counted" has "$work/out" '2 POV-Ray warnings'
+
+# --- unwritable outputs and bad options
+run -- pov "$s" -o /etc/passwd/x.pov
+check "unwritable .pov exits 74" [ "$rc" = 74 ]
+check "unwritable .pov is reported" has "$work/err" "cannot write '/etc/passwd/x.pov'"
+run -- compare "$s" -o /etc/passwd/dir -W 8 -H 8
+check "unwritable compare folder exits 74" [ "$rc" = 74 ]
+check "unwritable compare folder is reported" has "$work/err" "cannot create the folder"
+echo x >"$work/keep.pov"
+echo 'sphere(' >"$work/syntax.scad"
+run -- pov "$work/syntax.scad" -o "$work/keep.pov"
+check "a scene error exits 65" [ "$rc" = 65 ]
+check "a scene error keeps the old .pov" [ "$(cat "$work/keep.pov")" = x ]
+run -- pov "$s" -o "$work/x.txt"
+check "a .pov name is required" [ "$rc" = 64 ]
+run -- compare "$s" --max-diff 300
+check "--max-diff out of range exits 64" [ "$rc" = 64 ]
+run -- compare "$s" --min-psnr abc
+check "--min-psnr needs a number" [ "$rc" = 64 ]
+run -- pov "$s" --aa=grid
+check "pov rejects --aa" [ "$rc" = 64 ]
+run -- pov --help
+check "pov --help exits 0" [ "$rc" = 0 ]
+check "pov --help shows its usage" has "$work/out" 'usage: qcsg pov'
+run -- compare --help
+check "compare --help shows its usage" has "$work/out" 'usage: qcsg compare'
+check "no temporary files anywhere" no_temp
+
+echo "pov cli tests: $pass passed, $fail failed"
+[ $fail -eq 0 ]
