@@ -366,7 +366,7 @@ static int put_html(FILE *f, const Job *j, const Measures *m, bool ok)
     fputs("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>qcsg compare: ", f);
     html_text(f, c->source);
     fputs("</title>\n<style>body{font-family:sans-serif;margin:1.5em;background:#fafafa}"
-          "figure{display:inline-block;margin:0 1em 1em 0}"
+          ".row{display:flex;flex-wrap:nowrap}figure{margin:0 1em 1em 0}"
           "img{width:320px;image-rendering:pixelated;border:1px solid #888}"
           "td,th{padding:2px 10px;text-align:left}.ok{color:#070}.bad{color:#b00}"
           "</style></head><body>\n<h2>", f);
@@ -376,6 +376,7 @@ static int put_html(FILE *f, const Job *j, const Measures *m, bool ok)
             ok ? "within the thresholds" : "outside the thresholds");
     const char *names[] = {"qcsg.png", "povray.png", "diff.png"};
     const char *caps[] = {"qcsg", "POV-Ray 3.7", "difference &times;32"};
+    fputs("<div class=\"row\">\n", f);
     for (int k = 0; k < 3; k++) {
         char *p = join(j->dir, names[k]);
         fputs("<figure><img alt=\"", f);
@@ -387,6 +388,7 @@ static int put_html(FILE *f, const Job *j, const Measures *m, bool ok)
             return -1;
         fprintf(f, "\"><figcaption>%s</figcaption></figure>\n", caps[k]);
     }
+    fputs("</div>\n", f);
     fputs("<table>\n<tr><th>measure</th><th>value</th><th>threshold</th></tr>\n", f);
     fprintf(f, "<tr><td>differing channels</td><td>%ld of %ld (%ld pixels)</td>"
             "<td>&le; %d</td></tr>\n", m->channels, 3 * n, m->pixels, c->max_channels);
