@@ -58,7 +58,7 @@ typedef struct Pov {
 
 enum {
     WARN_ALPHA = 1, WARN_POLY_FAN = 2, WARN_NONFINITE = 4, WARN_PAR_FADE = 8,
-    WARN_RESIZE = 16, WARN_ZERO_NORMAL = 32
+    WARN_RESIZE = 16, WARN_ZERO_NORMAL = 32, WARN_POLY_FACE = 64
 };
 
 /* ---- numbers ------------------------------------------------------------------------------ */
@@ -574,20 +574,131 @@ static void cylinder(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     fputs(" }\n", f);
 }
 
-/* mesh2 with inside_vector, so that it is a solid in CSG; faces of more than three points
- * are split into fans from their first point. */
+/* ---- polyhedra ------------------------------------------------------------------------- */
+
+/* Twice the signed area of the 2D triangle a b c. */
+static double area2(const double a[2], const double b[2], const double c[2])
+{
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/* Is q strictly inside triangle a b c of orientation sign s? */
+static bool in_tri(const double a[2], const double b[2], const double c[2], const double q[2],
+                   double s)
+{
+    return s * area2(a, b, q) > 0 && s * area2(b, c, q) > 0 && s * area2(c, a, q) > 0;
+}
+
+/* Splits face ix[0..len) of pts into len-2 triangles (3 indices each into tri), by ear
+ * clipping in the plane its Newell normal is largest across: exact for any simple planar
+ * polygon, convex or not.  uv and live are scratch of len entries.  Returns false when the
+ * polygon has no ear (self-touching or degenerate): the rest is then fanned. */
+static bool triangulate(const double *pts, const uint32_t *ix, uint32_t len, double (*uv)[2],
+                        uint32_t *live, uint32_t *tri)
+{
+    double nn[3] = {0, 0, 0};
+    for (uint32_t i = 0; i < len; i++) {
+        const double *a = pts + 3 * (size_t)ix[i], *b = pts + 3 * (size_t)ix[(i + 1) % len];
+        nn[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        nn[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        nn[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    int drop = fabs(nn[0]) >= fabs(nn[1]) && fabs(nn[0]) >= fabs(nn[2]) ? 0
+               : fabs(nn[1]) >= fabs(nn[2]) ? 1 : 2;
+    double sgn = nn[drop] >= 0 ? 1.0 : -1.0;
+    for (uint32_t i = 0; i < len; i++) {
+        const double *a = pts + 3 * (size_t)ix[i];
+        uv[i][0] = a[(drop + 1) % 3];
+        uv[i][1] = a[(drop + 2) % 3];
+        live[i] = i;
+    }
+    uint32_t m = len, t = 0;
+    bool ok = true;
+    while (m > 3) {
+        uint32_t k = 0;
+        for (; k < m; k++) {
+            uint32_t a = live[(k + m - 1) % m], b = live[k], c = live[(k + 1) % m];
+            if (!(sgn * area2(uv[a], uv[b], uv[c]) > 0))
+                continue;   /* reflex or flat: not an ear */
+            bool ear = true;
+            for (uint32_t q = 0; q < m && ear; q++) {
+                uint32_t v = live[q];
+                if (v != a && v != b && v != c && in_tri(uv[a], uv[b], uv[c], uv[v], sgn))
+                    ear = false;
+            }
+            if (ear)
+                break;
+        }
+        if (k == m) {
+            ok = false;
+            k = 0;   /* no ear: fan the rest from here */
+        }
+        tri[3 * t] = ix[live[(k + m - 1) % m]];
+        tri[3 * t + 1] = ix[live[k]];
+        tri[3 * t + 2] = ix[live[(k + 1) % m]];
+        t++;
+        memmove(live + k, live + k + 1, (m - k - 1) * sizeof *live);
+        m--;
+    }
+    tri[3 * t] = ix[live[0]];
+    tri[3 * t + 1] = ix[live[1]];
+    tri[3 * t + 2] = ix[live[2]];
+    return ok;
+}
+
+/* The faces of n as triangles (3 indices each, heap through p->mem); NULL when out of
+ * memory.  *count is the number of triangles.  Faces with fewer than three points or an
+ * index past the points are left out. */
+static uint32_t *triangles(Pov *p, const CsgNode *n, size_t *count, size_t *cap)
+{
+    size_t total = 0, maxlen = 0;
+    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
+        size_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
+        total += len >= 3 ? len - 2 : 0;
+        maxlen = len > maxlen ? len : maxlen;
+    }
+    *cap = 3 * total;
+    uint32_t *tri = csg_mem_realloc(p->mem, NULL, 0, (*cap ? *cap : 1) * sizeof *tri);
+    double (*uv)[2] = csg_mem_realloc(p->mem, NULL, 0, (maxlen + 1) * sizeof *uv);
+    uint32_t *live = csg_mem_realloc(p->mem, NULL, 0, (maxlen + 1) * sizeof *live);
+    *count = 0;
+    for (size_t k = 0; tri && uv && live && k < n->u.poly.nfaces; k++) {
+        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[k];
+        uint32_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
+        bool valid = len >= 3;
+        for (uint32_t j = 0; valid && j < len; j++)
+            valid = ix[j] < n->u.poly.npoints;
+        if (!valid) {
+            warn_once(p, WARN_POLY_FACE, "a face with fewer than three points or an index "
+                      "past the points is left out", "polyhedron()", n->line);
+            continue;
+        }
+        if (!triangulate(n->u.poly.points, ix, len, uv, live, tri + 3 * *count))
+            warn_once(p, WARN_POLY_FAN, "a face that is not a simple planar polygon is split "
+                      "into a triangle fan", "polyhedron()", n->line);
+        *count += len - 2;
+    }
+    if (!tri || !uv || !live) {
+        csg_mem_free(p->mem, tri, (*cap ? *cap : 1) * sizeof *tri);
+        tri = NULL;
+        p->oom = true;
+    }
+    csg_mem_free(p->mem, uv, (maxlen + 1) * sizeof *uv);
+    csg_mem_free(p->mem, live, (maxlen + 1) * sizeof *live);
+    return tri;
+}
+
+/* mesh2 with inside_vector, so that it is a solid in CSG. */
 static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
     FILE *f = p->out;
-    size_t ntri = 0;
-    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
-        uint32_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
-        if (len >= 3)
-            ntri += len - 2;
-        if (len > 3)
-            warn_once(p, WARN_POLY_FAN, "faces of more than three points are split into "
-                      "triangle fans from their first point (exact for convex faces)",
-                      "polyhedron()", n->line);
+    size_t ntri, cap;
+    uint32_t *tri = triangles(p, n, &ntri, &cap);
+    if (!tri)
+        return;
+    if (ntri == 0) {
+        csg_mem_free(p->mem, tri, (cap ? cap : 1) * sizeof *tri);
+        return;
     }
     indent(f, depth);
     fprintf(f, "mesh2 {\n");
@@ -602,17 +713,13 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     fputs(" }\n", f);
     indent(f, depth + 1);
     fprintf(f, "face_indices { %zu", ntri);
-    size_t t = 0;
-    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
-        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[k];
-        uint32_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
-        for (uint32_t j = 1; j + 1 < len; j++, t++) {
-            fputs(t % 6 ? ", " : ",\n", f);
-            if (t % 6 == 0)
-                indent(f, depth + 2);
-            fprintf(f, "<%u, %u, %u>", ix[0], ix[j], ix[j + 1]);
-        }
+    for (size_t t = 0; t < ntri; t++) {
+        fputs(t % 6 ? ", " : ",\n", f);
+        if (t % 6 == 0)
+            indent(f, depth + 2);
+        fprintf(f, "<%u, %u, %u>", tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]);
     }
+    csg_mem_free(p->mem, tri, (cap ? cap : 1) * sizeof *tri);
     fputs(" }\n", f);
     indent(f, depth + 1);
     fputs("inside_vector <0, 0, 1>", f);

@@ -48,7 +48,7 @@ run -- pov tests/pov/other/polyhedron.scad -o "$work/poly.pov" -W 64 -H 48
 check "pov polyhedron exits 0" [ "$rc" = 0 ]
 check "pov polyhedron writes mesh2" has "$work/poly.pov" 'mesh2 {'
 check "pov polyhedron has inside_vector" has "$work/poly.pov" 'inside_vector <0, 0, 1>'
-check "pov polyhedron warns about fans" has "$work/err" 'triangle fans'
+check "pov polyhedron: simple faces need no warning" [ ! -s "$work/err" ]
 povray -D -GR -GS +FN +W64 +H48 -A +I"$work/poly.pov" +O"$work/poly.png" >/dev/null \
     2>"$work/err"
 check "povray renders the mesh2 export" [ $? = 0 -a -s "$work/poly.png" ]

@@ -251,7 +251,7 @@ Test(pov, mask_is_flat_white_on_black_without_lights)
     free(o.sdl);
 }
 
-Test(pov, polygon_faces_are_fanned_with_a_warning)
+Test(pov, polygon_faces_are_split_into_triangles)
 {
     Out o = {0};
     export_script("light(position=[0,0,9]); polyhedron(points=[[0,0,0],[1,0,0],[1,1,0],[0,1,0],"
@@ -259,10 +259,40 @@ Test(pov, polygon_faces_are_fanned_with_a_warning)
                   false, &o);
     HAS(o, "mesh2 {");
     HAS(o, "face_indices { 6,");
-    HAS(o, "<0, 1, 2>, <0, 2, 3>");
     HAS(o, "inside_vector <0, 0, 1>");
-    cr_assert_eq(o.warnings, 1);
-    cr_assert(strstr(o.last_warning, "triangle fans"), "%s", o.last_warning);
+    cr_assert_eq(o.warnings, 0, "%s", o.last_warning);
+    free(o.sdl);
+}
+
+/* The area of the triangles of the export's first mesh, in the z = 0 plane. */
+static double mesh_area(const char *sdl, const double (*pts)[2])
+{
+    const char *p = strstr(sdl, "face_indices {");
+    cr_assert(p);
+    int n;
+    cr_assert_eq(sscanf(p, "face_indices { %d", &n), 1);
+    double total = 0;
+    for (int t = 0; t < n; t++) {
+        p = strchr(p + 1, '<');
+        unsigned a, b, c;
+        cr_assert_eq(sscanf(p, "<%u, %u, %u>", &a, &b, &c), 3);
+        double ar = (pts[b][0] - pts[a][0]) * (pts[c][1] - pts[a][1]) -
+                    (pts[b][1] - pts[a][1]) * (pts[c][0] - pts[a][0]);
+        total += fabs(ar) / 2;
+    }
+    return total;
+}
+
+Test(pov, non_convex_faces_are_ear_clipped_not_fanned)
+{
+    /* an L of area 3 whose first point sees the notch: a fan from it would overlap */
+    static const double pts[6][2] = {{2, 1}, {1, 1}, {1, 2}, {0, 2}, {0, 0}, {2, 0}};
+    Out o = {0};
+    export_script("light(position=[0,0,9]); polyhedron(points=[[2,1,0],[1,1,0],[1,2,0],[0,2,0],"
+                  "[0,0,0],[2,0,0]], faces=[[0,1,2,3,4,5]]);", 32, 32, false, &o);
+    HAS(o, "face_indices { 4,");
+    cr_assert_float_eq(mesh_area(o.sdl, pts), 3.0, 1e-12, "%s", o.sdl);
+    cr_assert_eq(o.warnings, 0, "%s", o.last_warning);
     free(o.sdl);
 }
 
