@@ -35,7 +35,7 @@ typedef struct Job {
     const CliCompare *c;
     RenderDiag *d;
     char *dir;
-    char *tmp[6];           /* temporary files to remove at the end */
+    char *tmp[16];          /* temporary files to remove at the end */
     int ntmp;
     int width, height;
     const CsgWorld *world;  /* for the exporter's camera-inside warning */
