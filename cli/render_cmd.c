@@ -98,6 +98,7 @@ typedef struct Cmd {
     const char *where;  /* what render messages are about: "qcsg", then the script */
     int mode;           /* MODE_*: render, pov or compare */
     CliCompare cmp;     /* compare's thresholds */
+    bool cmp_given;     /* a threshold option was given */
 } Cmd;
 
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -286,6 +287,25 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, boo
     return NULL;
 }
 
+/* compare's thresholds: --max-channels, --max-silhouette, --max-diff, --min-psnr. */
+static bool threshold(const char *name, const char *v, Cmd *c)
+{
+    if (!strcmp(name, "--max-channels"))
+        return parse_int(name, v, 0, INT32_MAX, &c->cmp.max_channels);
+    if (!strcmp(name, "--max-silhouette"))
+        return parse_int(name, v, 0, INT32_MAX, &c->cmp.max_silhouette);
+    if (!strcmp(name, "--max-diff"))
+        return parse_int(name, v, 0, 255, &c->cmp.max_diff);
+    char *end;
+    double x = strtod(v, &end);
+    if (end == v || *end || !(x >= 0)) {
+        usage_error("--min-psnr needs a number of dB >= 0 (inf allowed), got '%s'", v);
+        return false;
+    }
+    c->cmp.min_psnr = x;
+    return true;
+}
+
 /* One option with a value; returns 1 if it was one (and handled), 0 if not, -1 on error. */
 static int valued(const char *name, const char *v, Cmd *c)
 {
@@ -317,20 +337,10 @@ static int valued(const char *name, const char *v, Cmd *c)
         return parse_int(name, v, 0, MAX_THREADS, &c->ro.threads) ? 1 : -1;
     else if (!strcmp(name, "--max-trace-level"))
         return parse_int(name, v, 1, 256, &c->ro.max_trace_level) ? 1 : -1;
-    else if (!strcmp(name, "--max-channels") || !strcmp(name, "--max-silhouette")) {
-        if (!parse_int(name, v, 0, INT32_MAX, &n))
-            return -1;
-        *(name[6] == 'c' ? &c->cmp.max_channels : &c->cmp.max_silhouette) = n;
-    } else if (!strcmp(name, "--max-diff"))
-        return parse_int(name, v, 0, 255, &c->cmp.max_diff) ? 1 : -1;
-    else if (!strcmp(name, "--min-psnr")) {
-        char *end;
-        double x = strtod(v, &end);
-        if (end == v || *end || !(x >= 0) || isnan(x)) {
-            usage_error("--min-psnr needs a number of dB >= 0 (inf allowed), got '%s'", v);
-            return -1;
-        }
-        c->cmp.min_psnr = x;
+    else if (!strcmp(name, "--max-channels") || !strcmp(name, "--max-silhouette") ||
+             !strcmp(name, "--max-diff") || !strcmp(name, "--min-psnr")) {
+        c->cmp_given = true;
+        return threshold(name, v, c) ? 1 : -1;
     } else if (!strcmp(name, "--max-memory")) {
         if (!parse_int(name, v, 1, 1 << 30, &n))
             return -1;
@@ -387,6 +397,9 @@ static int parse_args(int argc, char **argv, Cmd *c)
     bool extra = c->depth || c->normals || c->ids || c->ro.aa != RENDER_AA_OFF;
     if (c->mode != MODE_RENDER && extra)
         return usage_error("--depth, --normals, --ids and --aa are options of 'qcsg render'");
+    if (c->mode != MODE_COMPARE && c->cmp_given)
+        return usage_error("--max-channels, --max-diff, --min-psnr and --max-silhouette are "
+                           "options of 'qcsg compare'");
     if (c->mode == MODE_POV && c->out && strcmp(c->out, "-") && !cli_ends_with(c->out, ".pov"))
         return usage_error("the POV-Ray scene '%s' must end in .pov", c->out);
     if (c->mode == MODE_RENDER && !c->out)

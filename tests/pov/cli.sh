@@ -154,6 +154,9 @@ run -- compare "$s" --min-psnr abc
 check "--min-psnr needs a number" [ "$rc" = 64 ]
 run -- pov "$s" --aa=grid
 check "pov rejects --aa" [ "$rc" = 64 ]
+run -- pov "$s" --max-diff 3
+check "pov rejects compare's thresholds" [ "$rc" = 64 ]
+check "the threshold error names compare" has "$work/err" "options of 'qcsg compare'"
 run -- pov --help
 check "pov --help exits 0" [ "$rc" = 0 ]
 check "pov --help shows its usage" has "$work/out" 'usage: qcsg pov'
