@@ -41,7 +41,7 @@ CLI_OBJ := $(call obj,$(cli_SRC))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
 
 .PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs \
-        test-render examples test-examples
+        test-render test-pov examples test-examples
 all: $(BUILD)/qcsg
 
 $(BUILD)/csg/%.o: csg/%.c
@@ -111,7 +111,13 @@ docs/gallery/%.png: examples/%.scad $(BUILD)/qcsg
 	@mkdir -p $(@D)
 	$(BUILD)/qcsg render -q $< -o $@ $(GALLERY_OPTS)
 
-test: depcheck all test-unit test-scripts test-docs test-render test-examples
+# The POV-Ray reference suite: qcsg compare on every tests/pov/*.scad and tests/render/*.scad
+# against the real POV-Ray (bit-identical images), then pov/compare's own cases and bad input.
+test-pov: $(BUILD)/qcsg
+	@QCSG=$(BUILD)/qcsg tests/pov/run.sh
+	@QCSG=$(BUILD)/qcsg tests/pov/cli.sh
+
+test: depcheck all test-unit test-scripts test-docs test-render test-pov test-examples
 
 check:
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \
