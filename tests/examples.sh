@@ -27,10 +27,10 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# Comparison with POV-Ray (issue 7 asks for it) needs `qcsg compare`, which is being written
-# on another branch.  Until it is merged this runner does not compare, and says so in its
-# summary.  AFTER THE MERGE, turn it on here (the one line to change):
-compare=off
+# Each example is also rendered by POV-Ray from `qcsg pov`'s export and must match qcsg's
+# image bit for bit (`qcsg compare`'s default thresholds); compare=off skips that step, and
+# the summary then says so.
+compare=on
 
 pass=0
 fail=0
