@@ -1,6 +1,7 @@
 /* bvh.c - bounding volume hierarchies over the kids of large unions (the scene's top level,
- * loops of thousands of solids), built top-down with the surface-area heuristic over binned
- * centroids.  Unbounded kids stay out of the tree and are tested on every ray. */
+ * loops of thousands of solids) and over the triangles of meshes, built top-down with the
+ * surface-area heuristic over binned centroids.  Unbounded kids stay out of the tree and are
+ * tested on every ray. */
 #include "kernel.h"
 
 #include <math.h>
@@ -26,6 +27,8 @@ typedef struct Builder {
     Item *items;
     BvhNode *nodes;
     uint32_t nnodes;
+    double cost_item;   /* SAH cost of testing one item, relative to a box test */
+    uint32_t leaf_max;  /* a node with at most this many items may be a leaf */
 } Builder;
 
 /* Finds the best binned split of items[lo..hi); returns false if a leaf is cheaper. */
@@ -38,7 +41,7 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox 
             if (b->items[i].c[k] < cb.lo[k]) cb.lo[k] = b->items[i].c[k];
             if (b->items[i].c[k] > cb.hi[k]) cb.hi[k] = b->items[i].c[k];
         }
-    double best = COST_KID * (hi - lo);  /* the cost of a leaf, relative to the parent area */
+    double best = b->cost_item * (hi - lo);  /* the cost of a leaf, relative to the parent area */
     bool found = false;
     double parea = area(box);
     for (int axis = 0; axis < 3; axis++) {
@@ -62,7 +65,7 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox 
             for (int k = split; k < BINS; k++) { box_extend(&r, &bb[k]); nr += cnt[k]; }
             if (!nl || !nr)
                 continue;
-            double cost = 2 * COST_BOX + COST_KID * (area(&l) * nl + area(&r) * nr) /
+            double cost = 2 * COST_BOX + b->cost_item * (area(&l) * nl + area(&r) * nr) /
                                              (parea > 0 ? parea : 1.0);
             if (cost < best) {
                 best = cost;
@@ -86,10 +89,10 @@ static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int 
         box_extend(&n->box, &b->items[i].box);
     int axis = 0;
     double pos = 0;
-    if (hi - lo > LEAF_MAX && depth >= SAH_DEPTH) {
+    if (hi - lo > b->leaf_max && depth >= SAH_DEPTH) {
         axis = -1;
-    } else if (hi - lo <= LEAF_MAX || !best_split(b, lo, hi, &n->box, &axis, &pos)) {
-        if (hi - lo > LEAF_MAX) {  /* no useful split (all centroids equal): halve anyway */
+    } else if (hi - lo <= b->leaf_max || !best_split(b, lo, hi, &n->box, &axis, &pos)) {
+        if (hi - lo > b->leaf_max) {  /* no useful split (all centroids equal): halve anyway */
             axis = -1;
         } else {
             n->first = lo;
@@ -116,39 +119,57 @@ static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int 
     build_node(b, left + 1, mid, hi, depth + 1);
 }
 
-Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n)
+Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, double cost_item,
+                  uint32_t leaf_max)
 {
     Bvh *bvh = csg_arena_alloc(a, sizeof *bvh);
-    Item *items = csg_arena_alloc(a, (n ? n : 1) * sizeof *items);
+    size_t isz = (n ? n : 1) * sizeof(Item);
+    Item *items = csg_mem_realloc(a->mem, NULL, 0, isz);
     uint32_t *loose = csg_arena_alloc(a, (n ? n : 1) * sizeof *loose);
-    if (!bvh || !items || !loose)
+    if (!bvh || !items || !loose) {
+        csg_mem_free(a->mem, items, isz);
         return NULL;
+    }
     uint32_t m = 0;
     for (uint32_t i = 0; i < n; i++) {
-        const CsgBox *bx = boxes[i];
+        CsgBox bx;
+        box_of(ctx, i, &bx);
         bool finite = true;
         for (int k = 0; k < 3; k++)
-            finite &= isfinite(bx->lo[k]) && isfinite(bx->hi[k]);
+            finite &= isfinite(bx.lo[k]) && isfinite(bx.hi[k]);
         if (!finite) {
             loose[bvh->nloose++] = i;
             continue;
         }
-        items[m].box = *bx;
+        items[m].box = bx;
         for (int k = 0; k < 3; k++)
-            items[m].c[k] = (bx->lo[k] + bx->hi[k]) / 2;
+            items[m].c[k] = (bx.lo[k] + bx.hi[k]) / 2;
         items[m++].kid = i;
     }
     bvh->loose = loose;
     bvh->nodes = csg_arena_alloc(a, (2 * (size_t)m + 1) * sizeof *bvh->nodes);
     bvh->items = csg_arena_alloc(a, (m ? m : 1) * sizeof *bvh->items);
-    if (!bvh->nodes || !bvh->items)
+    if (!bvh->nodes || !bvh->items) {
+        csg_mem_free(a->mem, items, isz);
         return NULL;
+    }
     if (m) {
-        Builder b = {items, bvh->nodes, 1};
+        Builder b = {items, bvh->nodes, 1, cost_item, leaf_max};
         build_node(&b, 0, 0, m, 0);
         bvh->nnodes = b.nnodes;
         for (uint32_t i = 0; i < m; i++)
             bvh->items[i] = items[i].kid;
     }
+    csg_mem_free(a->mem, items, isz);
     return bvh;
+}
+
+static void box_at(const void *ctx, uint32_t i, CsgBox *out)
+{
+    *out = *((const CsgBox *const *)ctx)[i];
+}
+
+Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n)
+{
+    return bvh_build_fn(a, n, box_at, boxes, COST_KID, LEAF_MAX);
 }

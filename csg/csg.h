@@ -98,6 +98,29 @@ typedef struct CsgMaterial {
     bool is_color;       /* written as color() (true) or material() (false) */
 } CsgMaterial;
 
+/* Where an imported mesh came from, as OpenSCAD writes import() in its tree. */
+typedef struct CsgImport {
+    const char *file;      /* as written in the script */
+    const char *layer;
+    double origin[2], scale;  /* kept for the dump; STL and OFF ignore them, as OpenSCAD does */
+    CsgFrag frag;
+    int64_t timestamp;     /* the file's modification time (s since 1970), 0 if unreadable */
+} CsgImport;
+
+/* What csg_mesh_check finds in a polyhedron's faces.  ORDER CsgTopology: keep the text table
+ * csg_topology_text in mesh.c in this order. */
+typedef enum CsgTopology {
+    CSG_TOPO_UNKNOWN,      /* not checked yet: the kernel checks it */
+    CSG_TOPO_CLOSED,       /* every edge in exactly two faces, traversed once each way */
+    CSG_TOPO_OPEN,         /* an edge belongs to one face only */
+    CSG_TOPO_NONMANIFOLD,  /* an edge belongs to more than two faces */
+    CSG_TOPO_MISWOUND,     /* two faces traverse an edge the same way */
+    CSG_TOPO_EMPTY         /* no face with three distinct points */
+} CsgTopology;
+
+/* Point-in-polygon rules of polygon3d. */
+enum { CSG_RULE_EVENODD, CSG_RULE_NONZERO };
+
 typedef struct CsgNode CsgNode;
 struct CsgNode {
     CsgKind kind;
@@ -120,6 +143,14 @@ struct CsgNode {
             const uint32_t *face_start; /* nfaces+1 offsets into indices */
             size_t nfaces;
             double convexity;
+            /* qcsg's mesh extensions (docs/language.md 19.14); zero for plain OpenSCAD */
+            const CsgImport *import;  /* import(): where the mesh came from, else NULL */
+            const double *normals;    /* 3 per point for smooth shading, or NULL */
+            double crease;            /* degrees; > 0: smooth normals within this angle */
+            bool polygon;             /* polygon3d(): one planar polygon, faces are its paths */
+            uint8_t rule;             /* CSG_RULE_* of a polygon */
+            uint8_t topology;         /* CsgTopology, as found by lang (or UNKNOWN) */
+            uint32_t bad_edge[2];     /* the first bad edge's point indices, if not CLOSED */
         } poly;
         struct { double r[3]; } ellipsoid;
         struct { double r, h; bool bounded; } paraboloid;
@@ -189,6 +220,7 @@ typedef struct CsgEnd {
     const CsgPrim *prim;
     uint8_t surface;       /* 0: the quadric; 1..: the primitive's planes */
     uint8_t flip;
+    uint32_t tri;          /* a mesh's triangle (meshes only) */
 } CsgEnd;
 
 /* The part of the ray inside a solid from in.t to out.t (in.t < out.t). */
@@ -213,11 +245,15 @@ typedef struct CsgStats {
 /* A scene compiled for ray queries: transforms folded into world-space primitives. */
 typedef struct CsgWorld CsgWorld;
 
-/* Compiles the solids of a scene.  Returns NULL when out of memory, and sets *err (static
- * text) for a construct the kernel cannot represent yet.  The world keeps pointers into the
+/* Compiles the solids of a scene.  Returns NULL when out of memory, and sets *err for a
+ * construct the kernel cannot represent (static text, or text in the world valid until
+ * csg_world_free: an open mesh used as a solid names its first bad edge).  The world keeps pointers into the
  * scene (materials), which must outlive it. */
 CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err);
 void csg_world_free(CsgWorld *w);
+/* The first of the world's warnings (a mesh that is not closed, drawn as a surface), text in
+ * the world, or NULL when there is none; *count gets how many there are. */
+const char *csg_world_warning(const CsgWorld *w, size_t *count);
 /* The world's bounds (infinite where an unbounded solid is not clipped). */
 CsgBox csg_world_bounds(const CsgWorld *w);
 
@@ -252,6 +288,14 @@ bool csg_end_visible(const CsgEnd *e);
  * box drawn with `seed`, with its standard error in *err (0 when exact).  Returns NaN for an
  * unbounded world. */
 double csg_world_volume(const CsgWorld *w, uint64_t samples, uint64_t seed, double *err);
+
+/* Checks that the faces of a CSG_POLYHEDRON node close a solid: every edge in exactly two
+ * faces, traversed once in each direction.  Returns the finding (CSG_TOPO_CLOSED when all is
+ * well) with the first bad edge, in face order, in edge[0] -> edge[1] (point indices); -1
+ * when out of memory.  Heap scratch is charged to mem. */
+int csg_mesh_check(const CsgNode *n, CsgMem *mem, uint32_t edge[2]);
+/* A phrase for a finding ("belongs to one face only"): static storage. */
+const char *csg_topology_text(int topology);
 
 /* Roots of a t^2 + 2 b t + c = 0 (note the half b) without cancellation, ascending.
  * Returns how many (0, 1 or 2); a linear equation gives one root. */

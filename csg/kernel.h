@@ -33,9 +33,10 @@ struct CsgPrim {
     CsgBox box;
     double volume;                     /* exact, world units^3; NaN if unbounded */
     uint32_t id;                       /* index in the world, for object-id images */
+    const struct Mesh *mesh;           /* a mesh (mesh.h; no quadric, no planes), or NULL */
 };
 
-typedef enum { WN_UNION, WN_INTERSECTION, WN_DIFFERENCE, WN_PRIM } WNodeKind;
+typedef enum { WN_UNION, WN_INTERSECTION, WN_DIFFERENCE, WN_PRIM, WN_MESH } WNodeKind;
 
 /* A bounding volume hierarchy over the kids of a large union: nodes[0] is the root; a node
  * with count > 0 is a leaf holding items[first .. first+count), otherwise its children are
@@ -57,7 +58,7 @@ struct WNode {
     WNodeKind kind;
     uint32_t count;
     WNode **kids;                      /* operations */
-    const CsgPrim *prim;               /* WN_PRIM */
+    const CsgPrim *prim;               /* WN_PRIM, WN_MESH (prim->mesh) */
     const Bvh *bvh;                    /* WN_UNION with many kids, else NULL */
     CsgBox box;
 };
@@ -69,12 +70,22 @@ enum { BVH_MIN_KIDS = 8 };  /* unions with fewer kids are scanned in order */
 /* Builds a BVH over n boxes with the surface-area heuristic, in arena a; NULL when out of
  * memory. */
 Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n);
+/* The same over n items whose boxes box_of gives, with SAH costs relative to one box test
+ * (cost_item: testing one item) and leaves of at most leaf_max items.  Temporary storage is
+ * charged to a->mem and freed before returning. */
+typedef void (*BvhBoxFn)(const void *ctx, uint32_t i, CsgBox *out);
+Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, double cost_item,
+                  uint32_t leaf_max);
 
 struct CsgWorld {
     CsgArena arena;
     WNode *root;                       /* a union of the scene's top-level solids, or NULL */
     size_t nprims, capprims;
     CsgPrim **prims;
+    struct MeshSurface *surfaces;      /* open meshes and polygons, drawn apart (mesh.h) */
+    char msg[256];                     /* an error built at run time (mesh.c) */
+    char warning[256];                 /* the first warning (mesh.c), if nwarnings */
+    size_t nwarnings;
 };
 
 /* ---- prim.c ------------------------------------------------------------------------------ */

@@ -2,6 +2,7 @@
  * world space, its closed-form ray intervals, its inside test, normals and bounds.
  * The transform is folded in once (Q' = M^-T Q M^-1, h' = M^-T h): rays are never moved. */
 #include "kernel.h"
+#include "mesh.h"
 
 #include <math.h>
 #include <string.h>
@@ -171,6 +172,7 @@ static bool local_quadric(const double *q, Local *l)
 
 static bool local_of(const CsgNode *n, Local *l, const char **err)
 {
+    (void)err;  /* every kind here compiles; polyhedra go through mesh.c */
     memset(l, 0, sizeof *l);
     l->volume = (double)NAN;
     for (int i = 0; i < 3; i++) {
@@ -193,9 +195,6 @@ static bool local_of(const CsgNode *n, Local *l, const char **err)
         return true;
     }
     case CSG_QUADRIC: return local_quadric(n->u.quadric.coef, l);
-    case CSG_POLYHEDRON:
-        *err = "polyhedron() cannot be ray-traced yet (meshes come with issue 6)";
-        return false;
     default:
         return false;
     }
@@ -485,6 +484,10 @@ void csg_end_normal(const CsgEnd *e, const double x[3], double n[3])
     if (!p) {
         n[0] = n[1] = 0;
         n[2] = 1;
+        return;
+    }
+    if (p->mesh) {
+        mesh_end_normal(e, x, n);
         return;
     }
     if (e->surface == 0) {

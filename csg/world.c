@@ -2,6 +2,7 @@
  * world-space primitives, bounds propagated, resize resolved), then the ray-interval CSG
  * evaluation with box pruning and early outs, the point-inside query and the first hit. */
 #include "kernel.h"
+#include "mesh.h"
 
 #include <math.h>
 #include <string.h>
@@ -108,7 +109,10 @@ static const CsgMaterial *merge_material(Build *b, const CsgMaterial *outer,
 static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
 {
     CsgPrim tmp;
-    if (!prim_from_node(n, m, &tmp, &b->err))
+    int ok = n->kind == CSG_POLYHEDRON ? mesh_prim_from_node(b->w, n, m, &tmp, &b->err)
+                                       : prim_from_node(n, m, &tmp, &b->err);
+    b->oom |= ok < 0;
+    if (ok <= 0)
         return NULL;
     CsgPrim *p = balloc(b, sizeof *p);
     WNode *w = balloc(b, sizeof *w);
@@ -130,7 +134,7 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
     }
     p->id = (uint32_t)wd->nprims;
     wd->prims[wd->nprims++] = p;
-    w->kind = WN_PRIM;
+    w->kind = p->mesh ? WN_MESH : WN_PRIM;
     w->prim = p;
     w->box = p->box;
     return w;
@@ -228,6 +232,8 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
     if (roots && k)
         w->root = k == 1 ? roots[0] : op_node(&b, WN_UNION, roots, k);
     csg_mem_free(mem, roots, (s->count ? s->count : 1) * sizeof *roots);
+    if (!b.oom && mesh_world_finish(w, &b.err))
+        b.oom = true;
     if (!roots || b.oom) {
         csg_world_free(w);
         return NULL;
@@ -393,6 +399,8 @@ static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScrat
         s->top += out->count;
         return 0;
     }
+    if (n->kind == WN_MESH)
+        return mesh_spans(n->prim, r, s, st, &out->count);
     st->csg_evals++;
     if (n->bvh)
         return eval_bvh(n, r, s, st, out);
@@ -454,6 +462,8 @@ static bool inside(const WNode *n, const double p[3])
     switch (n->kind) {
     case WN_PRIM:
         return prim_inside(n->prim, p);
+    case WN_MESH:
+        return mesh_inside(n->prim->mesh, p);
     case WN_UNION:
         for (uint32_t i = 0; i < n->count; i++)
             if (inside(n->kids[i], p))
@@ -580,8 +590,8 @@ static bool first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch
     return best != NULL;
 }
 
-bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
-                         CsgStats *st, CsgEnd *hit)
+static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
+                             CsgStats *st, CsgEnd *hit)
 {
     CsgStats dummy;
     if (!st)
@@ -600,6 +610,16 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     if (e)
         *hit = *e;
     return e != NULL;
+}
+
+/* The solids' first hit, then a nearer one on a surface (an open mesh, a polygon). */
+bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
+{
+    CsgStats dummy;
+    bool got = solids_first_hit(w, r, tmin, s, st ? st : &dummy, hit);
+    return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st ? st : &dummy, hit)
+           || got;
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the
@@ -641,6 +661,8 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, doubl
     if (!st)
         st = &dummy;
     st->rays++;
+    if (mesh_surfaces_occluded(w, ray, tmin, tmax, st))
+        return true;
     const WNode *n = w->root;
     if (!n)
         return false;

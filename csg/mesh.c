@@ -1,0 +1,649 @@
+/* mesh.c - polyhedra, imported meshes and polygons compiled into world space (mesh.h): the
+ * topology check (closed, consistently wound), faces triangulated by ear clipping, corners
+ * moved to world space, smooth corner normals (given, or averaged within a crease angle),
+ * the triangles' SAH BVH (bvh.c), and the surfaces' place in the world.  meshray.c answers
+ * the ray queries. */
+#include "mesh.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* ---- topology ---------------------------------------------------------------------------- */
+
+/* ORDER CsgTopology */
+static const char *const topo_text[] = {
+    "was not checked", "is closed", "belongs to one face only", "belongs to more than two faces",
+    "is traversed the same way by two faces", "has no face with three distinct points",
+};
+
+const char *csg_topology_text(int topology)
+{
+    return topology >= 0 && topology <= CSG_TOPO_EMPTY ? topo_text[topology] : "?";
+}
+
+/* Directed edges a -> b counted in an open-addressing table (keys a << 32 | b, +1). */
+typedef struct EdgeSet {
+    CsgMem *mem;
+    uint64_t *keys;
+    uint32_t *counts;
+    size_t cap;
+} EdgeSet;
+
+static size_t edge_slot(const EdgeSet *e, uint64_t key)
+{
+    uint64_t h = key * 0x9E3779B97F4A7C15ull;
+    size_t i = (size_t)(h >> 17) & (e->cap - 1);
+    while (e->keys[i] && e->keys[i] != key)
+        i = (i + 1) & (e->cap - 1);
+    return i;
+}
+
+static uint64_t edge_key(uint32_t a, uint32_t b)
+{
+    return ((uint64_t)a << 32 | b) + 1;  /* + 1: 0 marks an empty slot */
+}
+
+static uint32_t edge_count(const EdgeSet *e, uint32_t a, uint32_t b)
+{
+    size_t i = edge_slot(e, edge_key(a, b));
+    return e->keys[i] ? e->counts[i] : 0;
+}
+
+/* The k-th point of face f with consecutive repeats (and a closing repeat) skipped: the
+ * face's distinct corners go to out (at most cap), their number is returned. */
+static uint32_t face_corners(const CsgNode *n, size_t f, uint32_t *out, uint32_t cap)
+{
+    uint32_t a = n->u.poly.face_start[f], e = n->u.poly.face_start[f + 1], k = 0;
+    for (uint32_t i = a; i < e && k < cap; i++) {
+        uint32_t v = n->u.poly.indices[i];
+        if (k == 0 || out[k - 1] != v)
+            out[k++] = v;
+    }
+    while (k > 1 && out[k - 1] == out[0])
+        k--;
+    return k;
+}
+
+/* Calls fn on each directed edge of each face with three or more distinct corners, in face
+ * order; stops at a non-zero return. */
+typedef int (*EdgeFn)(void *ctx, uint32_t a, uint32_t b);
+static int each_edge(const CsgNode *n, uint32_t *buf, uint32_t cap, EdgeFn fn, void *ctx)
+{
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
+        uint32_t k = face_corners(n, f, buf, cap);
+        if (k < 3)
+            continue;
+        for (uint32_t i = 0; i < k; i++) {
+            int rc = fn(ctx, buf[i], buf[(i + 1) % k]);
+            if (rc)
+                return rc;
+        }
+    }
+    return 0;
+}
+
+static int add_edge(void *ctx, uint32_t a, uint32_t b)
+{
+    EdgeSet *e = ctx;
+    size_t i = edge_slot(e, edge_key(a, b));
+    e->keys[i] = edge_key(a, b);
+    e->counts[i]++;
+    return 0;
+}
+
+typedef struct Verdict { const EdgeSet *set; int topo; uint32_t a, b; } Verdict;
+
+static int judge_edge(void *ctx, uint32_t a, uint32_t b)
+{
+    Verdict *v = ctx;
+    uint32_t ab = edge_count(v->set, a, b), ba = edge_count(v->set, b, a);
+    if (ab == 1 && ba == 1)
+        return 0;
+    v->topo = ab + ba > 2 ? CSG_TOPO_NONMANIFOLD : ba == 0 && ab == 1 ? CSG_TOPO_OPEN
+                                                                       : CSG_TOPO_MISWOUND;
+    v->a = a;
+    v->b = b;
+    return 1;
+}
+
+static uint32_t max_face(const CsgNode *n)
+{
+    uint32_t mx = 3;
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
+        uint32_t k = n->u.poly.face_start[f + 1] - n->u.poly.face_start[f];
+        if (k > mx)
+            mx = k;
+    }
+    return mx;
+}
+
+int csg_mesh_check(const CsgNode *n, CsgMem *mem, uint32_t edge[2])
+{
+    size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
+    EdgeSet e = {mem, NULL, NULL, 16};
+    while (e.cap < 2 * nidx + 16)
+        e.cap *= 2;
+    uint32_t cap = max_face(n);
+    e.keys = csg_mem_realloc(mem, NULL, 0, e.cap * sizeof *e.keys);
+    e.counts = csg_mem_realloc(mem, NULL, 0, e.cap * sizeof *e.counts);
+    uint32_t *buf = csg_mem_realloc(mem, NULL, 0, cap * sizeof *buf);
+    int rc = -1;
+    if (e.keys && e.counts && buf) {
+        memset(e.keys, 0, e.cap * sizeof *e.keys);
+        memset(e.counts, 0, e.cap * sizeof *e.counts);
+        each_edge(n, buf, cap, add_edge, &e);
+        Verdict v = {&e, CSG_TOPO_CLOSED, 0, 0};
+        each_edge(n, buf, cap, judge_edge, &v);
+        bool any = false;
+        for (size_t i = 0; i < e.cap && !any; i++)
+            any = e.keys[i] != 0;
+        rc = any ? v.topo : CSG_TOPO_EMPTY;
+        edge[0] = v.a;
+        edge[1] = v.b;
+    }
+    csg_mem_free(mem, e.keys, e.cap * sizeof *e.keys);
+    csg_mem_free(mem, e.counts, e.cap * sizeof *e.counts);
+    csg_mem_free(mem, buf, cap * sizeof *buf);
+    return rc;
+}
+
+/* ---- triangulation ----------------------------------------------------------------------- */
+
+/* The triangles being built: corner point indices, counter-clockwise seen from outside. */
+typedef struct Tris {
+    CsgMem *mem;
+    uint32_t (*v)[3];
+    size_t count, cap;
+    bool oom;
+} Tris;
+
+static void tris_add(Tris *t, uint32_t a, uint32_t b, uint32_t c)
+{
+    if (t->count == t->cap) {
+        size_t ncap = t->cap ? t->cap * 2 : 64;
+        void *p = csg_mem_realloc(t->mem, t->v, t->cap * sizeof *t->v, ncap * sizeof *t->v);
+        if (!p) {
+            t->oom = true;
+            return;
+        }
+        t->v = p;
+        t->cap = ncap;
+    }
+    t->v[t->count][0] = a;
+    t->v[t->count][1] = b;
+    t->v[t->count][2] = c;
+    t->count++;
+}
+
+/* Newell's normal of a loop of points (any winding, robust to collinear corners). */
+static void newell(const double *pts, const uint32_t *idx, uint32_t k, double n[3])
+{
+    n[0] = n[1] = n[2] = 0;
+    for (uint32_t i = 0; i < k; i++) {
+        const double *p = pts + 3 * (size_t)idx[i], *q = pts + 3 * (size_t)idx[(i + 1) % k];
+        n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+        n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+        n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    }
+}
+
+static int major_axis(const double n[3])
+{
+    return fabs(n[0]) >= fabs(n[1]) ? (fabs(n[0]) >= fabs(n[2]) ? 0 : 2)
+                                    : (fabs(n[1]) >= fabs(n[2]) ? 1 : 2);
+}
+
+typedef struct Proj { const double *pts; int a, b; double s; } Proj;
+
+/* Twice the signed area of (p, q, r) on the projection, times the loop's orientation. */
+static double turn(const Proj *pr, uint32_t p, uint32_t q, uint32_t r)
+{
+    const double *P = pr->pts + 3 * (size_t)p, *Q = pr->pts + 3 * (size_t)q,
+                 *R = pr->pts + 3 * (size_t)r;
+    return pr->s * ((Q[pr->a] - P[pr->a]) * (R[pr->b] - P[pr->b]) -
+                    (R[pr->a] - P[pr->a]) * (Q[pr->b] - P[pr->b]));
+}
+
+static bool same_point(const double *pts, uint32_t i, uint32_t j)
+{
+    const double *p = pts + 3 * (size_t)i, *q = pts + 3 * (size_t)j;
+    return p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+}
+
+/* Is corner c of the working loop w[0..k) an ear: strictly convex, no other corner in or on
+ * the triangle it cuts off? */
+static bool is_ear(const Proj *pr, const uint32_t *w, uint32_t k, uint32_t c)
+{
+    uint32_t p = w[(c + k - 1) % k], q = w[c], r = w[(c + 1) % k];
+    if (!(turn(pr, p, q, r) > 0))
+        return false;
+    for (uint32_t i = 0; i < k; i++) {
+        uint32_t x = w[i];
+        if (same_point(pr->pts, x, p) || same_point(pr->pts, x, q) || same_point(pr->pts, x, r))
+            continue;
+        if (turn(pr, p, q, x) >= 0 && turn(pr, q, r, x) >= 0 && turn(pr, r, p, x) >= 0)
+            return false;
+    }
+    return true;
+}
+
+/* Ear clipping of a face whose corners w[0..k) are clockwise seen from outside (OpenSCAD's
+ * polyhedron winding), on the projection that keeps the most of its area.  Collinear
+ * corners are never ear tips, so they stay corners of the triangles and a neighbour's edge
+ * through them is matched exactly.  A face with no ear left (self-crossing) is finished as
+ * a fan.  w is consumed. */
+static void triangulate(Tris *t, const double *pts, uint32_t *w, uint32_t k)
+{
+    double n[3];
+    newell(pts, w, k, n);
+    int ax = major_axis(n);
+    Proj pr = {pts, (ax + 1) % 3, (ax + 2) % 3, n[ax] >= 0 ? 1.0 : -1.0};
+    while (k > 3 && !t->oom) {
+        uint32_t c = 0;
+        while (c < k && !is_ear(&pr, w, k, c))
+            c++;
+        if (c == k) {
+            c = 0;
+            while (c < k && !(turn(&pr, w[(c + k - 1) % k], w[c], w[(c + 1) % k]) > 0))
+                c++;
+            if (c == k)
+                break;  /* all collinear: no area to cover */
+        }
+        tris_add(t, w[(c + k - 1) % k], w[(c + 1) % k], w[c]);  /* reversed: outward CCW */
+        memmove(w + c, w + c + 1, (k - c - 1) * sizeof *w);
+        k--;
+    }
+    if (k == 3)
+        tris_add(t, w[0], w[2], w[1]);
+}
+
+/* ---- building ---------------------------------------------------------------------------- */
+
+static void xform_point(const CsgMat4 *m, const double p[3], double out[3])
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = m->m[i][0] * p[0] + m->m[i][1] * p[1] + m->m[i][2] * p[2] + m->m[i][3];
+}
+
+static double det3(const CsgMat4 *m)
+{
+    const double (*a)[4] = m->m;
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+           a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+}
+
+/* The cofactor matrix of M's 3x3 part: det(M) M^-T, which maps normals (up to scale). */
+static void cofactor(const CsgMat4 *m, double c[3][3])
+{
+    const double (*a)[4] = m->m;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            c[i][j] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
+        }
+}
+
+static void unit(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 0)
+        for (int i = 0; i < 3; i++)
+            v[i] /= l;
+}
+
+static void tri_cross(const double *wp, const uint32_t v[3], double n[3])
+{
+    const double *a = wp + 3 * (size_t)v[0], *b = wp + 3 * (size_t)v[1],
+                 *c = wp + 3 * (size_t)v[2];
+    double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+}
+
+typedef struct Job {
+    CsgWorld *w;
+    CsgMem *mem;
+    const CsgNode *n;
+    const CsgMat4 *m;
+    double *wp;            /* world points, 3 per point (heap) */
+    Tris t;
+    Mesh *mesh;
+} Job;
+
+/* Corner normals within the crease angle: each corner takes the area-weighted sum of the
+ * normals of the triangles around its point whose normal is within the angle of its own
+ * triangle's (the raw cross product is twice the area times the unit normal). */
+static int crease_normals(Job *j, double (*cn)[3][3])
+{
+    size_t np = j->n->u.poly.npoints, nt = j->t.count;
+    size_t *start = csg_mem_realloc(j->mem, NULL, 0, (np + 1) * sizeof *start);
+    uint32_t *adj = csg_mem_realloc(j->mem, NULL, 0, (3 * nt + 1) * sizeof *adj);
+    double (*fn)[3] = csg_mem_realloc(j->mem, NULL, 0, (nt + 1) * sizeof *fn);
+    int rc = -1;
+    if (start && adj && fn) {
+        memset(start, 0, (np + 1) * sizeof *start);
+        for (size_t t = 0; t < nt; t++)
+            for (int k = 0; k < 3; k++)
+                start[j->t.v[t][k] + 1]++;
+        for (size_t i = 0; i < np; i++)
+            start[i + 1] += start[i];
+        for (size_t t = 0; t < nt; t++) {
+            tri_cross(j->wp, j->t.v[t], fn[t]);
+            for (int k = 0; k < 3; k++)
+                adj[start[j->t.v[t][k]]++] = (uint32_t)t;
+        }
+        for (size_t i = np; i > 0; i--)  /* undo the fill's advance */
+            start[i] = start[i - 1];
+        start[0] = 0;
+        double cmin = cos(j->n->u.poly.crease * M_PI / 180.0);
+        for (size_t t = 0; t < nt; t++) {
+            double me[3] = {fn[t][0], fn[t][1], fn[t][2]};
+            unit(me);
+            for (int k = 0; k < 3; k++) {
+                uint32_t v = j->t.v[t][k];
+                double *out = cn[t][k];
+                out[0] = out[1] = out[2] = 0;
+                for (size_t a = start[v]; a < start[v + 1]; a++) {
+                    const double *o = fn[adj[a]];
+                    double ol = sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
+                    if (adj[a] != t && !(me[0] * o[0] + me[1] * o[1] + me[2] * o[2] >=
+                                         cmin * ol))
+                        continue;
+                    for (int i = 0; i < 3; i++)
+                        out[i] += o[i];
+                }
+                unit(out);
+            }
+        }
+        rc = 0;
+    }
+    csg_mem_free(j->mem, start, (np + 1) * sizeof *start);
+    csg_mem_free(j->mem, adj, (3 * nt + 1) * sizeof *adj);
+    csg_mem_free(j->mem, fn, (nt + 1) * sizeof *fn);
+    return rc;
+}
+
+/* Given normals, one per point, carried to world space by the inverse transpose. */
+static void given_normals(Job *j, double (*cn)[3][3])
+{
+    double c[3][3];
+    cofactor(j->m, c);
+    double s = det3(j->m) < 0 ? -1.0 : 1.0;  /* cofactors are det * M^-T */
+    for (size_t t = 0; t < j->t.count; t++)
+        for (int k = 0; k < 3; k++) {
+            const double *g = j->n->u.poly.normals + 3 * (size_t)j->t.v[t][k];
+            for (int i = 0; i < 3; i++)
+                cn[t][k][i] = s * (c[i][0] * g[0] + c[i][1] * g[1] + c[i][2] * g[2]);
+            unit(cn[t][k]);
+        }
+}
+
+static void tri_box(const void *ctx, uint32_t i, CsgBox *out)
+{
+    const MeshTri *tr = &((const MeshTri *)ctx)[i];
+    *out = box_empty();
+    for (int k = 0; k < 3; k++)
+        for (int a = 0; a < 3; a++) {
+            if (tr->p[k][a] < out->lo[a]) out->lo[a] = tr->p[k][a];
+            if (tr->p[k][a] > out->hi[a]) out->hi[a] = tr->p[k][a];
+        }
+}
+
+/* SAH cost of one triangle test, relative to a box test (both measured in bench/kernel's
+ * terms: a watertight test does about twice a slab test's arithmetic). */
+#define COST_TRI 2.0
+enum { TRI_LEAF_MAX = 4 };
+
+/* The triangles in world space, their BVH, and the triangles (and normals) put in the
+ * BVH's leaf order. */
+static int finish_triangles(Job *j, double (*cn)[3][3])
+{
+    Mesh *me = j->mesh;
+    CsgArena *ar = &j->w->arena;
+    size_t nt = j->t.count;
+    MeshTri *tmp = csg_mem_realloc(j->mem, NULL, 0, nt * sizeof *tmp);
+    if (!tmp)
+        return -1;
+    for (size_t t = 0; t < nt; t++)
+        for (int k = 0; k < 3; k++)
+            memcpy(tmp[t].p[k], j->wp + 3 * (size_t)j->t.v[t][k], sizeof tmp[t].p[k]);
+    Bvh *bvh = bvh_build_fn(ar, (uint32_t)nt, tri_box, tmp, COST_TRI, TRI_LEAF_MAX);
+    me->tris = csg_arena_alloc(ar, nt * sizeof *me->tris);
+    double (*cn2)[3][3] = cn ? csg_arena_alloc(ar, nt * sizeof *cn2) : NULL;
+    if (!bvh || !me->tris || (cn && !cn2)) {
+        csg_mem_free(j->mem, tmp, nt * sizeof *tmp);
+        return -1;
+    }
+    for (uint32_t i = 0; i < nt; i++) {  /* every corner is finite: nothing is loose */
+        me->tris[i] = tmp[bvh->items[i]];
+        if (cn)
+            memcpy(cn2[i], cn[bvh->items[i]], sizeof cn2[i]);
+    }
+    csg_mem_free(j->mem, tmp, nt * sizeof *tmp);
+    me->bvh = bvh;
+    me->cn = cn2;
+    me->ntris = (uint32_t)nt;
+    me->box = nt ? bvh->nodes[0].box : box_empty();
+    return 0;
+}
+
+/* Triangulates every face into j->t, world points in j->wp. */
+static int make_triangles(Job *j)
+{
+    const CsgNode *n = j->n;
+    uint32_t cap = max_face(n);
+    uint32_t *w = csg_mem_realloc(j->mem, NULL, 0, cap * sizeof *w);
+    if (!w)
+        return -1;
+    for (size_t f = 0; f < n->u.poly.nfaces && !j->t.oom; f++) {
+        uint32_t k = face_corners(n, f, w, cap);
+        if (k >= 3)
+            triangulate(&j->t, n->u.poly.points, w, k);
+    }
+    csg_mem_free(j->mem, w, cap * sizeof *w);
+    if (j->t.oom)
+        return -1;
+    if (det3(j->m) < 0)  /* a mirror turns the winding over */
+        for (size_t t = 0; t < j->t.count; t++) {
+            uint32_t x = j->t.v[t][1];
+            j->t.v[t][1] = j->t.v[t][2];
+            j->t.v[t][2] = x;
+        }
+    double vol = 0;
+    for (size_t t = 0; t < j->t.count; t++) {
+        const double *a = j->wp + 3 * (size_t)j->t.v[t][0];
+        double c[3];
+        tri_cross(j->wp, j->t.v[t], c);
+        vol += (a[0] * c[0] + a[1] * c[1] + a[2] * c[2]) / 6.0;
+    }
+    if (!j->mesh->surface && vol < 0) {  /* wound inside out throughout: the same solid */
+        vol = -vol;
+        for (size_t t = 0; t < j->t.count; t++) {
+            uint32_t x = j->t.v[t][1];
+            j->t.v[t][1] = j->t.v[t][2];
+            j->t.v[t][2] = x;
+        }
+    }
+    j->mesh->volume = j->mesh->surface ? (double)NAN : vol;
+    return 0;
+}
+
+static int build_triangles(Job *j)
+{
+    if (make_triangles(j))
+        return -1;
+    if (j->t.count == 0)
+        return 0;
+    double (*cn)[3][3] = NULL;
+    size_t cnb = j->t.count * sizeof *cn;
+    bool smooth = j->n->u.poly.normals || j->n->u.poly.crease > 0;
+    if (smooth && !(cn = csg_mem_realloc(j->mem, NULL, 0, cnb)))
+        return -1;
+    int rc = 0;
+    if (j->n->u.poly.normals)
+        given_normals(j, cn);
+    else if (smooth)
+        rc = crease_normals(j, cn);
+    if (!rc)
+        rc = finish_triangles(j, cn);
+    csg_mem_free(j->mem, cn, cn ? cnb : 0);
+    return rc;
+}
+
+/* polygon3d: the loops (faces) in world space, their plane by Newell's method. */
+static int build_polygon(Job *j)
+{
+    const CsgNode *n = j->n;
+    Mesh *me = j->mesh;
+    CsgArena *ar = &j->w->arena;
+    size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
+    me->pts = csg_arena_alloc(ar, (nidx + 1) * sizeof *me->pts);
+    me->loop_start = csg_arena_alloc(ar, (n->u.poly.nfaces + 1) * sizeof *me->loop_start);
+    if (!me->pts || !me->loop_start)
+        return -1;
+    double nn[3] = {0, 0, 0};
+    me->box = box_empty();
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
+        uint32_t a = n->u.poly.face_start[f], e = n->u.poly.face_start[f + 1];
+        me->loop_start[me->nloops++] = me->npts;
+        for (uint32_t i = a; i < e; i++) {
+            double *p = me->pts[me->npts++];
+            memcpy(p, j->wp + 3 * (size_t)n->u.poly.indices[i], sizeof *me->pts);
+            CsgBox pb = {{p[0], p[1], p[2]}, {p[0], p[1], p[2]}};
+            box_extend(&me->box, &pb);
+        }
+        double ln[3];
+        newell(j->wp, n->u.poly.indices + a, e - a, ln);
+        for (int i = 0; i < 3; i++)
+            nn[i] += ln[i];
+    }
+    me->loop_start[me->nloops] = me->npts;
+    unit(nn);
+    if (!(nn[0] != 0 || nn[1] != 0 || nn[2] != 0) || me->npts < 3)
+        return 0;  /* no area: nothing to see */
+    memcpy(me->n, nn, sizeof nn);
+    me->d = 0;
+    for (uint32_t i = 0; i < me->npts; i++)  /* the mean plane through the points */
+        me->d += (nn[0] * me->pts[i][0] + nn[1] * me->pts[i][1] + nn[2] * me->pts[i][2]);
+    me->d /= me->npts;
+    int k = major_axis(nn);
+    me->ax = (k + 1) % 3;
+    me->ay = (k + 2) % 3;
+    me->ntris = 1;  /* something to draw */
+    return 0;
+}
+
+static int mesh_build(Job *j)
+{
+    const CsgNode *n = j->n;
+    Mesh *me = j->mesh;
+    me->what = n->u.poly.polygon ? "polygon3d" : n->u.poly.import ? "import" : "polyhedron";
+    me->line = n->line;
+    me->polygon = n->u.poly.polygon;
+    me->rule = n->u.poly.rule;
+    me->topology = n->u.poly.topology;
+    memcpy(me->bad_edge, n->u.poly.bad_edge, sizeof me->bad_edge);
+    if (!me->polygon && me->topology == CSG_TOPO_UNKNOWN) {
+        int tp = csg_mesh_check(n, j->mem, me->bad_edge);
+        if (tp < 0)
+            return -1;
+        me->topology = tp;
+    }
+    me->surface = me->polygon || me->topology != CSG_TOPO_CLOSED;
+    size_t np = n->u.poly.npoints;
+    j->wp = csg_mem_realloc(j->mem, NULL, 0, (np ? np : 1) * 3 * sizeof *j->wp);
+    if (!j->wp)
+        return -1;
+    for (size_t i = 0; i < np; i++)
+        xform_point(j->m, n->u.poly.points + 3 * i, j->wp + 3 * i);
+    return me->polygon ? build_polygon(j) : build_triangles(j);
+}
+
+int mesh_prim_from_node(CsgWorld *w, const CsgNode *n, const CsgMat4 *m, CsgPrim *p,
+                        const char **err)
+{
+    (void)err;
+    if (!(fabs(det3(m)) > 0) || !isfinite(det3(m)))
+        return 0;  /* flattened away, as a quadric under a singular matrix */
+    Mesh *me = csg_arena_alloc(&w->arena, sizeof *me);
+    if (!me)
+        return -1;
+    Job j = {w, w->arena.mem, n, m, NULL, {w->arena.mem, NULL, 0, 0, false}, me};
+    int rc = mesh_build(&j);
+    csg_mem_free(j.mem, j.wp, (n->u.poly.npoints ? n->u.poly.npoints : 1) * 3 * sizeof *j.wp);
+    csg_mem_free(j.mem, j.t.v, j.t.cap * sizeof *j.t.v);
+    if (rc)
+        return -1;
+    if (me->ntris == 0)
+        return 0;
+    memset(p, 0, sizeof *p);
+    p->mesh = me;
+    p->box = me->box;
+    p->bounded = true;
+    p->volume = me->volume;
+    return 1;
+}
+
+/* ---- the surfaces in the world ----------------------------------------------------------- */
+
+static const char *op_name(WNodeKind k)
+{
+    return k == WN_INTERSECTION ? "intersection()" : "difference()";
+}
+
+/* Walks the tree: surfaces go to the world's list; one under an intersection or difference
+ * (op, or WN_UNION for none) is an error. */
+static int visit(CsgWorld *w, const WNode *n, WNodeKind op, const char **err)
+{
+    if (n->kind == WN_MESH) {
+        const Mesh *me = n->prim->mesh;
+        if (!me->surface)
+            return 0;
+        if (op != WN_UNION && !*err) {
+            if (me->polygon)
+                snprintf(w->msg, sizeof w->msg, "%s at line %u is a surface, not a solid: it "
+                         "cannot be used in %s", me->what, (unsigned)me->line, op_name(op));
+            else
+                snprintf(w->msg, sizeof w->msg, "%s at line %u is not a closed solid (edge "
+                         "%u -> %u %s): it cannot be used in %s", me->what,
+                         (unsigned)me->line, (unsigned)me->bad_edge[0],
+                         (unsigned)me->bad_edge[1], csg_topology_text(me->topology),
+                         op_name(op));
+            *err = w->msg;
+        }
+        if (!me->polygon && !w->nwarnings++)
+            snprintf(w->warning, sizeof w->warning, "%s at line %u is not a closed solid (edge "
+                     "%u -> %u %s): it is drawn as a surface", me->what, (unsigned)me->line,
+                     (unsigned)me->bad_edge[0], (unsigned)me->bad_edge[1],
+                     csg_topology_text(me->topology));
+        MeshSurface *s = csg_arena_alloc(&w->arena, sizeof *s);
+        if (!s)
+            return -1;
+        s->prim = n->prim;
+        s->next = w->surfaces;
+        w->surfaces = s;
+        return 0;
+    }
+    if (n->kind == WN_PRIM)
+        return 0;
+    WNodeKind inner = n->kind == WN_UNION ? op : n->kind;
+    for (uint32_t i = 0; i < n->count; i++)
+        if (visit(w, n->kids[i], inner, err))
+            return -1;
+    return 0;
+}
+
+int mesh_world_finish(CsgWorld *w, const char **err)
+{
+    return w->root ? visit(w, w->root, WN_UNION, err) : 0;
+}
+
+const char *csg_world_warning(const CsgWorld *w, size_t *count)
+{
+    *count = w->nwarnings;
+    return w->nwarnings ? w->warning : NULL;
+}
