@@ -478,6 +478,20 @@ static int render_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag
     return rc;
 }
 
+/* The world's warnings (open meshes drawn as surfaces): true when --strict makes them fatal. */
+static bool mesh_warning(const Cmd *c, const CsgWorld *w)
+{
+    size_t n;
+    const char *text = csg_world_warning(w, &n);
+    if (!text)
+        return false;
+    fprintf(stderr, "%s: %s: %s", c->file, c->strict ? "error" : "warning", text);
+    if (n > 1)
+        fprintf(stderr, " (and %zu more such meshes)", n - 1);
+    fputc('\n', stderr);
+    return c->strict;
+}
+
 static int pipeline(Cmd *c)
 {
     RenderDiag d = {on_render_message, c, 0, 0};
@@ -504,6 +518,8 @@ static int pipeline(Cmd *c)
     } else if (err) {
         fprintf(stderr, "%s: error: %s\n", c->file, err);
         rc = LANG_EX_SCENE;
+    } else if (mesh_warning(c, w)) {
+        rc = LANG_EX_SCENE;  /* --strict */
     } else {
         rc = render_scene(c, scene, w, &d, t1 - t0, t2 - t1);
     }

@@ -47,6 +47,91 @@ static void frag(FILE *f, const CsgFrag *fr)
     fputs(", ", f);
 }
 
+/* A string in double quotes, with its quotes and backslashes escaped. */
+static void quoted(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+/* The faces (or a polygon's paths) as lists of point indices. */
+static void faces(FILE *f, const CsgNode *n)
+{
+    fputc('[', f);
+    for (size_t i = 0; i < n->u.poly.nfaces; i++) {
+        if (i)
+            fputs(", ", f);
+        fputc('[', f);
+        for (uint32_t k = n->u.poly.face_start[i]; k < n->u.poly.face_start[i + 1]; k++)
+            fprintf(f, "%s%u", k > n->u.poly.face_start[i] ? ", " : "",
+                    (unsigned)n->u.poly.indices[k]);
+        fputc(']', f);
+    }
+    fputc(']', f);
+}
+
+static void points(FILE *f, const double *p, size_t count)
+{
+    fputc('[', f);
+    for (size_t i = 0; i < count; i++) {
+        if (i)
+            fputs(", ", f);
+        vec_echo(f, p + 3 * i, 3);
+    }
+    fputc(']', f);
+}
+
+static int convexity(double c);
+
+/* polyhedron() as OpenSCAD writes it; import() likewise (the file as written, its time
+ * stamp); polygon3d() in qcsg's syntax.  qcsg's shading arguments follow when given. */
+static void polyhedron(FILE *f, const CsgNode *n)
+{
+    const CsgImport *im = n->u.poly.import;
+    if (n->u.poly.polygon) {
+        fputs("polygon3d(points = ", f);
+        points(f, n->u.poly.points, n->u.poly.npoints);
+        fputs(", paths = ", f);
+        faces(f, n);
+        fprintf(f, ", rule = \"%s\")",
+                n->u.poly.rule == CSG_RULE_NONZERO ? "nonzero" : "evenodd");
+        return;
+    }
+    if (im) {
+        fputs("import(file = ", f);
+        quoted(f, im->file);
+        fputs(", layer = ", f);
+        quoted(f, im->layer);
+        fputs(", origin = ", f);
+        vec(f, im->origin, 2, ", ");
+        fputs(", scale = ", f);
+        num(f, im->scale);
+        fprintf(f, ", convexity = %d, ", convexity(n->u.poly.convexity));
+        frag(f, &im->frag);
+        fprintf(f, "timestamp = %lld", (long long)im->timestamp);
+    } else {
+        fputs("polyhedron(points = ", f);
+        points(f, n->u.poly.points, n->u.poly.npoints);
+        fputs(", faces = ", f);
+        faces(f, n);
+        fprintf(f, ", convexity = %d", convexity(n->u.poly.convexity));
+    }
+    if (n->u.poly.normals && !im) {
+        fputs(", normals = ", f);
+        points(f, n->u.poly.normals, n->u.poly.npoints);
+    }
+    if (n->u.poly.crease > 0) {
+        fputs(", crease_angle = ", f);
+        num(f, n->u.poly.crease);
+    }
+    fputc(')', f);
+}
+
 static void material(FILE *f, const CsgMaterial *m)
 {
     if (m->is_color) {
@@ -129,23 +214,7 @@ static void head(FILE *f, const CsgNode *n)
                 n->u.cylinder.open ? ", open = true" : "");
         break;
     case CSG_POLYHEDRON:
-        fputs("polyhedron(points = [", f);
-        for (size_t i = 0; i < n->u.poly.npoints; i++) {
-            if (i)
-                fputs(", ", f);
-            vec_echo(f, n->u.poly.points + 3 * i, 3);
-        }
-        fputs("], faces = [", f);
-        for (size_t i = 0; i < n->u.poly.nfaces; i++) {
-            if (i)
-                fputs(", ", f);
-            fputc('[', f);
-            for (uint32_t k = n->u.poly.face_start[i]; k < n->u.poly.face_start[i + 1]; k++)
-                fprintf(f, "%s%u", k > n->u.poly.face_start[i] ? ", " : "",
-                        (unsigned)n->u.poly.indices[k]);
-            fputc(']', f);
-        }
-        fprintf(f, "], convexity = %d)", convexity(n->u.poly.convexity));
+        polyhedron(f, n);
         break;
     case CSG_ELLIPSOID:
         fputs("ellipsoid(r = ", f);

@@ -278,6 +278,11 @@ void iterate_value(Lang *L, Value v, size_t limit, Span sp,
 void exec_echo(Lang *L, const ArgList *args, Env *env, Span sp);
 void exec_assert(Lang *L, const ArgList *args, Env *env, Span sp);
 
+/* Reads the mesh of an STL (ASCII or binary) or OFF file at path into n's polyhedron arrays
+ * (scene arena).  Returns false with a message in msg (cap bytes) for a file that cannot be
+ * read or is malformed (import.c). */
+bool import_mesh(Lang *L, const char *path, CsgNode *n, char *msg, size_t cap);
+
 /* Number helpers shared by builtins and modules. */
 bool val_to_vec3(Value v, double out[3], bool allow2);
 double deg_sin(double x);

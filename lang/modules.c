@@ -6,6 +6,7 @@
 #include <limits.h>
 #include <math.h>
 #include <string.h>
+#include <sys/stat.h>
 
 bool color_parse(const char *s, double rgba[4]);
 
@@ -19,6 +20,8 @@ typedef struct Args {
     CallArgs call;
     Env *dyn;         /* the scope with the call's $-arguments bound */
 } Args;
+
+static void mesh_shading(Lang *L, const Args *a, int kn, int kc, CsgNode *n);
 
 /* Matches the call's arguments to names: the first npos names take positional arguments
  * in order, all of them named ones; $-arguments are bound in a->dyn. */
@@ -229,7 +232,8 @@ static void m_cone(Lang *L, const Inst *in, Env *env, NodeList *out)
 /* points: [[x,y,z], ...]; faces: [[i, j, k, ...], ...] with indices in range. */
 static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
-    static const char *const names[] = {"points", "faces", "convexity", "triangles", NULL};
+    static const char *const names[] = {"points", "faces", "convexity", "triangles",
+                                        "normals", "crease_angle", NULL};
     Args a;
     args_get_pos(L, in, env, names, 3, &a);
     CsgNode *n = node_make(L, CSG_POLYHEDRON, NULL, in->span);
@@ -289,6 +293,172 @@ static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
         n->u.poly.indices = idx;
         n->u.poly.face_start = start;
         n->u.poly.nfaces = kept;
+    }
+    mesh_shading(L, &a, 4, 5, n);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+/* ---- meshes: qcsg's shading arguments, import(), polygon3d() -----------------------------
+ * (docs/language.md 19.14) */
+
+/* normals = one [x, y, z] per point (kn < 0: not a parameter); crease_angle = degrees in (0, 180].  Either turns on
+ * smooth shading; a bad value warns and leaves the mesh flat. */
+static void mesh_shading(Lang *L, const Args *a, int kn, int kc, CsgNode *n)
+{
+    size_t np = n->u.poly.npoints;
+    Value v = kn >= 0 ? a->v[kn] : val_undef();
+    if (kn >= 0 && a->given[kn] && v.type != VAL_UNDEF) {
+        double *nv = v.type == VAL_VEC && v.u.v->count == np && np
+                         ? csg_arena_alloc(&L->scene->arena, 3 * np * sizeof *nv) : NULL;
+        if (v.type == VAL_VEC && v.u.v->count == np && np && !nv)
+            lang_oom(L, a->sp[kn]);
+        for (size_t i = 0; nv && i < np; i++)
+            if (!val_to_vec3(v.u.v->items[i], nv + 3 * i, false) ||
+                !(nv[3 * i] != 0 || nv[3 * i + 1] != 0 || nv[3 * i + 2] != 0))
+                nv = NULL;
+        if (nv)
+            n->u.poly.normals = nv;
+        else
+            warn(L, a->sp[kn], "normals must be a list of %zu non-zero [x, y, z] vectors, one "
+                 "per point: shading the mesh flat", np);
+    }
+    if (a->given[kc] && a->v[kc].type != VAL_UNDEF) {
+        if (is_num(a, kc) && a->v[kc].u.n > 0 && a->v[kc].u.n <= 180)
+            n->u.poly.crease = a->v[kc].u.n;
+        else
+            warn(L, a->sp[kc], "crease_angle must be a number of degrees above 0 and at most "
+                 "180: shading the mesh flat");
+    }
+}
+
+/* The script's folder joined to a relative name, in the parse arena. */
+static const char *beside_script(Lang *L, Span sp, const char *name)
+{
+    const char *dir = L->sources[sp.file]->dir;
+    if (name[0] == '/' || !strcmp(dir, "."))
+        return name;
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = csg_arena_alloc(&L->parse, n);
+    if (!p)
+        lang_oom(L, sp);
+    snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+/* import(file, layer, convexity, origin, scale): an STL or OFF mesh, as a polyhedron. */
+static void m_import(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"file", "layer", "convexity", "origin", "scale",
+                                        "width", "height", "filename", "center", "dpi", "id",
+                                        "crease_angle", NULL};
+    Args a;
+    args_get_pos(L, in, env, names, 5, &a);
+    Value f = a.given[0] ? a.v[0] : a.v[7];
+    if (f.type != VAL_STR) {
+        args_fini(L, &a);
+        lang_raise(L, in->span, "import() needs the name of an .stl or .off file, as file = "
+                   "\"name\"");
+    }
+    CsgArena *ar = &L->scene->arena;
+    CsgNode *n = node_make(L, CSG_POLYHEDRON, NULL, in->span);
+    CsgImport *im = csg_arena_alloc(ar, sizeof *im);
+    char *file = csg_arena_strndup(ar, f.u.s->s, f.u.s->len);
+    if (!im || !file)
+        lang_oom(L, in->span);
+    im->file = file;
+    im->layer = a.v[1].type == VAL_STR ? csg_arena_strndup(ar, a.v[1].u.s->s, a.v[1].u.s->len)
+                                       : "";
+    if (!im->layer)
+        lang_oom(L, in->span);
+    double o[3] = {0, 0, 0};
+    if (a.given[3] && val_to_vec3(a.v[3], o, true) && a.v[3].u.v->count == 2)
+        memcpy(im->origin, o, sizeof im->origin);
+    im->scale = num_or(&a, 4, 1.0);
+    im->frag = frag(L, a.dyn, in->span);
+    n->u.poly.convexity = num_or(&a, 2, 1.0);
+    n->u.poly.import = im;
+    const char *path = beside_script(L, in->span, file);
+    struct stat st;
+    if (stat(path, &st) == 0)
+        im->timestamp = (int64_t)st.st_mtime;
+    char msg[300];
+    if (!import_mesh(L, path, n, msg, sizeof msg)) {
+        args_fini(L, &a);
+        lang_raise(L, in->span, "import(\"%s\"): %s", file, msg);
+    }
+    mesh_shading(L, &a, -1, 11, n);
+    args_fini(L, &a);
+    leaf(L, n, in, out);
+}
+
+/* polygon3d(points, paths, rule): one planar polygon in space, a surface.  paths (default:
+ * all points in order) are loops of point indices: an outline and holes, or overlapping
+ * loops, combined by the rule "evenodd" (default) or "nonzero". */
+static void m_polygon3d(Lang *L, const Inst *in, Env *env, NodeList *out)
+{
+    static const char *const names[] = {"points", "paths", "rule", NULL};
+    Args a;
+    args_get_pos(L, in, env, names, 2, &a);
+    CsgArena *ar = &L->scene->arena;
+    CsgNode *n = node_make(L, CSG_POLYHEDRON, NULL, in->span);
+    n->u.poly.polygon = true;
+    n->u.poly.convexity = 1;
+    Value pts = a.v[0], paths = a.v[1];
+    size_t np = pts.type == VAL_VEC ? pts.u.v->count : 0;
+    if (pts.type != VAL_VEC && a.given[0])
+        warn(L, a.sp[0], "polygon3d(points = ...) expects a list of [x, y, z] points");
+    double *p = csg_arena_alloc(ar, (np ? np : 1) * 3 * sizeof *p);
+    size_t total = 0, nf = 1;
+    if (paths.type == VAL_VEC) {
+        nf = paths.u.v->count;
+        for (size_t i = 0; i < nf; i++)
+            total += paths.u.v->items[i].type == VAL_VEC ? paths.u.v->items[i].u.v->count : 0;
+    } else {
+        total = np;
+    }
+    uint32_t *idx = csg_arena_alloc(ar, (total ? total : 1) * sizeof *idx);
+    uint32_t *start = csg_arena_alloc(ar, (nf + 1) * sizeof *start);
+    if (!p || !idx || !start)
+        lang_oom(L, in->span);
+    for (size_t i = 0; i < np; i++)
+        if (!val_to_vec3(pts.u.v->items[i], p + 3 * i, true)) {
+            char t[200];
+            val_text(L, pts.u.v->items[i], t, sizeof t);
+            warn(L, a.sp[0], "Unable to convert points[%zu] = %s to a vec3 of numbers", i, t);
+        }
+    size_t k = 0, kept = 0;
+    for (size_t f = 0; f < nf; f++) {
+        Value fv = paths.type == VAL_VEC ? paths.u.v->items[f] : val_undef();
+        if (paths.type == VAL_VEC && fv.type != VAL_VEC)
+            continue;
+        start[kept++] = (uint32_t)k;
+        size_t cnt = paths.type == VAL_VEC ? fv.u.v->count : np;
+        for (size_t j = 0; j < cnt; j++) {
+            Value iv = paths.type == VAL_VEC ? fv.u.v->items[j] : val_num((double)j);
+            double d = iv.type == VAL_NUM ? iv.u.n : -1.0;
+            if (!(d >= 0 && d < (double)np)) {
+                char t[40];
+                warn(L, in->span, "Point index %s is out of bounds",
+                     iv.type == VAL_NUM ? lang_format_number(d, t) : "(not a number)");
+                continue;
+            }
+            idx[k++] = (uint32_t)d;
+        }
+    }
+    start[kept] = (uint32_t)k;
+    n->u.poly.points = p;
+    n->u.poly.npoints = np;
+    n->u.poly.indices = idx;
+    n->u.poly.face_start = start;
+    n->u.poly.nfaces = kept;
+    if (a.given[2]) {
+        Value r = a.v[2];
+        if (r.type == VAL_STR && !strcmp(r.u.s->s, "nonzero"))
+            n->u.poly.rule = CSG_RULE_NONZERO;
+        else if (!(r.type == VAL_STR && !strcmp(r.u.s->s, "evenodd")))
+            warn(L, a.sp[2], "polygon3d(rule = ...) is \"evenodd\" or \"nonzero\": using "
+                 "\"evenodd\"");
     }
     args_fini(L, &a);
     leaf(L, n, in, out);
@@ -946,7 +1116,7 @@ static const struct { const char *name; ModuleFn fn; } builtins[] = {
     {"linear_extrude", m_unsupported}, {"rotate_extrude", m_unsupported},
     {"offset", m_unsupported}, {"projection", m_unsupported},
     {"circle", m_2d}, {"square", m_2d}, {"polygon", m_2d}, {"text", m_2d},
-    {"import", m_2d}, {"surface", m_2d},
+    {"import", m_import}, {"surface", m_2d}, {"polygon3d", m_polygon3d},
     {"ellipsoid", m_ellipsoid}, {"cone", m_cone}, {"paraboloid", m_paraboloid},
     {"hyperboloid", m_hyperboloid}, {"plane", m_plane}, {"quadric", m_quadric},
     {"material", m_material}, {"camera", m_camera}, {"light", m_light},
