@@ -382,15 +382,24 @@ static void given_normals(Job *j, double (*cn)[3][3])
         }
 }
 
+typedef struct BoxCtx { const MeshTri *tris; double pad; } BoxCtx;
+
+/* A triangle's box, grown by pad: a ray through a corner or along an edge meets the box
+ * even when the slab test's rounding puts it an ulp outside (a miss there is a leak). */
 static void tri_box(const void *ctx, uint32_t i, CsgBox *out)
 {
-    const MeshTri *tr = &((const MeshTri *)ctx)[i];
+    const BoxCtx *c = ctx;
+    const MeshTri *tr = &c->tris[i];
     *out = box_empty();
     for (int k = 0; k < 3; k++)
         for (int a = 0; a < 3; a++) {
             if (tr->p[k][a] < out->lo[a]) out->lo[a] = tr->p[k][a];
             if (tr->p[k][a] > out->hi[a]) out->hi[a] = tr->p[k][a];
         }
+    for (int a = 0; a < 3; a++) {
+        out->lo[a] -= c->pad;
+        out->hi[a] += c->pad;
+    }
 }
 
 /* SAH cost of one triangle test, relative to a box test (both measured in bench/kernel's
@@ -408,10 +417,15 @@ static int finish_triangles(Job *j, double (*cn)[3][3])
     MeshTri *tmp = csg_mem_realloc(j->mem, NULL, 0, nt * sizeof *tmp);
     if (!tmp)
         return -1;
+    double big = 0;
     for (size_t t = 0; t < nt; t++)
-        for (int k = 0; k < 3; k++)
+        for (int k = 0; k < 3; k++) {
             memcpy(tmp[t].p[k], j->wp + 3 * (size_t)j->t.v[t][k], sizeof tmp[t].p[k]);
-    Bvh *bvh = bvh_build_fn(ar, (uint32_t)nt, tri_box, tmp, COST_TRI, TRI_LEAF_MAX);
+            for (int a = 0; a < 3; a++)
+                big = fabs(tmp[t].p[k][a]) > big ? fabs(tmp[t].p[k][a]) : big;
+        }
+    BoxCtx bc = {tmp, CSG_EPS_BOX_PAD * (big > 1 ? big : 1.0)};
+    Bvh *bvh = bvh_build_fn(ar, (uint32_t)nt, tri_box, &bc, COST_TRI, TRI_LEAF_MAX);
     me->tris = csg_arena_alloc(ar, nt * sizeof *me->tris);
     double (*cn2)[3][3] = cn ? csg_arena_alloc(ar, nt * sizeof *cn2) : NULL;
     if (!bvh || !me->tris || (cn && !cn2)) {
@@ -427,7 +441,13 @@ static int finish_triangles(Job *j, double (*cn)[3][3])
     me->bvh = bvh;
     me->cn = cn2;
     me->ntris = (uint32_t)nt;
-    me->box = nt ? bvh->nodes[0].box : box_empty();
+    me->box = box_empty();  /* exact: the BVH's boxes are padded, the solid's bounds not */
+    for (size_t t = 0; t < nt; t++)
+        for (int k = 0; k < 3; k++) {
+            const double *q = me->tris[t].p[k];
+            CsgBox pb = {{q[0], q[1], q[2]}, {q[0], q[1], q[2]}};
+            box_extend(&me->box, &pb);
+        }
     return 0;
 }
 

@@ -12,9 +12,12 @@
  * the ray is sheared onto the z axis, so the test is a 2D point-in-triangle at the origin
  * through three edge functions (signed areas) U, V, W.  A shared edge's function is computed
  * from the same two projected corners in both triangles, so it is exactly the negation of
- * the neighbour's: no ray passes between them.  A ray exactly on an edge (function zero)
- * is given to one side by a top-left rule on the projected edge's direction, flipped for
- * faces that look away, so a crossing is counted once and a grazing touch twice or never. */
+ * the neighbour's, and its sign is exact (difference_of_products): no ray passes between
+ * them, and around a vertex the signs describe one consistent arrangement of the projected
+ * corners, so no ray slips through a fan either.  A ray exactly on an edge (function zero)
+ * is given to the side it would fall on if moved by (-e, -e^2) (simulation of simplicity),
+ * flipped for faces that look away: a crossing is counted once, a grazing touch twice or
+ * never. */
 
 void tri_ray_init(TriRay *q, const CsgRay *r)
 {
@@ -39,12 +42,25 @@ void tri_ray_init(TriRay *q, const CsgRay *r)
     q->sz = 1.0 / dz;
 }
 
-/* Whether a point exactly on the edge from (ax, ay) to (bx, by) belongs to this side: true
- * for one direction of every non-degenerate edge, false for the other. */
+/* Whether a point exactly on the edge from (ax, ay) to (bx, by) lies on its left once moved
+ * by (-e, -e^2): true for one direction of every non-degenerate edge, false for the other,
+ * and the same infinitesimal move for every edge, so a vertex goes to one triangle. */
 static bool top_left(double ax, double ay, double bx, double by)
 {
     double ex = bx - ax, ey = by - ay;
-    return ey > 0 || (ey == 0 && ex > 0);
+    return ey > 0 || (ey == 0 && ex < 0);
+}
+
+/* a b - c d with its sign exact: the rounded difference when it is clearly larger than its
+ * rounding error, else Kahan's fused difference of products, whose error is within 1.5 ulp
+ * of the result (so an exact zero stays zero and no sign flips). */
+static double difference_of_products(double a, double b, double c, double d)
+{
+    double ab = a * b, cd = c * d, r = ab - cd;
+    if (fabs(r) > CSG_EPS_DOP * (fabs(ab) + fabs(cd)))
+        return r;
+    double e = fma(-c, d, cd);
+    return fma(a, b, -cd) + e;
 }
 
 /* e belongs to the triangle (orientation s = +1 or -1) if s e > 0, or e is zero and the
@@ -67,9 +83,9 @@ int tri_hit(const TriRay *q, const MeshTri *tr, double *t, double b[3])
         y[k] = ay - q->sy * az;
         z[k] = q->sz * az;
     }
-    double u = x[2] * y[1] - y[2] * x[1];  /* edge 1 -> 2, opposite corner 0 */
-    double v = x[0] * y[2] - y[0] * x[2];  /* edge 2 -> 0 */
-    double w = x[1] * y[0] - y[1] * x[0];  /* edge 0 -> 1 */
+    double u = difference_of_products(x[2], y[1], y[2], x[1]);  /* edge 1 -> 2, corner 0 */
+    double v = difference_of_products(x[0], y[2], y[0], x[2]);  /* edge 2 -> 0, corner 1 */
+    double w = difference_of_products(x[1], y[0], y[1], x[0]);  /* edge 0 -> 1, corner 2 */
     double det = u + v + w;
     if (det == 0.0)
         return 0;  /* seen edge-on: the neighbours own every crossing */

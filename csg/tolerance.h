@@ -22,6 +22,18 @@
  * root of a nearly linear quadric. */
 #define CSG_T_HUGE 1e30
 
+/* A rounded 2x2 determinant a b - c d larger than this fraction of |a b| + |c d| has the
+ * sign of the exact one (the rounding of the two products and the difference is below
+ * 3 * 2^-53 of that sum); smaller ones are recomputed with fused multiply-adds.  Smaller
+ * values would trust signs that rounding can flip, and let a ray slip between triangles. */
+#define CSG_EPS_DOP 4e-16
+
+/* A mesh's triangle boxes grow by this fraction of the mesh's largest coordinate (at least
+ * 1 world unit's worth): the slab test rounds, and a ray through a corner shared by flat
+ * boxes can otherwise miss all of them and slip through the mesh.  Larger values only cost
+ * box tests. */
+#define CSG_EPS_BOX_PAD 1e-9
+
 /* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
 #define CSG_INF ((double)INFINITY)
 

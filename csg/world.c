@@ -695,7 +695,8 @@ double csg_world_volume(const CsgWorld *w, uint64_t samples, uint64_t seed, doub
     *err = 0.0;
     if (!w->root)
         return 0.0;
-    if (w->root->kind == WN_PRIM && !isnan(w->root->prim->volume))
+    if ((w->root->kind == WN_PRIM || w->root->kind == WN_MESH) &&
+        !isnan(w->root->prim->volume))
         return w->root->prim->volume;
     CsgBox b = w->root->box;
     double bv = 1.0;
