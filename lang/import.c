@@ -235,10 +235,11 @@ static bool stl_ascii(Reader *r)
         if (!expect(r, "facet") || !expect(r, "normal"))
             return false;
         double nn[3];
+        uint32_t at = r->line;  /* a number missing is reported where the keyword is */
         for (int i = 0; i < 3; i++)
             if (!number(r, &nn[i]))
                 return fail(r, "line %u: expected three numbers after 'facet normal'",
-                            (unsigned)r->line);
+                            (unsigned)at);
         if (!expect(r, "outer") || !expect(r, "loop"))
             return false;
         uint32_t v[3];
@@ -246,10 +247,11 @@ static bool stl_ascii(Reader *r)
             double p[3];
             if (!expect(r, "vertex"))
                 return false;
+            at = r->line;
             for (int i = 0; i < 3; i++)
                 if (!number(r, &p[i]))
                     return fail(r, "line %u: expected three numbers after 'vertex'",
-                                (unsigned)r->line);
+                                (unsigned)at);
             if (!point_index(r, p, &v[k]))
                 return false;
         }

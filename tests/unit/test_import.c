@@ -190,7 +190,7 @@ static void expect_fail(const char *file, const void *data, size_t len, const ch
 Test(import, malformed_files_are_located_errors)
 {
     const char v[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0\n";
-    expect_fail("bad.stl", v, sizeof v - 1, "line 5: expected three numbers after 'vertex'");
+    expect_fail("bad.stl", v, sizeof v - 1, "line 4: expected three numbers after 'vertex'");
     const char k[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 0\nendloop\n";
     expect_fail("bad.stl", k, sizeof k - 1, "line 5: expected 'vertex', found 'endloop'");
     const char u[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n"
@@ -228,5 +228,37 @@ Test(import, missing_and_unknown_files_are_located_errors)
     cr_assert_eq(run("import(3);", &mem, &s, &m3), LANG_EX_SCENE);
     cr_assert(strstr(m3.text, "import() needs the name of an .stl or .off file"), "%s",
               m3.text);
+    cr_expect_eq(mem.used, 0);
+}
+
+/* qcsg's mesh arguments survive the dump: read back, a dump gives itself again. */
+Test(import, extensions_round_trip)
+{
+    const char *script =
+        "polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], "
+        "[[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]], crease_angle = 25,\n"
+        "           normals = [[-1, -1, -1], [1, 0, 0], [0, 1, 0], [0, 0, 1]]);\n"
+        "polygon3d([[0, 0, 0], [4, 0, 0], [4, 4, 0], [1, 1, 0], [3, 1, 0], [2, 3, 0]],\n"
+        "          [[0, 1, 2], [3, 4, 5]], rule = \"nonzero\");\n"
+        "import(\"t.off\", crease_angle = 30.5);\n";
+    CsgMem mem = {0};
+    char *once[2] = {NULL, NULL};
+    const char *text = script;
+    for (int k = 0; k < 2; k++) {
+        CsgScene *s = NULL;
+        Msgs m = {0};
+        cr_assert_eq(run(text, &mem, &s, &m), LANG_OK, "%s\n%s", text, m.text);
+        size_t len = 0;
+        FILE *f = open_memstream(&once[k], &len);
+        cr_assert_eq(lang_scene_dump(s, f), 0);
+        fclose(f);
+        csg_scene_free(s);
+        text = once[0];
+    }
+    cr_expect_str_eq(once[1], once[0]);
+    cr_expect(strstr(once[0], "timestamp = 1700000000, crease_angle = 30.5);"), "%s", once[0]);
+    cr_expect(strstr(once[0], "rule = \"nonzero\""), "%s", once[0]);
+    free(once[0]);
+    free(once[1]);
     cr_expect_eq(mem.used, 0);
 }
