@@ -73,5 +73,23 @@ echo old >"$work/keep.png"
 expect 65 '' '' -- render "$work/syntax.scad" -o "$work/keep.png"
 grep -q old "$work/keep.png" || { echo "FAIL: a failed render touched its output"; fail=$((fail + 1)); }
 expect 0 '' "$work/keep.png" -- render "$s" -o "$work/keep.png" -W 4 -H 4
+# meshes: an open polyhedron is drawn as a surface with a warning naming its first bad edge;
+# as a solid (in a difference or intersection) it is an error, as is a polygon
+T='[[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]'
+echo "polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);" >"$work/open.scad"
+echo "difference() { sphere(2);
+    polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3]]); }" >"$work/opensolid.scad"
+echo "intersection() { sphere(2); polygon3d($T); }" >"$work/polysolid.scad"
+echo "polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 2, 3]]);" >"$work/miswound.scad"
+expect 0 'warning: polyhedron at line 1 is not a closed solid (edge 1 -> 2 belongs to one face only): it is drawn as a surface' \
+    "$work/open.png" -- render "$work/open.scad" -o "$work/open.png" -W 8 -H 8
+expect 65 'error: polyhedron at line 1 is not a closed solid' "!$work/open2.png" -- \
+    render "$work/open.scad" -o "$work/open2.png" -W 8 -H 8 --strict
+expect 65 'polyhedron at line 2 is not a closed solid (edge 1 -> 2 belongs to one face only): it cannot be used in difference()' \
+    "!$work/os.png" -- render "$work/opensolid.scad" -o "$work/os.png" -W 8 -H 8
+expect 65 'polygon3d at line 1 is a surface, not a solid: it cannot be used in intersection()' \
+    "!$work/ps.png" -- render "$work/polysolid.scad" -o "$work/ps.png" -W 8 -H 8
+expect 0 '(edge 1 -> 2 is traversed the same way by two faces)' "$work/mw.png" -- \
+    render "$work/miswound.scad" -o "$work/mw.png" -W 8 -H 8
 echo "render cli tests: $pass passed, $fail failed"
 [ $fail -eq 0 ]
