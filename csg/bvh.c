@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 
-enum { BINS = 16, LEAF_MAX = 4 };
+enum { BINS = 16, LEAF_MAX = 4, ONE_AXIS_ABOVE = 4096 };
 
 /* SAH costs, relative to one box test: evaluating a kid is dearer than testing its box. */
 #define COST_BOX 1.0
@@ -21,6 +21,15 @@ static double area(const CsgBox *b)
     if (!(x >= 0 && y >= 0 && z >= 0))
         return 0.0;
     return 2.0 * (x * y + y * z + z * x);
+}
+
+/* box_extend, here where the builder's inner loops can inline it. */
+static inline void grow(CsgBox *b, const CsgBox *c)
+{
+    for (int i = 0; i < 3; i++) {
+        b->lo[i] = c->lo[i] < b->lo[i] ? c->lo[i] : b->lo[i];
+        b->hi[i] = c->hi[i] > b->hi[i] ? c->hi[i] : b->hi[i];
+    }
 }
 
 typedef struct Builder {
@@ -44,28 +53,46 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox 
     double best = b->cost_item * (hi - lo);  /* the cost of a leaf, relative to the parent area */
     bool found = false;
     double parea = area(box);
+    /* a large node bins only along its centroids' longest axis: a third of the work, and on
+     * meshes (where nodes are large) nearly the same tree */
+    int widest = 0;
+    for (int k = 1; k < 3; k++)
+        if (cb.hi[k] - cb.lo[k] > cb.hi[widest] - cb.lo[widest])
+            widest = k;
+    bool one_axis = hi - lo > ONE_AXIS_ABOVE;
     for (int axis = 0; axis < 3; axis++) {
         double ext = cb.hi[axis] - cb.lo[axis];
-        if (!(ext > 0))
+        if (!(ext > 0) || (one_axis && axis != widest))
             continue;
         CsgBox bb[BINS];
         uint32_t cnt[BINS] = {0};
         for (int k = 0; k < BINS; k++)
             bb[k] = box_empty();
+        double scale = BINS / ext;
         for (uint32_t i = lo; i < hi; i++) {
-            int k = (int)((b->items[i].c[axis] - cb.lo[axis]) / ext * BINS);
+            int k = (int)((b->items[i].c[axis] - cb.lo[axis]) * scale);
             k = k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
             cnt[k]++;
-            box_extend(&bb[k], &b->items[i].box);
+            grow(&bb[k], &b->items[i].box);
+        }
+        /* the areas and counts right of every split, swept once from the right */
+        double rarea[BINS];
+        uint32_t rcnt[BINS];
+        CsgBox r = box_empty(), l = box_empty();
+        uint32_t nr = 0, nl = 0;
+        for (int k = BINS - 1; k > 0; k--) {
+            grow(&r, &bb[k]);
+            nr += cnt[k];
+            rarea[k] = area(&r);
+            rcnt[k] = nr;
         }
         for (int split = 1; split < BINS; split++) {
-            CsgBox l = box_empty(), r = box_empty();
-            uint32_t nl = 0, nr = 0;
-            for (int k = 0; k < split; k++) { box_extend(&l, &bb[k]); nl += cnt[k]; }
-            for (int k = split; k < BINS; k++) { box_extend(&r, &bb[k]); nr += cnt[k]; }
-            if (!nl || !nr)
+            grow(&l, &bb[split - 1]);
+            nl += cnt[split - 1];
+            if (!nl || !rcnt[split])
                 continue;
-            double cost = 2 * COST_BOX + b->cost_item * (area(&l) * nl + area(&r) * nr) /
+            double cost = 2 * COST_BOX + b->cost_item * (area(&l) * nl + rarea[split] *
+                                                         rcnt[split]) /
                                              (parea > 0 ? parea : 1.0);
             if (cost < best) {
                 best = cost;
@@ -86,7 +113,7 @@ static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int 
     BvhNode *n = &b->nodes[node];
     n->box = box_empty();
     for (uint32_t i = lo; i < hi; i++)
-        box_extend(&n->box, &b->items[i].box);
+        grow(&n->box, &b->items[i].box);
     int axis = 0;
     double pos = 0;
     if (hi - lo > b->leaf_max && depth >= SAH_DEPTH) {
@@ -147,21 +174,25 @@ Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, dou
         items[m++].kid = i;
     }
     bvh->loose = loose;
-    bvh->nodes = csg_arena_alloc(a, (2 * (size_t)m + 1) * sizeof *bvh->nodes);
+    /* nodes are built in the heap for the worst case (2m - 1) and kept at their real count */
+    size_t nsz = (2 * (size_t)m + 1) * sizeof(BvhNode);
+    BvhNode *nodes = csg_mem_realloc(a->mem, NULL, 0, nsz);
     bvh->items = csg_arena_alloc(a, (m ? m : 1) * sizeof *bvh->items);
-    if (!bvh->nodes || !bvh->items) {
-        csg_mem_free(a->mem, items, isz);
-        return NULL;
-    }
-    if (m) {
-        Builder b = {items, bvh->nodes, 1, cost_item, leaf_max};
+    bool ok = nodes && bvh->items;
+    if (ok && m) {
+        Builder b = {items, nodes, 1, cost_item, leaf_max};
         build_node(&b, 0, 0, m, 0);
         bvh->nnodes = b.nnodes;
         for (uint32_t i = 0; i < m; i++)
             bvh->items[i] = items[i].kid;
     }
+    bvh->nodes = ok ? csg_arena_alloc(a, (bvh->nnodes ? bvh->nnodes : 1) * sizeof(BvhNode))
+                    : NULL;
+    if (bvh->nodes && bvh->nnodes)
+        memcpy(bvh->nodes, nodes, bvh->nnodes * sizeof(BvhNode));
+    csg_mem_free(a->mem, nodes, nodes ? nsz : 0);
     csg_mem_free(a->mem, items, isz);
-    return bvh;
+    return bvh->nodes ? bvh : NULL;
 }
 
 static void box_at(const void *ctx, uint32_t i, CsgBox *out)

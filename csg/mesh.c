@@ -22,32 +22,22 @@ const char *csg_topology_text(int topology)
     return topology >= 0 && topology <= CSG_TOPO_EMPTY ? topo_text[topology] : "?";
 }
 
-/* Directed edges a -> b counted in an open-addressing table (keys a << 32 | b, +1). */
+/* Directed edges bucketed by their lower point (compressed rows): the entry of a -> b in
+ * bucket min(a, b) is max(a, b) << 1 | (a > b).  A point has a handful of edges, so a
+ * lookup scans a few entries, and the whole index is two arrays, not a sparse table. */
 typedef struct EdgeSet {
-    CsgMem *mem;
-    uint64_t *keys;
-    uint32_t *counts;
-    size_t cap;
+    uint32_t *start;    /* npoints + 1 offsets into ent */
+    uint32_t *ent;
+    uint32_t *fill;     /* while filling: the next free entry of each bucket */
 } EdgeSet;
 
-static size_t edge_slot(const EdgeSet *e, uint64_t key)
-{
-    uint64_t h = key * 0x9E3779B97F4A7C15ull;
-    size_t i = (size_t)(h >> 17) & (e->cap - 1);
-    while (e->keys[i] && e->keys[i] != key)
-        i = (i + 1) & (e->cap - 1);
-    return i;
-}
-
-static uint64_t edge_key(uint32_t a, uint32_t b)
-{
-    return ((uint64_t)a << 32 | b) + 1;  /* + 1: 0 marks an empty slot */
-}
-
+/* How many faces traverse a -> b. */
 static uint32_t edge_count(const EdgeSet *e, uint32_t a, uint32_t b)
 {
-    size_t i = edge_slot(e, edge_key(a, b));
-    return e->keys[i] ? e->counts[i] : 0;
+    uint32_t lo = a < b ? a : b, want = (a < b ? b : a) << 1 | (a > b), n = 0;
+    for (uint32_t i = e->start[lo]; i < e->start[lo + 1]; i++)
+        n += e->ent[i] == want;
+    return n;
 }
 
 /* The k-th point of face f with consecutive repeats (and a closing repeat) skipped: the
@@ -83,12 +73,16 @@ static int each_edge(const CsgNode *n, uint32_t *buf, uint32_t cap, EdgeFn fn, v
     return 0;
 }
 
+static int count_edge(void *ctx, uint32_t a, uint32_t b)
+{
+    ((EdgeSet *)ctx)->start[(a < b ? a : b) + 1]++;
+    return 0;
+}
+
 static int add_edge(void *ctx, uint32_t a, uint32_t b)
 {
     EdgeSet *e = ctx;
-    size_t i = edge_slot(e, edge_key(a, b));
-    e->keys[i] = edge_key(a, b);
-    e->counts[i]++;
+    e->ent[e->fill[a < b ? a : b]++] = (a < b ? b : a) << 1 | (a > b);
     return 0;
 }
 
@@ -120,30 +114,31 @@ static uint32_t max_face(const CsgNode *n)
 
 int csg_mesh_check(const CsgNode *n, CsgMem *mem, uint32_t edge[2])
 {
+    size_t np = n->u.poly.npoints;
     size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
-    EdgeSet e = {mem, NULL, NULL, 16};
-    while (e.cap < 2 * nidx + 16)
-        e.cap *= 2;
     uint32_t cap = max_face(n);
-    e.keys = csg_mem_realloc(mem, NULL, 0, e.cap * sizeof *e.keys);
-    e.counts = csg_mem_realloc(mem, NULL, 0, e.cap * sizeof *e.counts);
+    size_t sb = (np + 2) * sizeof(uint32_t), eb = (nidx + 1) * sizeof(uint32_t);
+    EdgeSet e = {csg_mem_realloc(mem, NULL, 0, sb), csg_mem_realloc(mem, NULL, 0, eb),
+                 csg_mem_realloc(mem, NULL, 0, sb)};
     uint32_t *buf = csg_mem_realloc(mem, NULL, 0, cap * sizeof *buf);
     int rc = -1;
-    if (e.keys && e.counts && buf) {
-        memset(e.keys, 0, e.cap * sizeof *e.keys);
-        memset(e.counts, 0, e.cap * sizeof *e.counts);
+    edge[0] = edge[1] = 0;
+    if (e.start && e.ent && e.fill && buf) {
+        memset(e.start, 0, sb);
+        each_edge(n, buf, cap, count_edge, &e);
+        for (size_t i = 0; i < np; i++)
+            e.start[i + 1] += e.start[i];
+        memcpy(e.fill, e.start, sb);
         each_edge(n, buf, cap, add_edge, &e);
         Verdict v = {&e, CSG_TOPO_CLOSED, 0, 0};
         each_edge(n, buf, cap, judge_edge, &v);
-        bool any = false;
-        for (size_t i = 0; i < e.cap && !any; i++)
-            any = e.keys[i] != 0;
-        rc = any ? v.topo : CSG_TOPO_EMPTY;
+        rc = e.start[np] == 0 ? CSG_TOPO_EMPTY : v.topo;
         edge[0] = v.a;
         edge[1] = v.b;
     }
-    csg_mem_free(mem, e.keys, e.cap * sizeof *e.keys);
-    csg_mem_free(mem, e.counts, e.cap * sizeof *e.counts);
+    csg_mem_free(mem, e.start, sb);
+    csg_mem_free(mem, e.ent, eb);
+    csg_mem_free(mem, e.fill, sb);
     csg_mem_free(mem, buf, cap * sizeof *buf);
     return rc;
 }
@@ -235,6 +230,10 @@ static bool is_ear(const Proj *pr, const uint32_t *w, uint32_t k, uint32_t c)
  * a fan.  w is consumed. */
 static void triangulate(Tris *t, const double *pts, uint32_t *w, uint32_t k)
 {
+    if (k == 3) {
+        tris_add(t, w[0], w[2], w[1]);
+        return;
+    }
     double n[3];
     newell(pts, w, k, n);
     int ax = major_axis(n);
@@ -407,6 +406,42 @@ static void tri_box(const void *ctx, uint32_t i, CsgBox *out)
 #define COST_TRI 2.0
 enum { TRI_LEAF_MAX = 4 };
 
+/* Puts tris (and cn) in the BVH's leaf order, in place: new[i] = old[items[i]], cycle by
+ * cycle, with a bit per triangle for the ones already placed. */
+static int permute(CsgMem *mem, const uint32_t *items, size_t nt, MeshTri *tris,
+                   double (*cn)[3][3])
+{
+    size_t nb = (nt + 63) / 64 * sizeof(uint64_t);
+    uint64_t *done = csg_mem_realloc(mem, NULL, 0, nb);
+    if (!done)
+        return -1;
+    memset(done, 0, nb);
+    for (size_t i = 0; i < nt; i++) {
+        if (done[i / 64] >> (i % 64) & 1)
+            continue;
+        MeshTri t0 = tris[i];
+        double c0[3][3];
+        if (cn)
+            memcpy(c0, cn[i], sizeof c0);
+        size_t k = i;
+        for (;;) {
+            done[k / 64] |= 1ull << (k % 64);
+            size_t from = items[k];
+            if (from == i)
+                break;
+            tris[k] = tris[from];
+            if (cn)
+                memcpy(cn[k], cn[from], sizeof c0);
+            k = from;
+        }
+        tris[k] = t0;
+        if (cn)
+            memcpy(cn[k], c0, sizeof c0);
+    }
+    csg_mem_free(mem, done, nb);
+    return 0;
+}
+
 /* The triangles in world space, their BVH, and the triangles (and normals) put in the
  * BVH's leaf order. */
 static int finish_triangles(Job *j, double (*cn)[3][3])
@@ -414,40 +449,32 @@ static int finish_triangles(Job *j, double (*cn)[3][3])
     Mesh *me = j->mesh;
     CsgArena *ar = &j->w->arena;
     size_t nt = j->t.count;
-    MeshTri *tmp = csg_mem_realloc(j->mem, NULL, 0, nt * sizeof *tmp);
-    if (!tmp)
+    MeshTri *tris = csg_arena_alloc(ar, nt * sizeof *tris);
+    double (*cn2)[3][3] = cn ? csg_arena_alloc(ar, nt * sizeof *cn2) : NULL;
+    if (!tris || (cn && !cn2))
         return -1;
     double big = 0;
-    for (size_t t = 0; t < nt; t++)
-        for (int k = 0; k < 3; k++) {
-            memcpy(tmp[t].p[k], j->wp + 3 * (size_t)j->t.v[t][k], sizeof tmp[t].p[k]);
-            for (int a = 0; a < 3; a++)
-                big = fabs(tmp[t].p[k][a]) > big ? fabs(tmp[t].p[k][a]) : big;
-        }
-    BoxCtx bc = {tmp, CSG_EPS_BOX_PAD * (big > 1 ? big : 1.0)};
-    Bvh *bvh = bvh_build_fn(ar, (uint32_t)nt, tri_box, &bc, COST_TRI, TRI_LEAF_MAX);
-    me->tris = csg_arena_alloc(ar, nt * sizeof *me->tris);
-    double (*cn2)[3][3] = cn ? csg_arena_alloc(ar, nt * sizeof *cn2) : NULL;
-    if (!bvh || !me->tris || (cn && !cn2)) {
-        csg_mem_free(j->mem, tmp, nt * sizeof *tmp);
-        return -1;
-    }
-    for (uint32_t i = 0; i < nt; i++) {  /* every corner is finite: nothing is loose */
-        me->tris[i] = tmp[bvh->items[i]];
-        if (cn)
-            memcpy(cn2[i], cn[bvh->items[i]], sizeof cn2[i]);
-    }
-    csg_mem_free(j->mem, tmp, nt * sizeof *tmp);
-    me->bvh = bvh;
-    me->cn = cn2;
-    me->ntris = (uint32_t)nt;
     me->box = box_empty();  /* exact: the BVH's boxes are padded, the solid's bounds not */
     for (size_t t = 0; t < nt; t++)
         for (int k = 0; k < 3; k++) {
-            const double *q = me->tris[t].p[k];
-            CsgBox pb = {{q[0], q[1], q[2]}, {q[0], q[1], q[2]}};
-            box_extend(&me->box, &pb);
+            const double *q = j->wp + 3 * (size_t)j->t.v[t][k];
+            memcpy(tris[t].p[k], q, sizeof tris[t].p[k]);
+            for (int a = 0; a < 3; a++) {
+                big = fabs(q[a]) > big ? fabs(q[a]) : big;
+                me->box.lo[a] = q[a] < me->box.lo[a] ? q[a] : me->box.lo[a];
+                me->box.hi[a] = q[a] > me->box.hi[a] ? q[a] : me->box.hi[a];
+            }
         }
+    if (cn)
+        memcpy(cn2, cn, nt * sizeof *cn2);
+    BoxCtx bc = {tris, CSG_EPS_BOX_PAD * (big > 1 ? big : 1.0)};
+    Bvh *bvh = bvh_build_fn(ar, (uint32_t)nt, tri_box, &bc, COST_TRI, TRI_LEAF_MAX);
+    if (!bvh || permute(j->mem, bvh->items, nt, tris, cn2))  /* corners are finite: */
+        return -1;                                           /* nothing is loose */
+    me->tris = tris;
+    me->bvh = bvh;
+    me->cn = cn2;
+    me->ntris = (uint32_t)nt;
     return 0;
 }
 

@@ -57,13 +57,19 @@ static bool grow(Reader *r, void **p, size_t *cap, size_t need, size_t size)
     return true;
 }
 
+/* Mixes all 64 bits of each coordinate (corners read from float STL have 29 zero low bits)
+ * with the finaliser of MurmurHash3. */
 static uint64_t hash_point(const double p[3])
 {
-    uint64_t h = 1469598103934665603ull, b[3];
+    uint64_t b[3], h = 0;
     memcpy(b, p, sizeof b);
-    for (int i = 0; i < 3; i++)
-        h = (h ^ (b[i] + (b[i] >> 29))) * 0x100000001B3ull;
-    return h ^ (h >> 31);
+    for (int i = 0; i < 3; i++) {
+        h ^= b[i] + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+        h ^= h >> 33;
+        h *= 0xFF51AFD7ED558CCDull;
+        h ^= h >> 33;
+    }
+    return h;
 }
 
 static bool rehash(Reader *r)
