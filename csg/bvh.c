@@ -13,7 +13,13 @@ enum { BINS = 16, LEAF_MAX = 4, ONE_AXIS_ABOVE = 4096 };
 #define COST_BOX 1.0
 #define COST_KID 4.0
 
-typedef struct Item { CsgBox box; double c[3]; uint32_t kid; } Item;
+typedef struct Item { CsgBox box; uint32_t kid; } Item;
+
+/* Twice the centroid of an item's box along axis k: all the builder compares. */
+static inline double cen(const Item *it, int k)
+{
+    return it->box.lo[k] + it->box.hi[k];
+}
 
 static double area(const CsgBox *b)
 {
@@ -40,64 +46,96 @@ typedef struct Builder {
     uint32_t leaf_max;  /* a node with at most this many items may be a leaf */
 } Builder;
 
-/* Finds the best binned split of items[lo..hi); returns false if a leaf is cheaper. */
-static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox *box,
-                       int *axis_out, double *pos_out)
+/* The bounds of a run of items: the union of their boxes, and of their (doubled) centroids. */
+typedef struct Bounds { CsgBox box, cbox; } Bounds;
+
+static inline void bounds_add(Bounds *bd, const Item *it)
 {
-    CsgBox cb = box_empty();
+    grow(&bd->box, &it->box);
+    for (int k = 0; k < 3; k++) {
+        double c = cen(it, k);
+        bd->cbox.lo[k] = c < bd->cbox.lo[k] ? c : bd->cbox.lo[k];
+        bd->cbox.hi[k] = c > bd->cbox.hi[k] ? c : bd->cbox.hi[k];
+    }
+}
+
+static Bounds bounds_of(const Builder *b, uint32_t lo, uint32_t hi)
+{
+    Bounds bd = {box_empty(), box_empty()};
     for (uint32_t i = lo; i < hi; i++)
-        for (int k = 0; k < 3; k++) {
-            if (b->items[i].c[k] < cb.lo[k]) cb.lo[k] = b->items[i].c[k];
-            if (b->items[i].c[k] > cb.hi[k]) cb.hi[k] = b->items[i].c[k];
-        }
+        bounds_add(&bd, &b->items[i]);
+    return bd;
+}
+
+/* A chosen split: items whose centroid falls in a bin below `bin` along `axis` go left.  The
+ * partition computes the bin exactly as the binning did, so the sides' bounds, gathered from
+ * the bins, are exactly those of the items that go to each side. */
+typedef struct Split {
+    int axis, bin;
+    double base, scale;
+    Bounds l, r;
+} Split;
+
+static int bin_of(double c, double base, double scale)
+{
+    int k = (int)((c - base) * scale);
+    return k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+}
+
+static void bounds_join(Bounds *a, const Bounds *c)
+{
+    grow(&a->box, &c->box);
+    grow(&a->cbox, &c->cbox);
+}
+
+/* Finds the best binned split of items[lo..hi) with bounds nb; false if a leaf is cheaper. */
+static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const Bounds *nb, Split *out)
+{
+    const CsgBox *cb = &nb->cbox;
     double best = b->cost_item * (hi - lo);  /* the cost of a leaf, relative to the parent area */
     bool found = false;
-    double parea = area(box);
+    double parea = area(&nb->box);
     /* a large node bins only along its centroids' longest axis: a third of the work, and on
      * meshes (where nodes are large) nearly the same tree */
     int widest = 0;
     for (int k = 1; k < 3; k++)
-        if (cb.hi[k] - cb.lo[k] > cb.hi[widest] - cb.lo[widest])
+        if (cb->hi[k] - cb->lo[k] > cb->hi[widest] - cb->lo[widest])
             widest = k;
     bool one_axis = hi - lo > ONE_AXIS_ABOVE;
     for (int axis = 0; axis < 3; axis++) {
-        double ext = cb.hi[axis] - cb.lo[axis];
+        double ext = cb->hi[axis] - cb->lo[axis];
         if (!(ext > 0) || (one_axis && axis != widest))
             continue;
-        CsgBox bb[BINS];
-        uint32_t cnt[BINS] = {0};
+        Bounds bins[BINS], right[BINS];
+        uint32_t cnt[BINS] = {0}, rcnt[BINS];
         for (int k = 0; k < BINS; k++)
-            bb[k] = box_empty();
+            bins[k].box = bins[k].cbox = box_empty();
         double scale = BINS / ext;
         for (uint32_t i = lo; i < hi; i++) {
-            int k = (int)((b->items[i].c[axis] - cb.lo[axis]) * scale);
-            k = k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+            int k = bin_of(cen(&b->items[i], axis), cb->lo[axis], scale);
             cnt[k]++;
-            grow(&bb[k], &b->items[i].box);
+            bounds_add(&bins[k], &b->items[i]);
         }
-        /* the areas and counts right of every split, swept once from the right */
-        double rarea[BINS];
-        uint32_t rcnt[BINS];
-        CsgBox r = box_empty(), l = box_empty();
+        /* the bounds and counts right of every split, swept once from the right */
+        Bounds r = {box_empty(), box_empty()}, l = r;
         uint32_t nr = 0, nl = 0;
         for (int k = BINS - 1; k > 0; k--) {
-            grow(&r, &bb[k]);
+            bounds_join(&r, &bins[k]);
             nr += cnt[k];
-            rarea[k] = area(&r);
+            right[k] = r;
             rcnt[k] = nr;
         }
         for (int split = 1; split < BINS; split++) {
-            grow(&l, &bb[split - 1]);
+            bounds_join(&l, &bins[split - 1]);
             nl += cnt[split - 1];
             if (!nl || !rcnt[split])
                 continue;
-            double cost = 2 * COST_BOX + b->cost_item * (area(&l) * nl + rarea[split] *
-                                                         rcnt[split]) /
+            double cost = 2 * COST_BOX + b->cost_item * (area(&l.box) * nl +
+                                                         area(&right[split].box) * rcnt[split]) /
                                              (parea > 0 ? parea : 1.0);
             if (cost < best) {
                 best = cost;
-                *axis_out = axis;
-                *pos_out = cb.lo[axis] + ext * split / BINS;
+                *out = (Split){axis, split, cb->lo[axis], scale, l, right[split]};
                 found = true;
             }
         }
@@ -108,42 +146,42 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox 
 /* Past this depth splits are medians, so traversal stacks stay small (BVH_STACK in world.c). */
 enum { SAH_DEPTH = 40 };
 
-static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int depth)
+static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int depth,
+                       const Bounds *nb)
 {
     BvhNode *n = &b->nodes[node];
-    n->box = box_empty();
-    for (uint32_t i = lo; i < hi; i++)
-        grow(&n->box, &b->items[i].box);
-    int axis = 0;
-    double pos = 0;
-    if (hi - lo > b->leaf_max && depth >= SAH_DEPTH) {
-        axis = -1;
-    } else if (hi - lo <= b->leaf_max || !best_split(b, lo, hi, &n->box, &axis, &pos)) {
-        if (hi - lo > b->leaf_max) {  /* no useful split (all centroids equal): halve anyway */
-            axis = -1;
-        } else {
-            n->first = lo;
-            n->count = hi - lo;
-            return;
-        }
+    n->box = nb->box;
+    Split sp;
+    bool split = hi - lo > b->leaf_max && depth < SAH_DEPTH && best_split(b, lo, hi, nb, &sp);
+    if (!split && hi - lo <= b->leaf_max) {
+        n->first = lo;
+        n->count = hi - lo;
+        return;
     }
     uint32_t mid = lo;
-    if (axis >= 0) {
+    if (split) {
         for (uint32_t i = lo; i < hi; i++)
-            if (b->items[i].c[axis] < pos) {
+            if (bin_of(cen(&b->items[i], sp.axis), sp.base, sp.scale) < sp.bin) {
                 Item t = b->items[i];
                 b->items[i] = b->items[mid];
                 b->items[mid++] = t;
             }
     }
-    if (mid == lo || mid == hi)
+    Bounds lb, rb;
+    if (split && mid > lo && mid < hi) {
+        lb = sp.l;
+        rb = sp.r;
+    } else {  /* too deep, or no useful split (all centroids equal): halve anyway */
         mid = lo + (hi - lo) / 2;
+        lb = bounds_of(b, lo, mid);
+        rb = bounds_of(b, mid, hi);
+    }
     uint32_t left = b->nnodes;
     b->nnodes += 2;
     n->first = left;
     n->count = 0;
-    build_node(b, left, lo, mid, depth + 1);
-    build_node(b, left + 1, mid, hi, depth + 1);
+    build_node(b, left, lo, mid, depth + 1, &lb);
+    build_node(b, left + 1, mid, hi, depth + 1, &rb);
 }
 
 Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, double cost_item,
@@ -169,8 +207,6 @@ Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, dou
             continue;
         }
         items[m].box = bx;
-        for (int k = 0; k < 3; k++)
-            items[m].c[k] = (bx.lo[k] + bx.hi[k]) / 2;
         items[m++].kid = i;
     }
     bvh->loose = loose;
@@ -181,7 +217,8 @@ Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, dou
     bool ok = nodes && bvh->items;
     if (ok && m) {
         Builder b = {items, nodes, 1, cost_item, leaf_max};
-        build_node(&b, 0, 0, m, 0);
+        Bounds all = bounds_of(&b, 0, m);
+        build_node(&b, 0, 0, m, 0, &all);
         bvh->nnodes = b.nnodes;
         for (uint32_t i = 0; i < m; i++)
             bvh->items[i] = items[i].kid;

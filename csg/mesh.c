@@ -484,8 +484,16 @@ static int make_triangles(Job *j)
     const CsgNode *n = j->n;
     uint32_t cap = max_face(n);
     uint32_t *w = csg_mem_realloc(j->mem, NULL, 0, cap * sizeof *w);
-    if (!w)
+    size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
+    size_t want = nidx > 2 * n->u.poly.nfaces ? nidx - 2 * n->u.poly.nfaces : 0;
+    if (want) {  /* a face of k corners makes k - 2 triangles: room for all at once */
+        j->t.v = csg_mem_realloc(j->mem, NULL, 0, want * sizeof *j->t.v);
+        j->t.cap = j->t.v ? want : 0;
+    }
+    if (!w || (want && !j->t.v)) {
+        csg_mem_free(j->mem, w, w ? cap * sizeof *w : 0);
         return -1;
+    }
     for (size_t f = 0; f < n->u.poly.nfaces && !j->t.oom; f++) {
         uint32_t k = face_corners(n, f, w, cap);
         if (k >= 3)

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* The mesh being read: merged points (a hash of their exact coordinates) and faces. */
 typedef struct Reader {
@@ -400,6 +401,41 @@ static bool to_node(Reader *r, CsgNode *n)
     return true;
 }
 
+/* The whole file in one allocation of its size (+ a NUL), owned by L->mem: a mesh file can
+ * be large, and growing a buffer by doubling would copy it over and over. */
+static char *read_whole(Lang *L, const char *path, size_t *len, char *msg, size_t cap)
+{
+    errno = 0;
+    FILE *f = fopen(path, "rb");
+    struct stat st;
+    if (!f || fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+        snprintf(msg, cap, "cannot read '%s': %s", path,
+                 !f || errno ? strerror(errno) : "not a regular file");
+        if (f)
+            fclose(f);
+        return NULL;
+    }
+    size_t n = (size_t)st.st_size;
+    char *buf = csg_mem_realloc(L->mem, NULL, 0, n + 1);
+    if (!buf) {
+        fclose(f);
+        snprintf(msg, cap, "out of memory reading '%s' (%zu bytes)", path, n);
+        return NULL;
+    }
+    size_t got = fread(buf, 1, n, f);
+    bool bad = got != n || ferror(f);
+    int e = errno;
+    fclose(f);
+    if (bad) {
+        csg_mem_free(L->mem, buf, n + 1);
+        snprintf(msg, cap, "cannot read '%s': %s", path, e ? strerror(e) : "it changed size");
+        return NULL;
+    }
+    buf[n] = '\0';
+    *len = n;
+    return buf;
+}
+
 bool import_mesh(Lang *L, const char *path, CsgNode *n, char *msg, size_t cap)
 {
     bool stl = ends_with(path, ".stl"), off = ends_with(path, ".off");
@@ -408,12 +444,9 @@ bool import_mesh(Lang *L, const char *path, CsgNode *n, char *msg, size_t cap)
         return false;
     }
     size_t len;
-    const char *err;
-    char *text = source_read(L, path, &len, &err);
-    if (!text) {
-        snprintf(msg, cap, "cannot read '%s': %s", path, err);
+    char *text = read_whole(L, path, &len, msg, cap);
+    if (!text)
         return false;
-    }
     Reader r = {0};
     r.L = L;
     r.text = r.p = text;
