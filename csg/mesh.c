@@ -454,22 +454,34 @@ static int finish_triangles(Job *j, double (*cn)[3][3])
     if (!tris || (cn && !cn2))
         return -1;
     double big = 0;
+    size_t kept = 0;
     me->box = box_empty();  /* exact: the BVH's boxes are padded, the solid's bounds not */
-    for (size_t t = 0; t < nt; t++)
+    for (size_t t = 0; t < nt; t++) {
+        bool finite = true;
+        for (int k = 0; k < 3; k++)
+            for (int a = 0; a < 3; a++)
+                finite &= isfinite(j->wp[3 * (size_t)j->t.v[t][k] + (size_t)a]) != 0;
+        if (!finite)
+            continue;  /* a corner at nan or infinity (a bad point, a huge scale): no area */
         for (int k = 0; k < 3; k++) {
             const double *q = j->wp + 3 * (size_t)j->t.v[t][k];
-            memcpy(tris[t].p[k], q, sizeof tris[t].p[k]);
+            memcpy(tris[kept].p[k], q, sizeof tris[kept].p[k]);
             for (int a = 0; a < 3; a++) {
                 big = fabs(q[a]) > big ? fabs(q[a]) : big;
                 me->box.lo[a] = q[a] < me->box.lo[a] ? q[a] : me->box.lo[a];
                 me->box.hi[a] = q[a] > me->box.hi[a] ? q[a] : me->box.hi[a];
             }
         }
-    if (cn)
-        memcpy(cn2, cn, nt * sizeof *cn2);
+        if (cn)
+            memcpy(cn2[kept], cn[t], sizeof cn2[kept]);
+        kept++;
+    }
+    nt = kept;
+    if (nt == 0)
+        return 0;
     BoxCtx bc = {tris, CSG_EPS_BOX_PAD * (big > 1 ? big : 1.0)};
     Bvh *bvh = bvh_build_fn(ar, (uint32_t)nt, tri_box, &bc, COST_TRI, TRI_LEAF_MAX);
-    if (!bvh || permute(j->mem, bvh->items, nt, tris, cn2))  /* corners are finite: */
+    if (!bvh || permute(j->mem, bvh->items, nt, tris, cn2))  /* corners are finite, so */
         return -1;                                           /* nothing is loose */
     me->tris = tris;
     me->bvh = bvh;

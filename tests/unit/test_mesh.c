@@ -909,3 +909,33 @@ Test(mesh, surface_is_nearer_than_the_solid_behind_it)
     csg_scratch_fini(&s);
     csg_world_free(w);
 }
+
+/* A corner at nan (lang lets 0/0 through) drops its triangles and nothing else; a mesh of
+ * nothing but such corners builds to nothing. */
+Test(mesh, nan_corners_drop_their_triangles)
+{
+    double pts[24];
+    memcpy(pts, cube_pts, sizeof pts);
+    pts[20] = (double)NAN;  /* point 6's z */
+    CsgWorld *w = world_of(poly_node(pts, 8, cube_faces, 30));
+    uint32_t nt = w->root->prim->mesh->ntris;  /* point 6 is in 3 quads, 1 or 2 triangles each */
+    cr_assert(nt >= 6 && nt <= 9, "the triangles at point 6 are gone: %u of 12 left", nt);
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    double o[3] = {0.25, 0.25, -1}, d[3] = {0, 0, 1};
+    CsgSpans sp = shoot(w, &s, o, d);
+    for (size_t i = 0; i < sp.count; i++)
+        cr_assert(isfinite(sp.items[i].in.t) && isfinite(sp.items[i].out.t));
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+    const double bad[] = {NAN, 0, 0, 1, 0, 0, 0, 1, 0};
+    const int tri[] = {0, 1, 2, -1};
+    CsgNode *n = poly_node(bad, 3, tri, 4);
+    CsgNode *root = n;
+    set_roots(&root, 1);
+    const char *err = NULL;
+    w = csg_world_build(scene, &mem, &err);
+    cr_assert(w && !err);
+    cr_assert_null(w->root, "nothing to build");
+    csg_world_free(w);
+}
