@@ -231,7 +231,7 @@ static bool expect(Reader *r, const char *w)
 }
 
 /* solid NAME, then facets "facet normal x y z / outer loop / vertex x y z (3 times) /
- * endloop / endfacet", then endsolid. */
+ * endloop / endfacet", then endsolid (or the end of the file). */
 static bool stl_ascii(Reader *r)
 {
     expect(r, "solid");
@@ -239,6 +239,9 @@ static bool stl_ascii(Reader *r)
     while (!r->failed) {
         if (word(r, "endsolid"))
             return true;
+        skip_space(r);
+        if (r->p >= r->end)
+            return true;  /* no endsolid after the last facet: accepted, as OpenSCAD does */
         if (!expect(r, "facet") || !expect(r, "normal"))
             return false;
         double nn[3];

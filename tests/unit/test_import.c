@@ -134,6 +134,20 @@ Test(import, dump_matches_openscad)
     cr_expect_eq(mem.used, 0);
 }
 
+/* An ASCII STL may end after its last facet, without endsolid. */
+Test(import, ascii_stl_without_endsolid)
+{
+    const char *end = strstr(tetra_stl, "endsolid");
+    put("bad.stl", tetra_stl, (size_t)(end - tetra_stl));
+    CsgMem mem = {0};
+    CsgScene *s = NULL;
+    Msgs m = {0};
+    cr_assert_eq(run("import(\"bad.stl\");", &mem, &s, &m), LANG_OK, "%s", m.text);
+    cr_assert_eq(s->roots[0]->u.poly.nfaces, 4);
+    csg_scene_free(s);
+    cr_expect_eq(mem.used, 0);
+}
+
 /* Every format gives 4 merged points, 4 triangles wound as OpenSCAD's polyhedron (clockwise
  * from outside), a closed mesh, and the solid of volume 1/6 (exact: one closed mesh). */
 Test(import, formats_give_the_same_closed_solid)
@@ -194,8 +208,11 @@ Test(import, malformed_files_are_located_errors)
     const char k[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 0\nendloop\n";
     expect_fail("bad.stl", k, sizeof k - 1, "line 5: expected 'vertex', found 'endloop'");
     const char u[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n"
-                     " vertex 0 1 0\n endloop\nendfacet\n";
-    expect_fail("bad.stl", u, sizeof u - 1, "expected 'facet', found the end of the file");
+                     " vertex 0 1 0\n endloop\n";
+    expect_fail("bad.stl", u, sizeof u - 1, "expected 'endfacet', found the end of the file");
+    const char q[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n"
+                     " vertex 0 1 0\n vertex 1 1 0\n endloop\nendfacet\n";
+    expect_fail("bad.stl", q, sizeof q - 1, "line 7: expected 'endloop', found 'vertex'");
     const char nan[] = "solid x\nfacet normal 0 0 1\n outer loop\n vertex nan 0 0\n";
     expect_fail("bad.stl", nan, sizeof nan - 1, "line 4: a coordinate is not a finite number");
     unsigned char b[300];
