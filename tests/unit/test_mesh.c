@@ -928,7 +928,7 @@ Test(mesh, nan_corners_drop_their_triangles)
         cr_assert(isfinite(sp.items[i].in.t) && isfinite(sp.items[i].out.t));
     csg_scratch_fini(&s);
     csg_world_free(w);
-    const double bad[] = {NAN, 0, 0, 1, 0, 0, 0, 1, 0};
+    const double bad[] = {(double)NAN, 0, 0, 1, 0, 0, 0, 1, 0};
     const int tri[] = {0, 1, 2, -1};
     CsgNode *n = poly_node(bad, 3, tri, 4);
     CsgNode *root = n;
