@@ -13,12 +13,36 @@ enum { BINS = 16, LEAF_MAX = 4, ONE_AXIS_ABOVE = 4096 };
 #define COST_BOX 1.0
 #define COST_KID 4.0
 
-typedef struct Item { CsgBox box; uint32_t kid; } Item;
+/* An item's box in single precision, rounded outward so it still holds the item: half the
+ * bytes of a double box for the builder's passes over millions of triangles.  (Boxes past
+ * the float range become infinite: still holding, only less tight.) */
+typedef struct FBox { float lo[3], hi[3]; } FBox;
+typedef struct Item { FBox box; uint32_t kid; } Item;
+
+static float down(double x)
+{
+    float f = (float)x;
+    return (double)f > x ? nextafterf(f, -(float)INFINITY) : f;
+}
+
+static float up(double x)
+{
+    float f = (float)x;
+    return (double)f < x ? nextafterf(f, (float)INFINITY) : f;
+}
 
 /* Twice the centroid of an item's box along axis k: all the builder compares. */
 static inline double cen(const Item *it, int k)
 {
-    return it->box.lo[k] + it->box.hi[k];
+    return (double)it->box.lo[k] + (double)it->box.hi[k];
+}
+
+static inline void grow_item(CsgBox *b, const FBox *c)
+{
+    for (int i = 0; i < 3; i++) {
+        b->lo[i] = (double)c->lo[i] < b->lo[i] ? (double)c->lo[i] : b->lo[i];
+        b->hi[i] = (double)c->hi[i] > b->hi[i] ? (double)c->hi[i] : b->hi[i];
+    }
 }
 
 static double area(const CsgBox *b)
@@ -51,7 +75,7 @@ typedef struct Bounds { CsgBox box, cbox; } Bounds;
 
 static inline void bounds_add(Bounds *bd, const Item *it)
 {
-    grow(&bd->box, &it->box);
+    grow_item(&bd->box, &it->box);
     for (int k = 0; k < 3; k++) {
         double c = cen(it, k);
         bd->cbox.lo[k] = c < bd->cbox.lo[k] ? c : bd->cbox.lo[k];
@@ -206,7 +230,10 @@ Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, dou
             loose[bvh->nloose++] = i;
             continue;
         }
-        items[m].box = bx;
+        for (int k = 0; k < 3; k++) {
+            items[m].box.lo[k] = down(bx.lo[k]);
+            items[m].box.hi[k] = up(bx.hi[k]);
+        }
         items[m++].kid = i;
     }
     bvh->loose = loose;
