@@ -401,8 +401,8 @@ static void tri_box(const void *ctx, uint32_t i, CsgBox *out)
     }
 }
 
-/* SAH cost of one triangle test, relative to a box test (both measured in bench/kernel's
- * terms: a watertight test does about twice a slab test's arithmetic). */
+/* SAH cost of one triangle test, relative to a box test: an estimate from the arithmetic (a
+ * watertight test does about twice a slab test's work), not a measurement. */
 #define COST_TRI 2.0
 enum { TRI_LEAF_MAX = 4 };
 
