@@ -585,6 +585,20 @@ static int compare_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDia
     return cli_compare_scene(&c->cmp, s, w, &cam, &c->ro, d);
 }
 
+/* The world's warnings (open meshes drawn as surfaces): true when --strict makes them fatal. */
+static bool mesh_warning(const Cmd *c, const CsgWorld *w)
+{
+    size_t n;
+    const char *text = csg_world_warning(w, &n);
+    if (!text)
+        return false;
+    fprintf(stderr, "%s: %s: %s", c->file, c->strict ? "error" : "warning", text);
+    if (n > 1)
+        fprintf(stderr, " (and %zu more such meshes)", n - 1);
+    fputc('\n', stderr);
+    return c->strict;
+}
+
 static int pipeline(Cmd *c)
 {
     RenderDiag d = {on_render_message, c, 0, 0};
@@ -611,6 +625,8 @@ static int pipeline(Cmd *c)
     } else if (err && c->mode != MODE_POV) {
         fprintf(stderr, "%s: error: %s\n", c->file, err);
         rc = LANG_EX_SCENE;
+    } else if (mesh_warning(c, w)) {
+        rc = LANG_EX_SCENE;  /* --strict */
     } else if (c->mode == MODE_POV) {
         rc = pov_scene(c, scene, err ? NULL : w, &d);  /* POV-Ray can draw what qcsg can't */
     } else if (c->mode == MODE_COMPARE) {

@@ -1,18 +1,49 @@
 /* bvh.c - bounding volume hierarchies over the kids of large unions (the scene's top level,
- * loops of thousands of solids), built top-down with the surface-area heuristic over binned
- * centroids.  Unbounded kids stay out of the tree and are tested on every ray. */
+ * loops of thousands of solids) and over the triangles of meshes, built top-down with the
+ * surface-area heuristic over binned centroids.  Unbounded kids stay out of the tree and are
+ * tested on every ray. */
 #include "kernel.h"
 
 #include <math.h>
 #include <string.h>
 
-enum { BINS = 16, LEAF_MAX = 4 };
+enum { BINS = 16, LEAF_MAX = 4, ONE_AXIS_ABOVE = 4096 };
 
 /* SAH costs, relative to one box test: evaluating a kid is dearer than testing its box. */
 #define COST_BOX 1.0
 #define COST_KID 4.0
 
-typedef struct Item { CsgBox box; double c[3]; uint32_t kid; } Item;
+/* An item's box in single precision, rounded outward so it still holds the item: half the
+ * bytes of a double box for the builder's passes over millions of triangles.  (Boxes past
+ * the float range become infinite: still holding, only less tight.) */
+typedef struct FBox { float lo[3], hi[3]; } FBox;
+typedef struct Item { FBox box; uint32_t kid; } Item;
+
+static float down(double x)
+{
+    float f = (float)x;
+    return (double)f > x ? nextafterf(f, -(float)INFINITY) : f;
+}
+
+static float up(double x)
+{
+    float f = (float)x;
+    return (double)f < x ? nextafterf(f, (float)INFINITY) : f;
+}
+
+/* Twice the centroid of an item's box along axis k: all the builder compares. */
+static inline double cen(const Item *it, int k)
+{
+    return (double)it->box.lo[k] + (double)it->box.hi[k];
+}
+
+static inline void grow_item(CsgBox *b, const FBox *c)
+{
+    for (int i = 0; i < 3; i++) {
+        b->lo[i] = (double)c->lo[i] < b->lo[i] ? (double)c->lo[i] : b->lo[i];
+        b->hi[i] = (double)c->hi[i] > b->hi[i] ? (double)c->hi[i] : b->hi[i];
+    }
+}
 
 static double area(const CsgBox *b)
 {
@@ -22,63 +53,113 @@ static double area(const CsgBox *b)
     return 2.0 * (x * y + y * z + z * x);
 }
 
+/* box_extend, here where the builder's inner loops can inline it. */
+static inline void grow(CsgBox *b, const CsgBox *c)
+{
+    for (int i = 0; i < 3; i++) {
+        b->lo[i] = c->lo[i] < b->lo[i] ? c->lo[i] : b->lo[i];
+        b->hi[i] = c->hi[i] > b->hi[i] ? c->hi[i] : b->hi[i];
+    }
+}
+
 typedef struct Builder {
     Item *items;
     BvhNode *nodes;
     uint32_t nnodes;
+    double cost_item;   /* SAH cost of testing one item, relative to a box test */
+    uint32_t leaf_max;  /* a node with at most this many items may be a leaf */
 } Builder;
 
-/* Finds the best binned split of items[lo..hi); returns false if a leaf is cheaper. */
-static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox *box,
-                       int *axis_out, double *pos_out)
+/* The bounds of a run of items: the union of their boxes, and of their (doubled) centroids. */
+typedef struct Bounds { CsgBox box, cbox; } Bounds;
+
+static inline void bounds_add(Bounds *bd, const Item *it)
 {
-    CsgBox cb = box_empty();
+    grow_item(&bd->box, &it->box);
+    for (int k = 0; k < 3; k++) {
+        double c = cen(it, k);
+        bd->cbox.lo[k] = c < bd->cbox.lo[k] ? c : bd->cbox.lo[k];
+        bd->cbox.hi[k] = c > bd->cbox.hi[k] ? c : bd->cbox.hi[k];
+    }
+}
+
+static Bounds bounds_of(const Builder *b, uint32_t lo, uint32_t hi)
+{
+    Bounds bd = {box_empty(), box_empty()};
     for (uint32_t i = lo; i < hi; i++)
-        for (int k = 0; k < 3; k++) {
-            if (b->items[i].c[k] < cb.lo[k]) cb.lo[k] = b->items[i].c[k];
-            if (b->items[i].c[k] > cb.hi[k]) cb.hi[k] = b->items[i].c[k];
-        }
-    double best = COST_KID * (hi - lo);  /* the cost of a leaf, relative to the parent area */
+        bounds_add(&bd, &b->items[i]);
+    return bd;
+}
+
+/* A chosen split: items whose centroid falls in a bin below `bin` along `axis` go left.  The
+ * partition computes the bin exactly as the binning did, so the sides' bounds, gathered from
+ * the bins, are exactly those of the items that go to each side. */
+typedef struct Split {
+    int axis, bin;
+    double base, scale;
+    Bounds l, r;
+} Split;
+
+static int bin_of(double c, double base, double scale)
+{
+    int k = (int)((c - base) * scale);
+    return k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+}
+
+static void bounds_join(Bounds *a, const Bounds *c)
+{
+    grow(&a->box, &c->box);
+    grow(&a->cbox, &c->cbox);
+}
+
+/* Finds the best binned split of items[lo..hi) with bounds nb; false if a leaf is cheaper. */
+static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const Bounds *nb, Split *out)
+{
+    const CsgBox *cb = &nb->cbox;
+    double best = b->cost_item * (hi - lo);  /* the cost of a leaf, relative to the parent area */
     bool found = false;
-    double parea = area(box);
+    double parea = area(&nb->box);
+    /* a large node bins only along its centroids' longest axis: a third of the work, and on
+     * meshes (where nodes are large) nearly the same tree */
+    int widest = 0;
+    for (int k = 1; k < 3; k++)
+        if (cb->hi[k] - cb->lo[k] > cb->hi[widest] - cb->lo[widest])
+            widest = k;
+    bool one_axis = hi - lo > ONE_AXIS_ABOVE;
     for (int axis = 0; axis < 3; axis++) {
-        double ext = cb.hi[axis] - cb.lo[axis];
-        if (!(ext > 0))
+        double ext = cb->hi[axis] - cb->lo[axis];
+        if (!(ext > 0) || (one_axis && axis != widest))
             continue;
-        CsgBox bb[BINS];
-        uint32_t cnt[BINS] = {0};
+        Bounds bins[BINS], right[BINS];
+        uint32_t cnt[BINS] = {0}, rcnt[BINS];
         for (int k = 0; k < BINS; k++)
-            bb[k] = box_empty();
+            bins[k].box = bins[k].cbox = box_empty();
+        double scale = BINS / ext;
         for (uint32_t i = lo; i < hi; i++) {
-            int k = (int)((b->items[i].c[axis] - cb.lo[axis]) / ext * BINS);
-            k = k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+            int k = bin_of(cen(&b->items[i], axis), cb->lo[axis], scale);
             cnt[k]++;
-            box_extend(&bb[k], &b->items[i].box);
+            bounds_add(&bins[k], &b->items[i]);
         }
-        /* the right side of every split, swept once from the top bin down */
-        double rarea[BINS];
-        uint32_t rcount[BINS];
-        CsgBox r = box_empty();
-        uint32_t nr = 0;
+        /* the bounds and counts right of every split, swept once from the right */
+        Bounds r = {box_empty(), box_empty()}, l = r;
+        uint32_t nr = 0, nl = 0;
         for (int k = BINS - 1; k > 0; k--) {
-            box_extend(&r, &bb[k]);
+            bounds_join(&r, &bins[k]);
             nr += cnt[k];
-            rarea[k] = area(&r);
-            rcount[k] = nr;
+            right[k] = r;
+            rcnt[k] = nr;
         }
-        CsgBox l = box_empty();
-        uint32_t nl = 0;
         for (int split = 1; split < BINS; split++) {
-            box_extend(&l, &bb[split - 1]);
+            bounds_join(&l, &bins[split - 1]);
             nl += cnt[split - 1];
-            if (!nl || !rcount[split])
+            if (!nl || !rcnt[split])
                 continue;
-            double cost = 2 * COST_BOX + COST_KID * (area(&l) * nl + rarea[split] * rcount[split]) /
+            double cost = 2 * COST_BOX + b->cost_item * (area(&l.box) * nl +
+                                                         area(&right[split].box) * rcnt[split]) /
                                              (parea > 0 ? parea : 1.0);
             if (cost < best) {
                 best = cost;
-                *axis_out = axis;
-                *pos_out = cb.lo[axis] + ext * split / BINS;
+                *out = (Split){axis, split, cb->lo[axis], scale, l, right[split]};
                 found = true;
             }
         }
@@ -89,81 +170,104 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const CsgBox 
 /* Past this depth splits are medians, so traversal stacks stay small (BVH_STACK in world.c). */
 enum { SAH_DEPTH = 40 };
 
-static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int depth)
+static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int depth,
+                       const Bounds *nb)
 {
     BvhNode *n = &b->nodes[node];
-    CsgBox box = box_empty();
-    for (uint32_t i = lo; i < hi; i++)
-        box_extend(&box, &b->items[i].box);
     for (int k = 0; k < 3; k++) {
-        n->bb[k] = box.lo[k];
-        n->bb[3 + k] = box.hi[k];
+        n->bb[k] = nb->box.lo[k];
+        n->bb[3 + k] = nb->box.hi[k];
     }
-    int axis = 0;
-    double pos = 0;
-    if (hi - lo > LEAF_MAX && depth >= SAH_DEPTH) {
-        axis = -1;
-    } else if (hi - lo <= LEAF_MAX || !best_split(b, lo, hi, &box, &axis, &pos)) {
-        if (hi - lo > LEAF_MAX) {  /* no useful split (all centroids equal): halve anyway */
-            axis = -1;
-        } else {
-            n->first = lo;
-            n->count = hi - lo;
-            return;
-        }
+    Split sp;
+    bool split = hi - lo > b->leaf_max && depth < SAH_DEPTH && best_split(b, lo, hi, nb, &sp);
+    if (!split && hi - lo <= b->leaf_max) {
+        n->first = lo;
+        n->count = hi - lo;
+        return;
     }
     uint32_t mid = lo;
-    if (axis >= 0) {
+    if (split) {
         for (uint32_t i = lo; i < hi; i++)
-            if (b->items[i].c[axis] < pos) {
+            if (bin_of(cen(&b->items[i], sp.axis), sp.base, sp.scale) < sp.bin) {
                 Item t = b->items[i];
                 b->items[i] = b->items[mid];
                 b->items[mid++] = t;
             }
     }
-    if (mid == lo || mid == hi)
+    Bounds lb, rb;
+    if (split && mid > lo && mid < hi) {
+        lb = sp.l;
+        rb = sp.r;
+    } else {  /* too deep, or no useful split (all centroids equal): halve anyway */
         mid = lo + (hi - lo) / 2;
+        lb = bounds_of(b, lo, mid);
+        rb = bounds_of(b, mid, hi);
+    }
     uint32_t left = b->nnodes;
     b->nnodes += 2;
     n->first = left;
     n->count = 0;
-    build_node(b, left, lo, mid, depth + 1);
-    build_node(b, left + 1, mid, hi, depth + 1);
+    build_node(b, left, lo, mid, depth + 1, &lb);
+    build_node(b, left + 1, mid, hi, depth + 1, &rb);
 }
 
-Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n)
+Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, double cost_item,
+                  uint32_t leaf_max)
 {
     Bvh *bvh = csg_arena_alloc(a, sizeof *bvh);
-    Item *items = csg_arena_alloc(a, (n ? n : 1) * sizeof *items);
+    size_t isz = (n ? n : 1) * sizeof(Item);
+    Item *items = csg_mem_realloc(a->mem, NULL, 0, isz);
     uint32_t *loose = csg_arena_alloc(a, (n ? n : 1) * sizeof *loose);
-    if (!bvh || !items || !loose)
+    if (!bvh || !items || !loose) {
+        csg_mem_free(a->mem, items, isz);
         return NULL;
+    }
     uint32_t m = 0;
     for (uint32_t i = 0; i < n; i++) {
-        const CsgBox *bx = boxes[i];
+        CsgBox bx;
+        box_of(ctx, i, &bx);
         bool finite = true;
         for (int k = 0; k < 3; k++)
-            finite &= isfinite(bx->lo[k]) && isfinite(bx->hi[k]);
+            finite &= isfinite(bx.lo[k]) && isfinite(bx.hi[k]);
         if (!finite) {
             loose[bvh->nloose++] = i;
             continue;
         }
-        items[m].box = *bx;
-        for (int k = 0; k < 3; k++)
-            items[m].c[k] = (bx->lo[k] + bx->hi[k]) / 2;
+        for (int k = 0; k < 3; k++) {
+            items[m].box.lo[k] = down(bx.lo[k]);
+            items[m].box.hi[k] = up(bx.hi[k]);
+        }
         items[m++].kid = i;
     }
     bvh->loose = loose;
-    bvh->nodes = csg_arena_alloc(a, (2 * (size_t)m + 1) * sizeof *bvh->nodes);
+    /* nodes are built in the heap for the worst case (2m - 1) and kept at their real count */
+    size_t nsz = (2 * (size_t)m + 1) * sizeof(BvhNode);
+    BvhNode *nodes = csg_mem_realloc(a->mem, NULL, 0, nsz);
     bvh->items = csg_arena_alloc(a, (m ? m : 1) * sizeof *bvh->items);
-    if (!bvh->nodes || !bvh->items)
-        return NULL;
-    if (m) {
-        Builder b = {items, bvh->nodes, 1};
-        build_node(&b, 0, 0, m, 0);
+    bool ok = nodes && bvh->items;
+    if (ok && m) {
+        Builder b = {items, nodes, 1, cost_item, leaf_max};
+        Bounds all = bounds_of(&b, 0, m);
+        build_node(&b, 0, 0, m, 0, &all);
         bvh->nnodes = b.nnodes;
         for (uint32_t i = 0; i < m; i++)
             bvh->items[i] = items[i].kid;
     }
-    return bvh;
+    bvh->nodes = ok ? csg_arena_alloc(a, (bvh->nnodes ? bvh->nnodes : 1) * sizeof(BvhNode))
+                    : NULL;
+    if (bvh->nodes && bvh->nnodes)
+        memcpy(bvh->nodes, nodes, bvh->nnodes * sizeof(BvhNode));
+    csg_mem_free(a->mem, nodes, nodes ? nsz : 0);
+    csg_mem_free(a->mem, items, isz);
+    return bvh->nodes ? bvh : NULL;
+}
+
+static void box_at(const void *ctx, uint32_t i, CsgBox *out)
+{
+    *out = *((const CsgBox *const *)ctx)[i];
+}
+
+Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n)
+{
+    return bvh_build_fn(a, n, box_at, boxes, COST_KID, LEAF_MAX);
 }

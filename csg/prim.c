@@ -2,6 +2,7 @@
  * world space, its closed-form ray intervals, its inside test, normals and bounds.
  * The transform is folded in once (Q' = M^-T Q M^-1, h' = M^-T h): rays are never moved. */
 #include "kernel.h"
+#include "mesh.h"
 
 #include <math.h>
 #include <string.h>
@@ -171,6 +172,7 @@ static bool local_quadric(const double *q, Local *l)
 
 static bool local_of(const CsgNode *n, Local *l, const char **err)
 {
+    (void)err;  /* every kind here compiles; polyhedra go through mesh.c */
     memset(l, 0, sizeof *l);
     l->volume = (double)NAN;
     for (int i = 0; i < 3; i++) {
@@ -193,9 +195,6 @@ static bool local_of(const CsgNode *n, Local *l, const char **err)
         return true;
     }
     case CSG_QUADRIC: return local_quadric(n->u.quadric.coef, l);
-    case CSG_POLYHEDRON:
-        *err = "polyhedron() cannot be ray-traced yet (meshes come with issue 6)";
-        return false;
     default:
         return false;
     }
@@ -436,7 +435,7 @@ static inline double dot4(const double h[4], const double v[3], double w)
 }
 
 /* An infinite end: no surface. */
-#define NO_END(t) ((CsgEnd){(t), NULL, 0, 0})
+#define NO_END(t) ((CsgEnd){(t), NULL, 0, 0, 0})
 
 /* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2. */
 static int quadric_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
@@ -595,8 +594,8 @@ static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     double t0, t1;
     if (!sphere_roots(p->center, p->r2, kr, &t0, &t1))
         return 0;
-    out[0].in = (CsgEnd){t0, p, 0, 0};
-    out[0].out = (CsgEnd){t1, p, 0, 0};
+    out[0].in = (CsgEnd){t0, p, 0, 0, 0};
+    out[0].out = (CsgEnd){t1, p, 0, 0, 0};
     return 1;
 }
 
@@ -624,8 +623,8 @@ static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     }
     if (!(tn < tf))
         return 0;
-    out[0].in = (CsgEnd){tn, p, (uint8_t)sn, 0};
-    out[0].out = (CsgEnd){tf, p, (uint8_t)sf, 0};
+    out[0].in = (CsgEnd){tn, p, (uint8_t)sn, 0, 0};
+    out[0].out = (CsgEnd){tf, p, (uint8_t)sf, 0, 0};
     return 1;
 }
 
@@ -693,6 +692,10 @@ void csg_end_normal(const CsgEnd *e, const double x[3], double n[3])
     if (!p) {
         n[0] = n[1] = 0;
         n[2] = 1;
+        return;
+    }
+    if (p->mesh) {
+        mesh_end_normal(e, x, n);
         return;
     }
     if (e->surface == 0) {
