@@ -371,12 +371,16 @@ static void given_normals(Job *j, double (*cn)[3][3])
 {
     double c[3][3];
     cofactor(j->m, c);
-    double s = det3(j->m) < 0 ? -1.0 : 1.0;  /* cofactors are det * M^-T */
+    double det = det3(j->m);  /* cofactors are det * M^-T */
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            j->mesh->nt[i][k] = c[i][k] * (1.0 / det);
+    j->mesh->cn_local = true;
     for (size_t t = 0; t < j->t.count; t++)
         for (int k = 0; k < 3; k++) {
             const double *g = j->n->u.poly.normals + 3 * (size_t)j->t.v[t][k];
             for (int i = 0; i < 3; i++)
-                cn[t][k][i] = s * (c[i][0] * g[0] + c[i][1] * g[1] + c[i][2] * g[2]);
+                cn[t][k][i] = g[i];
             unit(cn[t][k]);
         }
 }

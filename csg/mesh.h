@@ -15,6 +15,10 @@ typedef struct Mesh {
     uint32_t ntris;
     MeshTri *tris;          /* in the BVH's leaf order: a leaf holds tris[first, first+count) */
     double (*cn)[3][3];     /* per triangle, unit corner normals for smooth shading; NULL: flat */
+    bool cn_local;          /* cn are the given normals in the mesh's own space: the
+                               interpolated sum is carried to the world by nt (M^-T), as
+                               POV-Ray's smooth triangles are; else cn are world normals */
+    double nt[3][3];
     const Bvh *bvh;         /* over tris, NULL for a polygon */
     bool surface;           /* no inside: an open mesh, or a polygon */
     /* polygon3d: loops of world points on the plane n.p = d, tested in 2D on axes ax, ay */

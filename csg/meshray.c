@@ -379,9 +379,13 @@ void mesh_end_normal(const CsgEnd *e, const double x[3], double n[3])
         if (m->cn) {
             double b[3];
             barycentric(tr, n, x, b);
+            double l[3];
             for (int i = 0; i < 3; i++)
-                n[i] = b[0] * m->cn[e->tri][0][i] + b[1] * m->cn[e->tri][1][i] +
+                l[i] = b[0] * m->cn[e->tri][0][i] + b[1] * m->cn[e->tri][1][i] +
                        b[2] * m->cn[e->tri][2][i];
+            for (int i = 0; i < 3; i++)
+                n[i] = m->cn_local ? m->nt[i][0] * l[0] + m->nt[i][1] * l[1] + m->nt[i][2] * l[2]
+                                   : l[i];
         }
     }
     double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);

@@ -58,7 +58,8 @@ typedef struct Pov {
 
 enum {
     WARN_ALPHA = 1, WARN_POLY_FAN = 2, WARN_NONFINITE = 4, WARN_PAR_FADE = 8,
-    WARN_RESIZE = 16, WARN_ZERO_NORMAL = 32, WARN_POLY_FACE = 64
+    WARN_RESIZE = 16, WARN_ZERO_NORMAL = 32, WARN_POLY_FACE = 64, WARN_CREASE = 128,
+    WARN_NONZERO = 256
 };
 
 /* ---- numbers ------------------------------------------------------------------------------ */
@@ -688,10 +689,59 @@ static uint32_t *triangles(Pov *p, const CsgNode *n, size_t *count, size_t *cap)
     return tri;
 }
 
-/* mesh2 with inside_vector, so that it is a solid in CSG. */
-static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
+/* polygon3d as POV-Ray's polygon: each loop written out and closed by repeating its first
+ * point.  POV-Ray fills by the even-odd rule, as polygon3d does by default. */
+static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
     FILE *f = p->out;
+    size_t total = 0;
+    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
+        size_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
+        total += len >= 3 ? len + 1 : 0;
+    }
+    if (total == 0)
+        return;
+    if (n->u.poly.rule == CSG_RULE_NONZERO)
+        warn_once(p, WARN_NONZERO, "POV-Ray's polygon fills by the even-odd rule; exported so "
+                  "(the same unless loops overlap or cross themselves)", "polygon3d()", n->line);
+    indent(f, depth);
+    fprintf(f, "polygon { %zu", total);
+    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
+        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[k];
+        size_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
+        if (len < 3)
+            continue;
+        fputs(",\n", f);
+        indent(f, depth + 1);
+        for (size_t j = 0; j <= len; j++) {
+            fputs(j ? ", " : "", f);
+            vec(f, n->u.poly.points + 3 * ix[j % len]);
+        }
+    }
+    fputc('\n', f);
+    indent(f, depth + 1);
+    texture(p, c, n->line);
+    transform(f, &c->m);
+    fputc('\n', f);
+    indent(f, depth);
+    fputs("}\n", f);
+}
+
+/* mesh2; with inside_vector when its faces close a solid, so that it is one in CSG (an open
+ * mesh is a surface in qcsg and in POV-Ray alike). */
+static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
+{
+    if (n->u.poly.polygon) {
+        polygon_surface(p, n, c, depth);
+        return;
+    }
+    FILE *f = p->out;
+    int topo = n->u.poly.topology;
+    uint32_t edge[2];
+    if (topo == CSG_TOPO_UNKNOWN && (topo = csg_mesh_check(n, p->mem, edge)) < 0) {
+        p->oom = true;
+        return;
+    }
     size_t ntri, cap;
     uint32_t *tri = triangles(p, n, &ntri, &cap);
     if (!tri)
@@ -711,6 +761,20 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         vec(f, n->u.poly.points + 3 * k);
     }
     fputs(" }\n", f);
+    if (n->u.poly.normals) {  /* given vertex normals: smooth triangles, indexed as the points */
+        indent(f, depth + 1);
+        fprintf(f, "normal_vectors { %zu", n->u.poly.npoints);
+        for (size_t k = 0; k < n->u.poly.npoints; k++) {
+            fputs(k % 4 ? ", " : ",\n", f);
+            if (k % 4 == 0)
+                indent(f, depth + 2);
+            vec(f, n->u.poly.normals + 3 * k);
+        }
+        fputs(" }\n", f);
+    } else if (n->u.poly.crease > 0) {
+        warn_once(p, WARN_CREASE, "normals smoothed within a crease angle are computed by qcsg's "
+                  "kernel; exported flat", "polyhedron()", n->line);
+    }
     indent(f, depth + 1);
     fprintf(f, "face_indices { %zu", ntri);
     for (size_t t = 0; t < ntri; t++) {
@@ -722,7 +786,8 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     csg_mem_free(p->mem, tri, (cap ? cap : 1) * sizeof *tri);
     fputs(" }\n", f);
     indent(f, depth + 1);
-    fputs("inside_vector <0, 0, 1>", f);
+    if (topo == CSG_TOPO_CLOSED)
+        fputs("inside_vector <0, 0, 1>", f);
     texture(p, c, n->line);
     transform(f, &c->m);
     fputc('\n', f);

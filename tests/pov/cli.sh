@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cli.sh - `qcsg pov` and `qcsg compare` beyond the suite: the mesh2 export checked by
-# POV-Ray itself (the kernel cannot trace meshes yet), compare's thresholds and exit status,
+# POV-Ray itself and by a comparison, compare's thresholds and exit status,
 # and bad input: povray missing from PATH, povray failing, unwritable outputs, bad options.
 # Every case gets its exit status and message, and never a partial or temporary file.
 #   usage: tests/pov/cli.sh      env: QCSG (default build/qcsg); povray from PATH
@@ -53,9 +53,9 @@ povray -D -GR -GS +FN +W64 +H48 -A +I"$work/poly.pov" +O"$work/poly.png" >/dev/n
     2>"$work/err"
 check "povray renders the mesh2 export" [ $? = 0 -a -s "$work/poly.png" ]
 check "povray has no warning for the mesh2 export" no_pov_warning "$work/err"
-run -- compare tests/pov/other/polyhedron.scad -o "$work/polycmp" -W 16 -H 12
-check "compare on a mesh is a scene error" [ "$rc" = 65 ]
-check "compare on a mesh says why" has "$work/err" 'polyhedron() cannot be ray-traced'
+run -- compare tests/pov/other/polyhedron.scad -o "$work/polycmp" -W 64 -H 48
+check "compare on a mesh exits 0" [ "$rc" = 0 ]
+check "compare on a mesh: bit-identical" has "$work/out" ' 0 of 9216 channels differ'
 
 # --- repeated subtrees are declared once
 run -- pov tests/pov/declare-shared.scad -o "$work/decl.pov"

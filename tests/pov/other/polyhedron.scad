@@ -1,7 +1,7 @@
-// polyhedron: meshes the kernel cannot trace yet, exported as mesh2 with inside_vector (so
-// they are solids in CSG): a tetrahedron, a cube of quads minus a sphere, and an L-shaped
-// prism whose non-convex ends are ear-clipped into triangles.  Checked by POV-Ray parsing
-// and rendering it (tests/pov/cli.sh).
+// polyhedron: closed meshes exported as mesh2 with inside_vector (so they are solids in
+// CSG): a tetrahedron, a cube of quads minus a sphere, and an L-shaped prism whose
+// non-convex ends are ear-clipped into triangles.  Checked by POV-Ray parsing and rendering
+// it without a warning, and by a bit-identical comparison (tests/pov/cli.sh).
 camera(eye = [30, -40, 30], center = [5, 5, 5], fov = 35);
 light(position = [30, -30, 50]);
 background([0.2, 0.2, 0.25]);
