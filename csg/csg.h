@@ -301,6 +301,22 @@ int csg_mesh_check(const CsgNode *n, CsgMem *mem, uint32_t edge[2]);
 /* A phrase for a finding ("belongs to one face only"): static storage. */
 const char *csg_topology_text(int topology);
 
+/* A polyhedron's faces as the kernel traces them, in the mesh's own space: v[t] are point
+ * indices of triangle t (outward counter-clockwise for a closed mesh), normals[t][k] the unit
+ * smooth-shading normal at its corner k (given, or within the crease angle) or normals NULL
+ * for flat shading.  For exporters: their triangles and normals are then exactly qcsg's. */
+typedef struct CsgMeshTris {
+    size_t count, cap;
+    uint32_t (*v)[3];
+    double (*normals)[3][3];
+    CsgMem *mem;
+} CsgMeshTris;
+/* Fills out from a CSG_POLYHEDRON node (not a polygon3d); returns 0, or -1 when out of
+ * memory (out is then empty).  The arrays are charged to mem; free with
+ * csg_mesh_triangles_free. */
+int csg_mesh_triangles(const CsgNode *n, CsgMem *mem, CsgMeshTris *out);
+void csg_mesh_triangles_free(CsgMeshTris *t);
+
 /* Roots of a t^2 + 2 b t + c = 0 (note the half b) without cancellation, ascending.
  * Returns how many (0, 1 or 2); a linear equation gives one root. */
 int csg_solve_quadratic(double a, double b, double c, double t[2]);

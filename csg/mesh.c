@@ -313,7 +313,8 @@ typedef struct Job {
     Mesh *mesh;
 } Job;
 
-/* Corner normals within the crease angle: each corner takes the area-weighted sum of the
+/* Corner normals within the crease angle, in the mesh's own space (as given normals are, and
+ * as POV-Ray's smooth triangles hold them): each corner takes the area-weighted sum of the
  * normals of the triangles around its point whose normal is within the angle of its own
  * triangle's (the raw cross product is twice the area times the unit normal). */
 static int crease_normals(Job *j, double (*cn)[3][3])
@@ -330,8 +331,11 @@ static int crease_normals(Job *j, double (*cn)[3][3])
                 start[j->t.v[t][k] + 1]++;
         for (size_t i = 0; i < np; i++)
             start[i + 1] += start[i];
+        double sg = det3(j->m) < 0 ? -1.0 : 1.0;  /* a mirror turned the winding over */
         for (size_t t = 0; t < nt; t++) {
-            tri_cross(j->wp, j->t.v[t], fn[t]);
+            tri_cross(j->n->u.poly.points, j->t.v[t], fn[t]);
+            for (int i = 0; i < 3; i++)
+                fn[t][i] *= sg;
             for (int k = 0; k < 3; k++)
                 adj[start[j->t.v[t][k]]++] = (uint32_t)t;
         }
@@ -367,7 +371,22 @@ static int crease_normals(Job *j, double (*cn)[3][3])
 }
 
 /* Given normals, one per point, carried to world space by the inverse transpose. */
+/* Given normals, one per point, made unit in the mesh's own space. */
 static void given_normals(Job *j, double (*cn)[3][3])
+{
+    for (size_t t = 0; t < j->t.count; t++)
+        for (int k = 0; k < 3; k++) {
+            const double *g = j->n->u.poly.normals + 3 * (size_t)j->t.v[t][k];
+            for (int i = 0; i < 3; i++)
+                cn[t][k][i] = g[i];
+            unit(cn[t][k]);
+        }
+}
+
+/* The smooth normals' map to the world: M^-T.  A corner normal is kept in the mesh's own
+ * space and the interpolated sum carried by it, so the interpolation commutes with the
+ * transform as in POV-Ray, which interpolates in object space (non-uniform scales too). */
+static void normal_map(Job *j)
 {
     double c[3][3];
     cofactor(j->m, c);
@@ -376,13 +395,6 @@ static void given_normals(Job *j, double (*cn)[3][3])
         for (int k = 0; k < 3; k++)
             j->mesh->nt[i][k] = c[i][k] * (1.0 / det);
     j->mesh->cn_local = true;
-    for (size_t t = 0; t < j->t.count; t++)
-        for (int k = 0; k < 3; k++) {
-            const double *g = j->n->u.poly.normals + 3 * (size_t)j->t.v[t][k];
-            for (int i = 0; i < 3; i++)
-                cn[t][k][i] = g[i];
-            unit(cn[t][k]);
-        }
 }
 
 typedef struct BoxCtx { const MeshTri *tris; double pad; } BoxCtx;
@@ -559,6 +571,8 @@ static int build_triangles(Job *j)
         given_normals(j, cn);
     else if (smooth)
         rc = crease_normals(j, cn);
+    if (smooth)
+        normal_map(j);
     if (!rc)
         rc = finish_triangles(j, cn);
     csg_mem_free(j->mem, cn, cn ? cnb : 0);
@@ -657,6 +671,55 @@ int mesh_prim_from_node(CsgWorld *w, const CsgNode *n, const CsgMat4 *m, CsgPrim
     p->bounded = true;
     p->volume = me->volume;
     return 1;
+}
+
+int csg_mesh_triangles(const CsgNode *n, CsgMem *mem, CsgMeshTris *out)
+{
+    memset(out, 0, sizeof *out);
+    out->mem = mem;
+    CsgMat4 id;
+    csg_mat4_identity(&id);
+    Mesh me;
+    memset(&me, 0, sizeof me);
+    Job j = {NULL, mem, n, &id, NULL, {mem, NULL, 0, 0, false}, &me};
+    me.topology = n->u.poly.topology;
+    if (me.topology == CSG_TOPO_UNKNOWN && (int)(me.topology = csg_mesh_check(n, mem, me.bad_edge)) < 0)
+        return -1;
+    me.surface = me.topology != CSG_TOPO_CLOSED;
+    size_t np = n->u.poly.npoints, wb = (np ? np : 1) * 3 * sizeof *j.wp;
+    if (!(j.wp = csg_mem_realloc(mem, NULL, 0, wb)))
+        return -1;
+    memcpy(j.wp, n->u.poly.points, np * 3 * sizeof *j.wp);
+    int rc = make_triangles(&j);
+    bool smooth = n->u.poly.normals || n->u.poly.crease > 0;
+    double (*cn)[3][3] = NULL;
+    if (!rc && smooth && j.t.count &&
+        !(cn = csg_mem_realloc(mem, NULL, 0, j.t.count * sizeof *cn)))
+        rc = -1;
+    if (!rc && cn) {
+        if (n->u.poly.normals)
+            given_normals(&j, cn);
+        else
+            rc = crease_normals(&j, cn);
+    }
+    csg_mem_free(mem, j.wp, wb);
+    if (rc) {
+        csg_mem_free(mem, cn, cn ? j.t.count * sizeof *cn : 0);
+        csg_mem_free(mem, j.t.v, j.t.cap * sizeof *j.t.v);
+        return -1;
+    }
+    out->v = j.t.v;
+    out->count = j.t.count;
+    out->cap = j.t.cap;
+    out->normals = cn;
+    return 0;
+}
+
+void csg_mesh_triangles_free(CsgMeshTris *t)
+{
+    csg_mem_free(t->mem, t->normals, t->normals ? t->count * sizeof *t->normals : 0);
+    csg_mem_free(t->mem, t->v, t->cap * sizeof *t->v);
+    memset(t, 0, sizeof *t);
 }
 
 /* ---- the surfaces in the world ----------------------------------------------------------- */

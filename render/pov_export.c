@@ -57,9 +57,8 @@ typedef struct Pov {
 } Pov;
 
 enum {
-    WARN_ALPHA = 1, WARN_POLY_FAN = 2, WARN_NONFINITE = 4, WARN_PAR_FADE = 8,
-    WARN_RESIZE = 16, WARN_ZERO_NORMAL = 32, WARN_POLY_FACE = 64, WARN_CREASE = 128,
-    WARN_NONZERO = 256
+    WARN_ALPHA = 1, WARN_NONFINITE = 4, WARN_PAR_FADE = 8, WARN_RESIZE = 16,
+    WARN_ZERO_NORMAL = 32, WARN_NONZERO = 256
 };
 
 /* ---- numbers ------------------------------------------------------------------------------ */
@@ -577,118 +576,6 @@ static void cylinder(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 
 /* ---- polyhedra ------------------------------------------------------------------------- */
 
-/* Twice the signed area of the 2D triangle a b c. */
-static double area2(const double a[2], const double b[2], const double c[2])
-{
-    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-}
-
-/* Is q strictly inside triangle a b c of orientation sign s? */
-static bool in_tri(const double a[2], const double b[2], const double c[2], const double q[2],
-                   double s)
-{
-    return s * area2(a, b, q) > 0 && s * area2(b, c, q) > 0 && s * area2(c, a, q) > 0;
-}
-
-/* Splits face ix[0..len) of pts into len-2 triangles (3 indices each into tri), by ear
- * clipping in the plane its Newell normal is largest across: exact for any simple planar
- * polygon, convex or not.  uv and live are scratch of len entries.  Returns false when the
- * polygon has no ear (self-touching or degenerate): the rest is then fanned. */
-static bool triangulate(const double *pts, const uint32_t *ix, uint32_t len, double (*uv)[2],
-                        uint32_t *live, uint32_t *tri)
-{
-    double nn[3] = {0, 0, 0};
-    for (uint32_t i = 0; i < len; i++) {
-        const double *a = pts + 3 * (size_t)ix[i], *b = pts + 3 * (size_t)ix[(i + 1) % len];
-        nn[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        nn[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        nn[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    }
-    int drop = fabs(nn[0]) >= fabs(nn[1]) && fabs(nn[0]) >= fabs(nn[2]) ? 0
-               : fabs(nn[1]) >= fabs(nn[2]) ? 1 : 2;
-    double sgn = nn[drop] >= 0 ? 1.0 : -1.0;
-    for (uint32_t i = 0; i < len; i++) {
-        const double *a = pts + 3 * (size_t)ix[i];
-        uv[i][0] = a[(drop + 1) % 3];
-        uv[i][1] = a[(drop + 2) % 3];
-        live[i] = i;
-    }
-    uint32_t m = len, t = 0;
-    bool ok = true;
-    while (m > 3) {
-        uint32_t k = 0;
-        for (; k < m; k++) {
-            uint32_t a = live[(k + m - 1) % m], b = live[k], c = live[(k + 1) % m];
-            if (!(sgn * area2(uv[a], uv[b], uv[c]) > 0))
-                continue;   /* reflex or flat: not an ear */
-            bool ear = true;
-            for (uint32_t q = 0; q < m && ear; q++) {
-                uint32_t v = live[q];
-                if (v != a && v != b && v != c && in_tri(uv[a], uv[b], uv[c], uv[v], sgn))
-                    ear = false;
-            }
-            if (ear)
-                break;
-        }
-        if (k == m) {
-            ok = false;
-            k = 0;   /* no ear: fan the rest from here */
-        }
-        tri[3 * t] = ix[live[(k + m - 1) % m]];
-        tri[3 * t + 1] = ix[live[k]];
-        tri[3 * t + 2] = ix[live[(k + 1) % m]];
-        t++;
-        memmove(live + k, live + k + 1, (m - k - 1) * sizeof *live);
-        m--;
-    }
-    tri[3 * t] = ix[live[0]];
-    tri[3 * t + 1] = ix[live[1]];
-    tri[3 * t + 2] = ix[live[2]];
-    return ok;
-}
-
-/* The faces of n as triangles (3 indices each, heap through p->mem); NULL when out of
- * memory.  *count is the number of triangles.  Faces with fewer than three points or an
- * index past the points are left out. */
-static uint32_t *triangles(Pov *p, const CsgNode *n, size_t *count, size_t *cap)
-{
-    size_t total = 0, maxlen = 0;
-    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
-        size_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
-        total += len >= 3 ? len - 2 : 0;
-        maxlen = len > maxlen ? len : maxlen;
-    }
-    *cap = 3 * total;
-    uint32_t *tri = csg_mem_realloc(p->mem, NULL, 0, (*cap ? *cap : 1) * sizeof *tri);
-    double (*uv)[2] = csg_mem_realloc(p->mem, NULL, 0, (maxlen + 1) * sizeof *uv);
-    uint32_t *live = csg_mem_realloc(p->mem, NULL, 0, (maxlen + 1) * sizeof *live);
-    *count = 0;
-    for (size_t k = 0; tri && uv && live && k < n->u.poly.nfaces; k++) {
-        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[k];
-        uint32_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
-        bool valid = len >= 3;
-        for (uint32_t j = 0; valid && j < len; j++)
-            valid = ix[j] < n->u.poly.npoints;
-        if (!valid) {
-            warn_once(p, WARN_POLY_FACE, "a face with fewer than three points or an index "
-                      "past the points is left out", "polyhedron()", n->line);
-            continue;
-        }
-        if (!triangulate(n->u.poly.points, ix, len, uv, live, tri + 3 * *count))
-            warn_once(p, WARN_POLY_FAN, "a face that is not a simple planar polygon is split "
-                      "into a triangle fan", "polyhedron()", n->line);
-        *count += len - 2;
-    }
-    if (!tri || !uv || !live) {
-        csg_mem_free(p->mem, tri, (*cap ? *cap : 1) * sizeof *tri);
-        tri = NULL;
-        p->oom = true;
-    }
-    csg_mem_free(p->mem, uv, (maxlen + 1) * sizeof *uv);
-    csg_mem_free(p->mem, live, (maxlen + 1) * sizeof *live);
-    return tri;
-}
-
 /* polygon3d as POV-Ray's polygon: each loop written out and closed by repeating its first
  * point.  POV-Ray fills by the even-odd rule, as polygon3d does by default. */
 static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
@@ -727,7 +614,8 @@ static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     fputs("}\n", f);
 }
 
-/* mesh2; with inside_vector when its faces close a solid, so that it is one in CSG (an open
+/* mesh2 from the kernel's own triangles and smooth normals (csg_mesh_triangles), so POV-Ray
+ * draws exactly what qcsg traces; with inside_vector when the faces close a solid (an open
  * mesh is a surface in qcsg and in POV-Ray alike). */
 static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
@@ -738,16 +626,14 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     FILE *f = p->out;
     int topo = n->u.poly.topology;
     uint32_t edge[2];
-    if (topo == CSG_TOPO_UNKNOWN && (topo = csg_mesh_check(n, p->mem, edge)) < 0) {
+    CsgMeshTris mt;
+    if ((topo == CSG_TOPO_UNKNOWN && (topo = csg_mesh_check(n, p->mem, edge)) < 0) ||
+        csg_mesh_triangles(n, p->mem, &mt)) {
         p->oom = true;
         return;
     }
-    size_t ntri, cap;
-    uint32_t *tri = triangles(p, n, &ntri, &cap);
-    if (!tri)
-        return;
-    if (ntri == 0) {
-        csg_mem_free(p->mem, tri, (cap ? cap : 1) * sizeof *tri);
+    if (mt.count == 0) {
+        csg_mesh_triangles_free(&mt);
         return;
     }
     indent(f, depth);
@@ -761,30 +647,38 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         vec(f, n->u.poly.points + 3 * k);
     }
     fputs(" }\n", f);
-    if (n->u.poly.normals) {  /* given vertex normals: smooth triangles, indexed as the points */
+    if (mt.normals) {  /* smooth triangles: one normal per corner, in the mesh's own space */
         indent(f, depth + 1);
-        fprintf(f, "normal_vectors { %zu", n->u.poly.npoints);
-        for (size_t k = 0; k < n->u.poly.npoints; k++) {
+        fprintf(f, "normal_vectors { %zu", 3 * mt.count);
+        for (size_t k = 0; k < 3 * mt.count; k++) {
             fputs(k % 4 ? ", " : ",\n", f);
             if (k % 4 == 0)
                 indent(f, depth + 2);
-            vec(f, n->u.poly.normals + 3 * k);
+            vec(f, mt.normals[k / 3][k % 3]);
         }
         fputs(" }\n", f);
-    } else if (n->u.poly.crease > 0) {
-        warn_once(p, WARN_CREASE, "normals smoothed within a crease angle are computed by qcsg's "
-                  "kernel; exported flat", "polyhedron()", n->line);
     }
     indent(f, depth + 1);
-    fprintf(f, "face_indices { %zu", ntri);
-    for (size_t t = 0; t < ntri; t++) {
+    fprintf(f, "face_indices { %zu", mt.count);
+    for (size_t t = 0; t < mt.count; t++) {
         fputs(t % 6 ? ", " : ",\n", f);
         if (t % 6 == 0)
             indent(f, depth + 2);
-        fprintf(f, "<%u, %u, %u>", tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]);
+        fprintf(f, "<%u, %u, %u>", mt.v[t][0], mt.v[t][1], mt.v[t][2]);
     }
-    csg_mem_free(p->mem, tri, (cap ? cap : 1) * sizeof *tri);
     fputs(" }\n", f);
+    if (mt.normals) {
+        indent(f, depth + 1);
+        fprintf(f, "normal_indices { %zu", mt.count);
+        for (size_t t = 0; t < mt.count; t++) {
+            fputs(t % 6 ? ", " : ",\n", f);
+            if (t % 6 == 0)
+                indent(f, depth + 2);
+            fprintf(f, "<%zu, %zu, %zu>", 3 * t, 3 * t + 1, 3 * t + 2);
+        }
+        fputs(" }\n", f);
+    }
+    csg_mesh_triangles_free(&mt);
     indent(f, depth + 1);
     if (topo == CSG_TOPO_CLOSED)
         fputs("inside_vector <0, 0, 1>", f);

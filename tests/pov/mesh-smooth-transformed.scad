@@ -12,3 +12,10 @@ material(color = [0.6, 0.8, 0.3], specular = 0.6, roughness = 0.02)
         polyhedron(points = P, normals = P,
                    faces = [[0, 4, 2], [0, 2, 5], [0, 3, 4], [0, 5, 3],
                             [1, 2, 4], [1, 5, 2], [1, 4, 3], [1, 3, 5]]);
+// and a mesh smoothed within a crease angle, mirrored and squashed: the kernel's corner
+// normals (found in the mesh's own space) are exported as normal_vectors.  Bit-identical at
+// 80x60 and 160x120; at 320x240 two pixels of the knot differ (no silhouette pixel): rays
+// through a creased edge, where the two programs' edge tie-breaks pick different triangles.
+material(color = [0.8, 0.4, 0.3], phong = 0.4)
+    translate([0, 0, -1.6]) mirror([1, 0, 0]) scale([0.35, 0.25, 0.15])
+        import("../../examples/mesh-knot.stl", crease_angle = 50);

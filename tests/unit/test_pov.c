@@ -334,3 +334,28 @@ Test(pov, export_to_a_file_is_atomic)
     cr_assert_eq(rmdir(dir), 0, "nothing else left in the folder");
     csg_scene_free(s);
 }
+
+/* Smooth shading reaches POV-Ray as the kernel computes it: one normal per triangle corner
+ * (here a cube smoothed across its 90-degree edges), indexed by normal_indices; a flat mesh
+ * has neither. */
+Test(pov, crease_normals_are_exported_per_corner)
+{
+    const char *cube = "polyhedron(points=[[0,0,0],[1,0,0],[1,1,0],[0,1,0],[0,0,1],[1,0,1],"
+                       "[1,1,1],[0,1,1]], faces=[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],"
+                       "[6,7,3,2],[7,4,0,3]]";
+    char script[512];
+    snprintf(script, sizeof script, "light(position=[0,0,9]); %s, crease_angle=100);", cube);
+    Out o = {0};
+    export_script(script, 32, 32, false, &o);
+    HAS(o, "face_indices { 12,");
+    HAS(o, "normal_vectors { 36,");
+    HAS(o, "normal_indices { 12,");
+    cr_assert_eq(o.warnings, 0, "%s", o.last_warning);
+    free(o.sdl);
+    snprintf(script, sizeof script, "light(position=[0,0,9]); %s);", cube);
+    Out flat = {0};
+    export_script(script, 32, 32, false, &flat);
+    HAS(flat, "face_indices { 12,");
+    cr_assert_null(strstr(flat.sdl, "normal_vectors"), "%s", flat.sdl);
+    free(flat.sdl);
+}
