@@ -35,30 +35,6 @@ static WNode *op_node(Build *b, WNodeKind k, WNode **kids, size_t count)
     w->kind = k;
     w->kids = copy;
     w->count = (uint32_t)count;
-    if (k == WN_UNION && count >= BVH_MIN_KIDS) {
-        const CsgBox **boxes = csg_mem_realloc(b->w->arena.mem, NULL, 0, count * sizeof *boxes);
-        if (!boxes) {
-            b->oom = true;
-            return NULL;
-        }
-        for (size_t i = 0; i < count; i++)
-            boxes[i] = &kids[i]->box;
-        Bvh *bvh = bvh_build(&b->w->arena, boxes, (uint32_t)count);
-        csg_mem_free(b->w->arena.mem, boxes, count * sizeof *boxes);
-        if (!bvh || !(bvh->sph = balloc(b, (count - bvh->nloose + 1) * sizeof *bvh->sph))) {
-            b->oom = true;
-            return NULL;
-        }
-        for (size_t j = 0; j < count - bvh->nloose; j++) {
-            const WNode *kid = kids[bvh->items[j]];
-            BvhSphere *q = &bvh->sph[j];
-            bool sphere = kid->kind == WN_PRIM && kid->prim->kind == PK_SPHERE;
-            for (int i = 0; i < 3; i++)
-                q->c[i] = sphere ? kid->prim->center[i] : 0.0;
-            q->r2 = sphere ? kid->prim->r2 : (double)NAN;
-        }
-        w->bvh = bvh;
-    }
     /* bounds: union of the kids; intersection: their overlap; difference: the first kid */
     w->box = k == WN_UNION ? box_empty() : kids[0]->box;
     for (size_t i = 0; i < count; i++) {
@@ -68,6 +44,101 @@ static WNode *op_node(Build *b, WNodeKind k, WNode **kids, size_t count)
             box_clip(&w->box, &kids[i]->box);
     }
     return w;
+}
+
+/* A BVH over the kids of union w, with its spheres' numbers copied in (BvhSphere). */
+static void attach_bvh(Build *b, WNode *w)
+{
+    size_t count = w->count;
+    const CsgBox **boxes = csg_mem_realloc(b->w->arena.mem, NULL, 0, count * sizeof *boxes);
+    if (!boxes) {
+        b->oom = true;
+        return;
+    }
+    for (size_t i = 0; i < count; i++)
+        boxes[i] = &w->kids[i]->box;
+    Bvh *bvh = bvh_build(&b->w->arena, boxes, (uint32_t)count);
+    csg_mem_free(b->w->arena.mem, boxes, count * sizeof *boxes);
+    if (!bvh || !(bvh->sph = balloc(b, (count - bvh->nloose + 1) * sizeof *bvh->sph))) {
+        b->oom = true;
+        return;
+    }
+    for (size_t j = 0; j < count - bvh->nloose; j++) {
+        const WNode *kid = w->kids[bvh->items[j]];
+        BvhSphere *q = &bvh->sph[j];
+        bool sphere = kid->kind == WN_PRIM && kid->prim->kind == PK_SPHERE;
+        for (int i = 0; i < 3; i++)
+            q->c[i] = sphere ? kid->prim->center[i] : 0.0;
+        q->r2 = sphere ? kid->prim->r2 : (double)NAN;
+    }
+    w->bvh = bvh;
+}
+
+typedef struct NodeList { WNode **items; size_t count, cap; } NodeList;
+
+static void list_push(Build *b, NodeList *l, WNode *n)
+{
+    if (l->count == l->cap) {
+        size_t ncap = l->cap ? 2 * l->cap : 16;
+        WNode **p = csg_mem_realloc(b->w->arena.mem, l->items, l->cap * sizeof *p,
+                                    ncap * sizeof *p);
+        if (!p) {
+            b->oom = true;
+            return;
+        }
+        l->items = p;
+        l->cap = ncap;
+    }
+    l->items[l->count++] = n;
+}
+
+static void finish(Build *b, WNode *n);
+
+/* Union u takes in the kids of every union below it (union is associative), so the scene's
+ * loops of loops of solids become one union with one BVH, which the front-to-back first
+ * hit can walk: three materials' loops of 3,000 spheres each were three BVHs a camera ray
+ * had to evaluate in full.  Each node is gathered once, at its topmost union. */
+static void finish_union(Build *b, WNode *u)
+{
+    NodeList out = {0}, stack = {0};
+    for (uint32_t i = u->count; i-- > 0;)
+        list_push(b, &stack, u->kids[i]);
+    while (stack.count && !b->oom) {
+        WNode *k = stack.items[--stack.count];
+        if (k->kind == WN_UNION) {
+            for (uint32_t i = k->count; i-- > 0;)
+                list_push(b, &stack, k->kids[i]);
+            continue;
+        }
+        finish(b, k);
+        list_push(b, &out, k);
+    }
+    if (!b->oom && out.count != u->count) {
+        WNode **kids = balloc(b, out.count * sizeof *kids);
+        if (kids) {
+            memcpy(kids, out.items, out.count * sizeof *kids);
+            u->kids = kids;
+            u->count = (uint32_t)out.count;
+        }
+    } else if (!b->oom) {
+        memcpy(u->kids, out.items, out.count * sizeof *u->kids);
+    }
+    csg_mem_free(b->w->arena.mem, out.items, out.cap * sizeof *out.items);
+    csg_mem_free(b->w->arena.mem, stack.items, stack.cap * sizeof *stack.items);
+    if (!b->oom && u->count >= BVH_MIN_KIDS)
+        attach_bvh(b, u);
+}
+
+/* The last step of the build: unions flattened and given their BVHs. */
+static void finish(Build *b, WNode *n)
+{
+    if (b->oom)
+        return;
+    if (n->kind == WN_UNION)
+        finish_union(b, n);
+    else if (n->kind != WN_PRIM && n->kind != WN_MESH)
+        for (uint32_t i = 0; i < n->count; i++)
+            finish(b, n->kids[i]);
 }
 
 /* The children of n built into kids[] (heap, freed by the caller); empty ones dropped. */
@@ -248,6 +319,8 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
     if (roots && k)
         w->root = k == 1 ? roots[0] : op_node(&b, WN_UNION, roots, k);
     csg_mem_free(mem, roots, (s->count ? s->count : 1) * sizeof *roots);
+    if (w->root)
+        finish(&b, w->root);
     if (!b.oom && mesh_world_finish(w, &b.err))
         b.oom = true;
     if (!roots || b.oom) {

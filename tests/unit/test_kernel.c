@@ -424,9 +424,12 @@ Test(kernel, bvh_matches_brute_force)
     }
     set_root(node(CSG_UNION, N, flat));
     CsgWorld *wb = world();
+    /* the reference: a chain of two-kid unions, each under an intersection with a cube that
+     * holds everything (the same set), so the kernel cannot flatten the unions into one
+     * with a BVH: every ray is evaluated against every sphere in turn */
     CsgNode *chain = flat[0];
     for (int i = 1; i < N; i++)
-        chain = op2(CSG_UNION, flat[i], chain);
+        chain = op2(CSG_UNION, flat[i], op2(CSG_INTERSECTION, chain, cube(100, 100, 100, true)));
     set_root(chain);
     CsgWorld *wc = world();
     CsgScratch s;
@@ -457,6 +460,31 @@ Test(kernel, bvh_matches_brute_force)
      * own box, so the count is of spheres in the leaves the ray crosses) */
     cr_assert_lt(sb.prim_tests, 2000u * N / 20, "the BVH prunes: %llu sphere tests",
                  (unsigned long long)sb.prim_tests);
+    /* unions of unions (three loops of 200, as a script's nested for loops give) are
+     * flattened into the same single union: the same BVH, so the same tests, ray for ray */
+    CsgNode *thirds[3];
+    for (int j = 0; j < 3; j++)
+        thirds[j] = node(CSG_UNION, N / 3, flat + j * (N / 3));
+    set_root(node(CSG_UNION, 3, thirds));
+    CsgWorld *wn = world();
+    unsigned seed2 = 5;
+    for (int k = 0; k < 500; k++) {
+        CsgRay r;
+        for (int i = 0; i < 3; i++) {
+            r.o[i] = 30 * rnd(&seed2) - 15;
+            r.d[i] = 2 * rnd(&seed2) - 1;
+        }
+        CsgStats s1 = {0}, s2 = {0};
+        CsgEnd h1, h2;
+        bool g1 = csg_world_first_hit(wb, &r, 0.0, &s, &s1, &h1);
+        bool g2 = csg_world_first_hit(wn, &r, 0.0, &s, &s2, &h2);
+        cr_assert_eq(g1, g2);
+        if (g1)
+            cr_assert_eq(h1.t, h2.t);
+        cr_assert_eq(s1.prim_tests, s2.prim_tests, "ray %d: nested unions walk one BVH", k);
+        cr_assert_eq(s1.box_tests, s2.box_tests, "ray %d", k);
+    }
+    csg_world_free(wn);
     /* the front-to-back first hit and the early-out shadow test agree with the full lists */
     CsgStats fb = {0}, fc = {0};
     for (int k = 0; k < 2000; k++) {
