@@ -5,9 +5,13 @@
 #include "kernel.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 enum { BINS = 16, LEAF_MAX = 4, ONE_AXIS_ABOVE = 4096 };
+
+/* A tree over at least this many items builds its root's two halves on two threads. */
+enum { PARALLEL_ITEMS = 1 << 16 };
 
 /* SAH costs, relative to one box test: evaluating a kid is dearer than testing its box. */
 #define COST_BOX 1.0
@@ -170,6 +174,9 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const Bounds 
 /* Past this depth splits are medians, so traversal stacks stay small (BVH_STACK in world.c). */
 enum { SAH_DEPTH = 40 };
 
+static bool build_halves(Builder *b, uint32_t left, uint32_t lo, uint32_t mid, uint32_t hi,
+                         const Bounds *lb, const Bounds *rb);
+
 static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int depth,
                        const Bounds *nb)
 {
@@ -207,8 +214,44 @@ static void build_node(Builder *b, uint32_t node, uint32_t lo, uint32_t hi, int 
     b->nnodes += 2;
     n->first = left;
     n->count = 0;
+    if (depth == 0 && hi - lo >= PARALLEL_ITEMS && build_halves(b, left, lo, mid, hi, &lb, &rb))
+        return;
     build_node(b, left, lo, mid, depth + 1, &lb);
     build_node(b, left + 1, mid, hi, depth + 1, &rb);
+}
+
+typedef struct Half {
+    Builder b;
+    uint32_t node, lo, hi;
+    Bounds bounds;
+} Half;
+
+static void *build_half(void *arg)
+{
+    Half *h = arg;
+    build_node(&h->b, h->node, h->lo, h->hi, 1, &h->bounds);
+    return NULL;
+}
+
+/* The root's two subtrees built at once, the right one on a second thread: a mesh of a
+ * million triangles spends most of its build here.  The subtrees own disjoint runs of items
+ * and of nodes (a subtree of k items has at most 2k - 1 nodes, its root already placed), so
+ * the tree is the same as a serial build's, node numbering aside.  False when no thread
+ * could be started: the caller builds both serially. */
+static bool build_halves(Builder *b, uint32_t left, uint32_t lo, uint32_t mid, uint32_t hi,
+                         const Bounds *lb, const Bounds *rb)
+{
+    uint32_t rbase = left + 2 + 2 * (mid - lo);  /* after the left subtree's room */
+    Half right = {{b->items, b->nodes, rbase, b->cost_item, b->leaf_max}, left + 1, mid, hi,
+                  *rb};
+    pthread_t th;
+    if (pthread_create(&th, NULL, build_half, &right) != 0)
+        return false;
+    build_node(b, left, lo, mid, 1, lb);
+    pthread_join(th, NULL);
+    memset(b->nodes + b->nnodes, 0, (rbase - b->nnodes) * sizeof *b->nodes);  /* the gap */
+    b->nnodes = right.b.nnodes;
+    return true;
 }
 
 Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, double cost_item,

@@ -42,7 +42,8 @@ struct CsgArenaBlock {
     CsgArenaBlock *next;
     size_t size;  /* payload bytes */
     size_t used;
-    bool huge;    /* from posix_memalign: freed with free(), not realloc'd */
+    bool huge;    /* mapped from the kernel (munmap'd, not realloc'd): its pages come zeroed,
+                     so what lies past `used` needs no memset */
     max_align_t payload[];
 };
 
@@ -55,6 +56,22 @@ void csg_arena_init(CsgArena *a, CsgMem *mem)
     a->bytes = 0;
 }
 
+/* total bytes (a multiple of HUGE_PAGE) aligned to HUGE_PAGE, fresh from the kernel and so
+ * zeroed; NULL when refused.  The unaligned ends of a larger mapping are given back. */
+static void *map_aligned(size_t total)
+{
+    char *m = mmap(NULL, total + HUGE_PAGE, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                   -1, 0);
+    if (m == MAP_FAILED)
+        return NULL;
+    size_t head = (HUGE_PAGE - (uintptr_t)m % HUGE_PAGE) % HUGE_PAGE;
+    if (head)
+        munmap(m, head);
+    if (HUGE_PAGE - head)
+        munmap(m + head + total, HUGE_PAGE - head);
+    return m + head;
+}
+
 static CsgArenaBlock *block_new(CsgArena *a, size_t want)
 {
     size_t total = sizeof(CsgArenaBlock) + want;
@@ -63,8 +80,8 @@ static CsgArenaBlock *block_new(CsgArena *a, size_t want)
         total = (total + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
         if (a->mem && a->mem->limit && a->mem->used + total > a->mem->limit)
             return NULL;
-        void *p = NULL;
-        if (posix_memalign(&p, HUGE_PAGE, total) != 0)
+        void *p = map_aligned(total);
+        if (!p)
             return NULL;
 #ifdef MADV_HUGEPAGE
         madvise(p, total, MADV_HUGEPAGE);  /* advice only: failure changes nothing */
@@ -112,7 +129,8 @@ void *csg_arena_alloc(CsgArena *a, size_t size)
     void *p = (char *)b->payload + b->used;
     b->used += size;
     a->bytes += size;
-    memset(p, 0, size);
+    if (!b->huge)
+        memset(p, 0, size);  /* a mapped block's untouched pages are zero already */
     return p;
 }
 
@@ -135,7 +153,7 @@ void csg_arena_fini(CsgArena *a)
         if (b->huge) {
             if (a->mem)
                 a->mem->used -= total;
-            free(b);
+            munmap(b, total);
         } else {
             csg_mem_free(a->mem, b, total);
         }
