@@ -256,6 +256,10 @@ void csg_world_free(CsgWorld *w);
 /* The first of the world's warnings (a mesh that is not closed, drawn as a surface), text in
  * the world, or NULL when there is none; *count gets how many there are. */
 const char *csg_world_warning(const CsgWorld *w, size_t *count);
+/* The scale along x, y, z that resize() node n applies to children whose bounds are box:
+ * size / extent where a size is given, the largest such ratio on an axis marked auto, 1
+ * elsewhere.  (The kernel's build and the POV-Ray export share it.) */
+void csg_resize_scale(const CsgNode *n, const CsgBox *box, double s[3]);
 /* The world's bounds (infinite where an unbounded solid is not clipped). */
 CsgBox csg_world_bounds(const CsgWorld *w);
 

@@ -112,6 +112,14 @@ static inline bool sphere_roots(const double c[3], double r2, const KRay *kr, do
     return true;
 }
 
+/* Room for need intervals in the scratch (world.c): -1 when out of memory.  Lists are kept
+ * as offsets, so growing (the rare path) does not invalidate them. */
+int scratch_grow(CsgScratch *s, size_t need);
+static inline int scratch_room(CsgScratch *s, size_t need)
+{
+    return need <= s->cap ? 0 : scratch_grow(s, need);
+}
+
 /* ---- bvh.c ------------------------------------------------------------------------------- */
 
 /* Builds a BVH over n boxes with the surface-area heuristic, in arena a; NULL when out of

@@ -201,25 +201,11 @@ typedef struct Collect {
     bool oom;
 } Collect;
 
-static int room(CsgScratch *s, size_t need)
-{
-    if (need <= s->cap)
-        return 0;
-    size_t ncap = s->cap ? s->cap : 256;
-    while (ncap < need)
-        ncap *= 2;
-    CsgInterval *b = csg_mem_realloc(s->mem, s->buf, s->cap * sizeof *b, ncap * sizeof *b);
-    if (!b)
-        return -1;
-    s->buf = b;
-    s->cap = ncap;
-    return 0;
-}
 
 static int collect_hit(void *vctx, uint32_t tri, double t, int sign)
 {
     Collect *c = vctx;
-    if (room(c->s, c->base + c->n + 1)) {
+    if (scratch_room(c->s, c->base + c->n + 1)) {
         c->oom = true;
         return 1;
     }

@@ -222,6 +222,25 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
     return w;
 }
 
+void csg_resize_scale(const CsgNode *n, const CsgBox *box, double s[3])
+{
+    double ratio = 0;
+    bool have = false;
+    for (int i = 0; i < 3; i++) {
+        double ext = box->hi[i] - box->lo[i];
+        s[i] = 1;
+        if (n->u.resize.size[i] > 0 && ext > 0 && isfinite(ext)) {
+            s[i] = n->u.resize.size[i] / ext;
+            if (!have || s[i] > ratio)
+                ratio = s[i];
+            have = true;
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        if (!(n->u.resize.size[i] > 0) && n->u.resize.autosz[i] && have)
+            s[i] = ratio;
+}
+
 /* resize(): scale the children's bounds to the new size (0: keep, unless auto). */
 static WNode *build_resize(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
 {
@@ -233,20 +252,8 @@ static WNode *build_resize(Build *b, const CsgNode *n, const CsgMat4 *m, const C
         if (c)
             box_extend(&box, &c->box);
     }
-    double s[3] = {1, 1, 1}, ratio = 0;
-    bool have = false;
-    for (int i = 0; i < 3; i++) {
-        double ext = box.hi[i] - box.lo[i];
-        if (n->u.resize.size[i] > 0 && ext > 0 && isfinite(ext)) {
-            s[i] = n->u.resize.size[i] / ext;
-            if (!have || s[i] > ratio)
-                ratio = s[i];
-            have = true;
-        }
-    }
-    for (int i = 0; i < 3; i++)
-        if (!(n->u.resize.size[i] > 0) && n->u.resize.autosz[i] && have)
-            s[i] = ratio;
+    double s[3];
+    csg_resize_scale(n, &box, s);
     CsgMat4 sm, mm;
     csg_mat4_identity(&sm);
     for (int i = 0; i < 3; i++)
@@ -363,14 +370,10 @@ void csg_scratch_fini(CsgScratch *s)
     s->top = s->cap = 0;
 }
 
-/* Room for n more intervals at the top of the scratch; -1 when out of memory.  Lists are kept
- * as offsets, so growing (the rare path) does not invalidate them. */
-static int reserve(CsgScratch *s, size_t n)
+int scratch_grow(CsgScratch *s, size_t need)
 {
-    if (s->top + n <= s->cap)
-        return 0;
     size_t ncap = s->cap ? s->cap : 256;
-    while (ncap < s->top + n)
+    while (ncap < need)
         ncap *= 2;
     CsgInterval *b = csg_mem_realloc(s->mem, s->buf, s->cap * sizeof *b, ncap * sizeof *b);
     if (!b)
@@ -378,6 +381,12 @@ static int reserve(CsgScratch *s, size_t n)
     s->buf = b;
     s->cap = ncap;
     return 0;
+}
+
+/* Room for n more intervals at the top of the scratch; -1 when out of memory. */
+static inline int reserve(CsgScratch *s, size_t n)
+{
+    return scratch_room(s, s->top + n);
 }
 
 typedef struct List { size_t off, count; } List;

@@ -284,22 +284,10 @@ static bool resize_scale(Pov *p, const CsgNode *n, CsgMat4 *out)
     }
     CsgBox box = csg_world_bounds(w);
     csg_world_free(w);
-    double s[3] = {1, 1, 1}, ratio = 0;
-    bool have = false;
-    for (int i = 0; i < 3; i++) {
-        double ext = box.hi[i] - box.lo[i];
-        if (n->u.resize.size[i] > 0 && ext > 0 && isfinite(ext)) {
-            s[i] = n->u.resize.size[i] / ext;
-            if (!have || s[i] > ratio)
-                ratio = s[i];
-            have = true;
-        }
-    }
-    for (int i = 0; i < 3; i++) {
-        if (!(n->u.resize.size[i] > 0) && n->u.resize.autosz[i] && have)
-            s[i] = ratio;
+    double s[3];
+    csg_resize_scale(n, &box, s);  /* exactly the kernel's scale */
+    for (int i = 0; i < 3; i++)
         out->m[i][i] = s[i];
-    }
     return true;
 }
 
