@@ -500,11 +500,9 @@ static int quadric_spans(const CsgPrim *p, const double o[3], const KRay *kr,
 }
 
 /* The quadric's intervals inside the planes' window [lo, hi]. */
-static int clip_window(const CsgPrim *p, const CsgInterval q[2], int nq, CsgEnd lo, CsgEnd hi,
-                       CsgInterval out[2])
+static int clip_window(const CsgInterval q[2], int nq, CsgEnd lo, CsgEnd hi, CsgInterval out[2])
 {
     int n = 0;
-    (void)p;
     for (int i = 0; i < nq; i++) {
         CsgEnd a = q[i].in.t > lo.t ? q[i].in : lo;
         CsgEnd b = q[i].out.t < hi.t ? q[i].out : hi;
@@ -551,7 +549,7 @@ static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgIn
                (C * o[2] + 2 * I) * o[2] + p->Q[3][3];
     CsgInterval q[2];
     int nq = quadric_intervals(p, a, b, c, kr, q);
-    return clip_window(p, q, nq, lo, hi, out);
+    return clip_window(q, nq, lo, hi, out);
 }
 
 /* The clipped quadric's intervals on the line o + t d: the planes cut the line to one
@@ -586,7 +584,7 @@ static int spans_local(const CsgPrim *p, const double o[3], const KRay *kr,
     }
     CsgInterval q[2];
     int nq = quadric_spans(p, o, kr, q);
-    return clip_window(p, q, nq, lo, hi, out);
+    return clip_window(q, nq, lo, hi, out);
 }
 
 static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])

@@ -564,6 +564,49 @@ static void cylinder(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 
 /* ---- polyhedra ------------------------------------------------------------------------- */
 
+/* `name { count, <v>, ... }` over count vectors of 3 doubles, four to a line. */
+static void vector_list(FILE *f, int depth, const char *name, const double *v, size_t count)
+{
+    indent(f, depth + 1);
+    fprintf(f, "%s { %zu", name, count);
+    for (size_t k = 0; k < count; k++) {
+        fputs(k % 4 ? ", " : ",\n", f);
+        if (k % 4 == 0)
+            indent(f, depth + 2);
+        vec(f, v + 3 * k);
+    }
+    fputs(" }\n", f);
+}
+
+/* `name { count, <a, b, c>, ... }`, six to a line: the triples v, or (corners) <3t, 3t+1,
+ * 3t+2> for per-corner normals. */
+static void index_list(FILE *f, int depth, const char *name, uint32_t (*v)[3],
+                       size_t count, bool corners)
+{
+    indent(f, depth + 1);
+    fprintf(f, "%s { %zu", name, count);
+    for (size_t t = 0; t < count; t++) {
+        fputs(t % 6 ? ", " : ",\n", f);
+        if (t % 6 == 0)
+            indent(f, depth + 2);
+        if (corners)
+            fprintf(f, "<%zu, %zu, %zu>", 3 * t, 3 * t + 1, 3 * t + 2);
+        else
+            fprintf(f, "<%u, %u, %u>", v[t][0], v[t][1], v[t][2]);
+    }
+    fputs(" }\n", f);
+}
+
+/* A multi-line object's texture, transform and closing brace. */
+static void object_end(Pov *p, const CsgNode *n, const Ctx *c, int depth)
+{
+    texture(p, c, n->line);
+    transform(p->out, &c->m);
+    fputc('\n', p->out);
+    indent(p->out, depth);
+    fputs("}\n", p->out);
+}
+
 /* polygon3d as POV-Ray's polygon: each loop written out and closed by repeating its first
  * point.  POV-Ray fills by the even-odd rule, as polygon3d does by default. */
 static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
@@ -595,11 +638,7 @@ static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     }
     fputc('\n', f);
     indent(f, depth + 1);
-    texture(p, c, n->line);
-    transform(f, &c->m);
-    fputc('\n', f);
-    indent(f, depth);
-    fputs("}\n", f);
+    object_end(p, n, c, depth);
 }
 
 /* mesh2 from the kernel's own triangles and smooth normals (csg_mesh_triangles), so POV-Ray
@@ -626,55 +665,17 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     }
     indent(f, depth);
     fprintf(f, "mesh2 {\n");
-    indent(f, depth + 1);
-    fprintf(f, "vertex_vectors { %zu", n->u.poly.npoints);
-    for (size_t k = 0; k < n->u.poly.npoints; k++) {
-        fputs(k % 4 ? ", " : ",\n", f);
-        if (k % 4 == 0)
-            indent(f, depth + 2);
-        vec(f, n->u.poly.points + 3 * k);
-    }
-    fputs(" }\n", f);
-    if (mt.normals) {  /* smooth triangles: one normal per corner, in the mesh's own space */
-        indent(f, depth + 1);
-        fprintf(f, "normal_vectors { %zu", 3 * mt.count);
-        for (size_t k = 0; k < 3 * mt.count; k++) {
-            fputs(k % 4 ? ", " : ",\n", f);
-            if (k % 4 == 0)
-                indent(f, depth + 2);
-            vec(f, mt.normals[k / 3][k % 3]);
-        }
-        fputs(" }\n", f);
-    }
-    indent(f, depth + 1);
-    fprintf(f, "face_indices { %zu", mt.count);
-    for (size_t t = 0; t < mt.count; t++) {
-        fputs(t % 6 ? ", " : ",\n", f);
-        if (t % 6 == 0)
-            indent(f, depth + 2);
-        fprintf(f, "<%u, %u, %u>", mt.v[t][0], mt.v[t][1], mt.v[t][2]);
-    }
-    fputs(" }\n", f);
-    if (mt.normals) {
-        indent(f, depth + 1);
-        fprintf(f, "normal_indices { %zu", mt.count);
-        for (size_t t = 0; t < mt.count; t++) {
-            fputs(t % 6 ? ", " : ",\n", f);
-            if (t % 6 == 0)
-                indent(f, depth + 2);
-            fprintf(f, "<%zu, %zu, %zu>", 3 * t, 3 * t + 1, 3 * t + 2);
-        }
-        fputs(" }\n", f);
-    }
+    vector_list(f, depth, "vertex_vectors", n->u.poly.points, n->u.poly.npoints);
+    if (mt.normals)  /* smooth triangles: one normal per corner, in the mesh's own space */
+        vector_list(f, depth, "normal_vectors", mt.normals[0][0], 3 * mt.count);
+    index_list(f, depth, "face_indices", mt.v, mt.count, false);
+    if (mt.normals)
+        index_list(f, depth, "normal_indices", NULL, mt.count, true);
     csg_mesh_triangles_free(&mt);
     indent(f, depth + 1);
     if (topo == CSG_TOPO_CLOSED)
         fputs("inside_vector <0, 0, 1>", f);
-    texture(p, c, n->line);
-    transform(f, &c->m);
-    fputc('\n', f);
-    indent(f, depth);
-    fputs("}\n", f);
+    object_end(p, n, c, depth);
 }
 
 static void solid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
