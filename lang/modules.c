@@ -229,6 +229,21 @@ static void m_cone(Lang *L, const Inst *in, Env *env, NodeList *out)
     cylinder_like(L, in, env, out, true);
 }
 
+/* Face index iv of a mesh of np points into *out; false (with OpenSCAD's warning) when it is
+ * not a number or out of bounds, and the index is left out. */
+static bool point_index(Lang *L, const Inst *in, Value iv, size_t np, uint32_t *out)
+{
+    double d = iv.type == VAL_NUM ? iv.u.n : -1.0;
+    if (!(d >= 0 && d < (double)np)) {
+        char t[40];
+        warn(L, in->span, "Point index %s is out of bounds",
+             iv.type == VAL_NUM ? lang_format_number(d, t) : "(not a number)");
+        return false;
+    }
+    *out = (uint32_t)d;
+    return true;
+}
+
 /* points: [[x,y,z], ...]; faces: [[i, j, k, ...], ...] with indices in range. */
 static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
@@ -278,15 +293,8 @@ static void m_polyhedron(Lang *L, const Inst *in, Env *env, NodeList *out)
                 continue;
             start[kept++] = (uint32_t)k;
             for (size_t j = 0; j < fv.u.v->count; j++) {
-                Value iv = fv.u.v->items[j];
-                double d = iv.type == VAL_NUM ? iv.u.n : -1.0;
-                if (!(d >= 0 && d < (double)n->u.poly.npoints)) {
-                    char t[40];
-                    warn(L, in->span, "Point index %s is out of bounds",
-                         iv.type == VAL_NUM ? lang_format_number(d, t) : "(not a number)");
-                    continue;
-                }
-                idx[k++] = (uint32_t)d;
+                if (point_index(L, in, fv.u.v->items[j], n->u.poly.npoints, &idx[k]))
+                    k++;
             }
         }
         start[kept] = (uint32_t)k;
@@ -436,14 +444,8 @@ static void m_polygon3d(Lang *L, const Inst *in, Env *env, NodeList *out)
         size_t cnt = paths.type == VAL_VEC ? fv.u.v->count : np;
         for (size_t j = 0; j < cnt; j++) {
             Value iv = paths.type == VAL_VEC ? fv.u.v->items[j] : val_num((double)j);
-            double d = iv.type == VAL_NUM ? iv.u.n : -1.0;
-            if (!(d >= 0 && d < (double)np)) {
-                char t[40];
-                warn(L, in->span, "Point index %s is out of bounds",
-                     iv.type == VAL_NUM ? lang_format_number(d, t) : "(not a number)");
-                continue;
-            }
-            idx[k++] = (uint32_t)d;
+            if (point_index(L, in, iv, np, &idx[k]))
+                k++;
         }
     }
     start[kept] = (uint32_t)k;
