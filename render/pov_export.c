@@ -1049,9 +1049,8 @@ static void emit(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 
 /* ---- camera, lights, header ---------------------------------------------------------------- */
 
-static void camera(Pov *p, const RenderCamera *c, FILE *f)
+static void camera(const RenderCamera *c, FILE *f)
 {
-    (void)p;
     fputs("camera {\n    ", f);
     fputs(c->orthographic ? "orthographic" : "perspective", f);
     fputs("\n    location ", f);
@@ -1117,7 +1116,7 @@ static void header(Pov *p, const RenderCamera *c, const RenderPovOptions *o, FIL
     fputs("#version 3.7;\n", f);
     fprintf(f, "global_settings { assumed_gamma 1.0 max_trace_level %d }\n",
             p->mask ? 1 : o->max_trace_level);
-    camera(p, c, f);
+    camera(c, f);
     const CsgScene *s = p->s;
     if (p->mask) {
         fputs("background { rgb <0, 0, 0> }\n", f);
