@@ -518,11 +518,15 @@ static int clip_window(const CsgInterval q[2], int nq, CsgEnd lo, CsgEnd hi, Csg
 /* PK_AXIS: a quadric with no cross terms (its axes are the world's) clipped by planes
  * normal to world axes: a cylinder, cone, paraboloid or hyperboloid standing along an axis,
  * as OpenSCAD scripts mostly place them.  A third of the general form's products, and the
- * planes cut by the ray's inverse direction instead of a division each. */
+ * planes cut by the ray's inverse direction instead of a division each.  The camera's
+ * hottest test, so ends are kept as (t, surface) pairs and made CsgEnds only on output
+ * (prim NULL at an infinite end, as end_at): the same intervals as clipping
+ * quadric_intervals to the planes' window, with no CsgEnd copied on the way. */
 static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgInterval out[2])
 {
     const double *d = kr->r.d, *inv = kr->inv;
-    CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
+    double lo = -CSG_INF, hi = CSG_INF;
+    int slo = 0, shi = 0;
     for (int k = 0; k < p->nplanes; k++) {
         int ax = p->pax[k];
         const double *h = p->plane[k];
@@ -533,13 +537,16 @@ static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgIn
         }
         double t = (p->pc[k] - o[ax]) * inv[ax];
         if (h[ax] * d[ax] > 0) {
-            if (t < hi.t)
-                hi = end_at(t, p, k + 1);
-        } else if (t > lo.t) {
-            lo = end_at(t, p, k + 1);
+            if (t < hi) {
+                hi = t;
+                shi = k + 1;
+            }
+        } else if (t > lo) {
+            lo = t;
+            slo = k + 1;
         }
     }
-    if (!(lo.t < hi.t))
+    if (!(lo < hi))
         return 0;
     double A = p->Q[0][0], B = p->Q[1][1], C = p->Q[2][2];
     double G = p->Q[0][3], H = p->Q[1][3], I = p->Q[2][3];
@@ -547,9 +554,54 @@ static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgIn
     double b = (A * o[0] + G) * d[0] + (B * o[1] + H) * d[1] + (C * o[2] + I) * d[2];
     double c = (A * o[0] + 2 * G) * o[0] + (B * o[1] + 2 * H) * o[1] +
                (C * o[2] + 2 * I) * o[2] + p->Q[3][3];
-    CsgInterval q[2];
-    int nq = quadric_intervals(p, a, b, c, kr, q);
-    return clip_window(q, nq, lo, hi, out);
+    /* the quadric's intervals as quadric_intervals finds them: q[2 i], q[2 i + 1] */
+    double q[4];
+    int nq;
+    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
+        a = 0.0;
+    double t[2];
+    int n = solve_quadratic(a, b, c, t);
+    if (a == 0.0) {
+        if (n == 0) {
+            if (c > 0)
+                return 0;
+            q[0] = -CSG_INF;
+            q[1] = CSG_INF;
+        } else {
+            bool below = b > 0;
+            q[0] = below ? -CSG_INF : t[0];
+            q[1] = below ? t[0] : CSG_INF;
+        }
+        nq = 1;
+    } else if (a > 0) {
+        if (n == 0 || !(t[0] < t[1]))
+            return 0;
+        q[0] = t[0];
+        q[1] = t[1];
+        nq = 1;
+    } else if (n == 0 || !(t[0] < t[1])) {
+        q[0] = -CSG_INF;
+        q[1] = CSG_INF;
+        nq = 1;
+    } else {
+        q[0] = -CSG_INF;
+        q[1] = t[0];
+        q[2] = t[1];
+        q[3] = CSG_INF;
+        nq = 2;
+    }
+    /* clipped to [lo, hi]: an end from the window where it is the tighter one */
+    int m = 0;
+    for (int i = 0; i < nq; i++) {
+        bool qin = q[2 * i] > lo, qout = q[2 * i + 1] < hi;
+        double a0 = qin ? q[2 * i] : lo, b0 = qout ? q[2 * i + 1] : hi;
+        if (a0 < b0) {
+            out[m].in = end_at(a0, p, qin ? 0 : slo);
+            out[m].out = end_at(b0, p, qout ? 0 : shi);
+            m++;
+        }
+    }
+    return m;
 }
 
 /* The clipped quadric's intervals on the line o + t d: the planes cut the line to one
