@@ -87,10 +87,13 @@ struct WNode {
     WNode **kids;                      /* operations */
     const CsgPrim *prim;               /* WN_PRIM, WN_MESH (prim->mesh) */
     const Bvh *bvh;                    /* WN_UNION with many kids, else NULL */
+    bool flat;                         /* an operation evaluated in stack lists (world.c) */
+    uint8_t nspans;                    /* if flat: the most intervals its list can hold */
     CsgBox box;
 };
 
 enum { BVH_MIN_KIDS = 8 };  /* unions with fewer kids are scanned in order */
+enum { FLAT_SPANS = 16 };   /* flat operations: lists of at most this many intervals */
 
 /* The line of r inside the sphere |p - c|^2 <= r2: from the point f of the line closest to
  * c, the half chord is sqrt(r2 - |f|^2).  Measuring from f rather than expanding

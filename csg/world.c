@@ -129,6 +129,23 @@ static void finish_union(Build *b, WNode *u)
         attach_bvh(b, u);
 }
 
+/* An operation on primitives and on flat operations whose lists cannot outgrow FLAT_SPANS
+ * is evaluated in local lists (eval_flat).  Bounds: a union or an intersection has at most
+ * its kids' counts together, a difference its first kid's plus one per cutting interval.
+ * The bound also limits how deep flat operations nest (each level adds to it). */
+static void mark_flat(WNode *n)
+{
+    unsigned total = 0;
+    n->flat = !n->bvh;
+    for (uint32_t i = 0; i < n->count && n->flat; i++) {
+        const WNode *k = n->kids[i];
+        n->flat = k->kind == WN_PRIM || k->flat;
+        total += k->kind == WN_PRIM ? 2u : k->nspans;
+        n->flat = n->flat && total <= FLAT_SPANS;
+    }
+    n->nspans = n->flat ? (uint8_t)total : 0;
+}
+
 /* The last step of the build: unions flattened and given their BVHs. */
 static void finish(Build *b, WNode *n)
 {
@@ -139,6 +156,8 @@ static void finish(Build *b, WNode *n)
     else if (n->kind != WN_PRIM && n->kind != WN_MESH)
         for (uint32_t i = 0; i < n->count; i++)
             finish(b, n->kids[i]);
+    if (n->kind != WN_PRIM && n->kind != WN_MESH)
+        mark_flat(n);
 }
 
 /* The children of n built into kids[] (heap, freed by the caller); empty ones dropped. */
@@ -518,6 +537,62 @@ static int eval_bvh(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, 
     return bvh_walk(n, r, -CSG_INF, CSG_INF, st, union_kid, &c);
 }
 
+/* A flat operation (mark_flat) into out (room for FLAT_SPANS + 1): the kids' lists live
+ * on the stack, primitives are queried directly and the running result alternates between
+ * two buffers.  The same lists, statistics and early outs as the general path of eval_in. */
+static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterval *out);
+
+/* Kid k of a flat operation: a primitive's intervals, or a flat operation's after its box. */
+static size_t flat_kid(const WNode *k, const KRay *r, CsgStats *st, CsgInterval *out)
+{
+    if (k->kind == WN_PRIM)
+        return windowed(r, out, prim_query(k->prim, r, st, out));
+    st->box_tests++;
+    double t0, t1;
+    if (!box_hit(&k->box, r, &t0, &t1) || t1 < r->wlo || t0 > r->whi)
+        return 0;
+    st->csg_evals++;
+    return flat_spans(k, r, st, out);
+}
+
+static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterval *out)
+{
+    CsgInterval buf[2][FLAT_SPANS + 1];
+    CsgInterval *acc = buf[0], *res = buf[1];
+    size_t na = flat_kid(n->kids[0], r, st, acc);
+    for (uint32_t i = 1; i < n->count; i++) {
+        if (na == 0 && n->kind != WN_UNION)
+            break;  /* nothing left to intersect with or subtract from */
+        size_t nk = flat_kid(n->kids[i], r, st, out);
+        if (nk == 0) {
+            if (n->kind == WN_INTERSECTION)
+                na = 0;
+            continue;
+        }
+        CsgSpans a = {na, acc}, b = {nk, out};
+        na = n->kind == WN_UNION ? spans_union(&a, &b, res)
+             : n->kind == WN_INTERSECTION ? spans_intersection(&a, &b, res)
+             : spans_difference(&a, &b, res);
+        CsgInterval *t = acc;
+        acc = res;
+        res = t;
+    }
+    memcpy(out, acc, na * sizeof *acc);
+    return na;
+}
+
+/* A flat operation's list onto the top of the scratch. */
+static int eval_flat(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List *out)
+{
+    out->off = s->top;
+    out->count = 0;
+    if (reserve(s, FLAT_SPANS + 1))
+        return -1;
+    out->count = flat_spans(n, r, st, s->buf + s->top);
+    s->top += out->count;
+    return 0;
+}
+
 /* Evaluates n, whose box r crosses over [t0, t1], into a list at the top of the scratch;
  * -1 when out of memory. */
 static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScratch *s,
@@ -539,6 +614,8 @@ static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScrat
     st->csg_evals++;
     if (n->bvh)
         return eval_bvh(n, r, s, st, out);
+    if (n->flat)
+        return eval_flat(n, r, s, st, out);
     size_t base = s->top;
     List acc;
     if (eval(n->kids[0], r, s, st, &acc))
