@@ -8,10 +8,10 @@
 
 static inline bool tiny(double t0, double t1)
 {
-    if (isinf(t0) || isinf(t1))
-        return false;
+    /* the length test first: it is almost always false, and the infinite ends (whose
+     * differences are infinite or NaN) need ruling out only when it holds */
     double s = fabs(t0) > 1.0 ? fabs(t0) : 1.0;
-    return t1 - t0 <= CSG_EPS_SLIVER * s;
+    return t1 - t0 <= CSG_EPS_SLIVER * s && !isinf(t0) && !isinf(t1);
 }
 
 /* Appends [*in, *outend] (flipped as asked) to out[0..n), merging with the last interval
