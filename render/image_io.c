@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <png.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,15 +15,73 @@
 
 /* POV-Ray's sRGB encode is single precision (float constants, float power): a double encode
  * lands one step off at some rounding boundaries.  Clipping comes after the encode. */
-uint8_t render_encode_srgb(double v)
+static uint8_t encode_formula(float x)
 {
-    float x = (float)v;
     float e = x <= 0.0031308f ? 12.92f * x : 1.055f * powf(x, 1.0f / 2.4f) - 0.055f;
     if (!(e > 0.0f))
         e = 0.0f;  /* also NaN */
     if (e > 1.0f)
         e = 1.0f;
     return (uint8_t)floorf(e * 255.0f + 0.5f);
+}
+
+/* The same encode without a power per channel (three per pixel were a third of writing a
+ * PNG): the formula never decreases as x grows, so it is the number of steps whose least
+ * input x passes.  enc_lim[k] is the bit pattern of the least positive float encoding to k
+ * or more (positive floats order as their bit patterns), found by bisection on the formula
+ * itself; enc_base holds the code at the start of each 2^16-float bucket, from which at most
+ * a step or two remain.  tests/unit/test_render.c checks every float of the curve's power
+ * segment, and a sample of the rest, against the formula. */
+enum { ENC_SHIFT = 16, ENC_ONE = 0x3f800000 /* 1.0f */ };
+static uint32_t enc_lim[257];
+static uint8_t enc_base[(ENC_ONE >> ENC_SHIFT) + 1];
+static pthread_once_t enc_once = PTHREAD_ONCE_INIT;
+
+static float float_of(uint32_t b)
+{
+    float x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+static void enc_init(void)
+{
+    for (unsigned k = 1; k < 256; k++) {
+        uint32_t lo = 0, hi = ENC_ONE;  /* encode(1.0f) = 255 >= k */
+        while (lo < hi) {
+            uint32_t mid = lo + (hi - lo) / 2;
+            if (encode_formula(float_of(mid)) >= k)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        enc_lim[k] = lo;
+    }
+    enc_lim[256] = UINT32_MAX;
+    for (uint32_t i = 0; i <= ENC_ONE >> ENC_SHIFT; i++)
+        enc_base[i] = encode_formula(float_of(i << ENC_SHIFT));
+}
+
+/* render_encode_srgb once the tables are made. */
+static inline uint8_t encode_table(double v)
+{
+    float x = (float)v;
+    if (!(x > 0.0f))
+        return 0;  /* also NaN and -0 */
+    uint32_t b;
+    memcpy(&b, &x, sizeof b);
+    if (b >= enc_lim[255])
+        return 255;  /* also above 1 and infinite */
+    unsigned k = enc_base[b >> ENC_SHIFT];
+    while (b >= enc_lim[k + 1])
+        k++;
+    return (uint8_t)k;
+}
+
+uint8_t render_encode_srgb(double v)
+{
+    pthread_once(&enc_once, enc_init);
+    return encode_table(v);
 }
 
 /* ---- layers as 8-bit rows -------------------------------------------------------------- */
@@ -54,13 +113,14 @@ static void row_of(const Rows *r, int y, uint8_t *out)
     }
     const RenderImage *img = r->img;
     size_t base = (size_t)y * (size_t)img->width;
+    pthread_once(&enc_once, enc_init);
     for (int x = 0; x < img->width; x++) {
         size_t at = base + (size_t)x;
         uint8_t *o = out + 3 * (size_t)x;
         switch (r->layer) {
         case RENDER_LAYER_COLOR:
             for (int k = 0; k < 3; k++)
-                o[k] = render_encode_srgb((double)img->rgb[3 * at + k]);
+                o[k] = encode_table((double)img->rgb[3 * at + k]);
             break;
         case RENDER_LAYER_DEPTH: {
             double dv = (double)img->depth[at], lo = (double)r->dmin, hi = (double)r->dmax;
@@ -137,6 +197,10 @@ static int put_png(FILE *f, const Rows *r, uint8_t *row)
         png_set_gAMA_fixed(png, info, 45455);
         png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     }
+    /* one filter for every row: libpng's choice among all five per row was a third of
+     * writing the file, and Sub alone compresses rendered images as well or better (the
+     * renderer benchmark's scenes: 5% smaller) */
+    png_set_filter(png, 0, PNG_FILTER_SUB);
     png_write_info(png, info);
     for (int y = 0; y < r->height; y++) {
         row_of(r, y, row);

@@ -497,6 +497,36 @@ Test(render, encode_is_povray_float_srgb)
     cr_assert_eq(render_encode_srgb(0.001), 3);  /* the linear segment: 12.92e-3 * 255 */
 }
 
+/* POV-Ray's encode, written out as the reference: float sRGB curve, clip, round. */
+static uint8_t encode_reference(float x)
+{
+    float e = x <= 0.0031308f ? 12.92f * x : 1.055f * powf(x, 1.0f / 2.4f) - 0.055f;
+    if (!(e > 0.0f))
+        e = 0.0f;
+    if (e > 1.0f)
+        e = 1.0f;
+    return (uint8_t)floorf(e * 255.0f + 0.5f);
+}
+
+/* The encoder's table stands on the curve never decreasing: every float of the power
+ * segment (about 70 million, from just below 0.0031308 to above 1) and every 101st float
+ * elsewhere must encode as the formula does. */
+Test(render, encode_table_matches_formula_everywhere)
+{
+    uint32_t lo = 0x3b4d0000u, hi = 0x3f810000u;  /* 0.003128 .. 1.0078 */
+    for (uint32_t b = 0; b < 0x7f800000u; b += b >= lo && b < hi ? 1 : 101) {
+        float x;
+        memcpy(&x, &b, sizeof x);
+        uint8_t want = encode_reference(x);
+        if (render_encode_srgb((double)x) != want)
+            cr_assert_fail("float %a (bits %08x): table %d, formula %d", (double)x, b,
+                           render_encode_srgb((double)x), want);
+    }
+    cr_assert_eq(render_encode_srgb((double)INFINITY), 255);
+    cr_assert_eq(render_encode_srgb(-0.0), 0);
+    cr_assert_eq(render_encode_srgb(1e-300), 0);  /* rounds to the float 0 */
+}
+
 /* ---- threads and anti-aliasing ----------------------------------------------------------- */
 
 static void busy_scene(void)
