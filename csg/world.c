@@ -860,27 +860,21 @@ done:
 static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                              CsgStats *st, CsgEnd *hit)
 {
-    CsgStats dummy;
-    if (!st)
-        st = &dummy;
-    if (w->root && w->root->bvh) {
-        st->rays++;
-        s->top = 0;
-        KRay kr;
-        kray_init(&kr, r);
-        kr.wlo = tmin;
+    st->rays++;
+    s->top = 0;
+    if (!w->root)
+        return false;
+    KRay kr;
+    kray_init(&kr, r);
+    kr.wlo = tmin;
+    if (w->root->bvh) {
         int rc = first_hit_bvh(w->root, &kr, tmin, s, st, hit);
         if (rc < 0)
             s->failed = true;
         return rc > 0;
     }
-    KRay kr;
-    kray_init(&kr, r);
-    kr.wlo = tmin;
-    st->rays++;
-    s->top = 0;
-    List l = {0, 0};
-    if (w->root && eval(w->root, &kr, s, st, &l)) {
+    List l;
+    if (eval(w->root, &kr, s, st, &l)) {
         s->failed = true;
         return false;
     }
@@ -895,9 +889,12 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
                          CsgStats *st, CsgEnd *hit)
 {
     CsgStats dummy;
-    bool got = solids_first_hit(w, r, tmin, s, st ? st : &dummy, hit);
-    return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st ? st : &dummy, hit)
-           || got;
+    if (!st)
+        st = &dummy;
+    bool got = solids_first_hit(w, r, tmin, s, st, hit);
+    if (w->surfaces)
+        got = mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
+    return got;
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the
@@ -954,7 +951,7 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, doubl
     if (!st)
         st = &dummy;
     st->rays++;
-    if (mesh_surfaces_occluded(w, ray, tmin, tmax, st))
+    if (w->surfaces && mesh_surfaces_occluded(w, ray, tmin, tmax, st))
         return true;
     const WNode *n = w->root;
     int rc = 0;
