@@ -20,7 +20,10 @@ SAN ?=
 WARN := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
         -Wdouble-promotion -Wundef -Wwrite-strings -Werror
 CPPFLAGS_ALL := -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
-CFLAGS_ALL := $(WARN) $(OPT) $(SAN) $(CPPFLAGS_ALL) -MMD -MP $(CFLAGS)
+# sqrt of a negative number is NaN without a call to libm to set errno (no code reads errno
+# after a math function): the quadric test takes sqrt before it knows the discriminant's sign.
+MATH := -fno-math-errno
+CFLAGS_ALL := $(WARN) $(OPT) $(MATH) $(SAN) $(CPPFLAGS_ALL) -MMD -MP $(CFLAGS)
 LDLIBS_ALL := -lpng -lm -lpthread $(LDLIBS)
 
 INC_csg    := -Icsg

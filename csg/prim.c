@@ -437,44 +437,56 @@ static inline double dot4(const double h[4], const double v[3], double w)
 /* An infinite end: no surface. */
 #define NO_END(t) ((CsgEnd){(t), NULL, 0, 0, 0})
 
-/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2. */
-static int quadric_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
-                             CsgInterval out[2])
+/* An end on p's quadric, or at infinity (no surface: prim NULL). */
+static inline CsgEnd quadric_end(double t, const CsgPrim *p)
 {
-    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
-        a = 0.0;
-    double t[2];
-    int n = solve_quadratic(a, b, c, t);
-    if (a == 0.0) {
-        if (n == 0) {  /* constant: inside everywhere or nowhere */
-            if (c > 0)
-                return 0;
-            out[0].in = NO_END(-CSG_INF);
-            out[0].out = NO_END(CSG_INF);
-            return 1;
-        }
-        bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
-        out[0].in = end_at(below ? -CSG_INF : t[0], p, 0);
-        out[0].out = end_at(below ? t[0] : CSG_INF, p, 0);
-        return 1;
-    }
-    if (a > 0) {
-        if (n == 0 || !(t[0] < t[1]))
-            return 0;  /* missed, or a tangent touch (no volume) */
-        out[0].in = end_at(t[0], p, 0);
-        out[0].out = end_at(t[1], p, 0);
-        return 1;
-    }
-    if (n == 0 || !(t[0] < t[1])) {
+    return (CsgEnd){t, fabs(t) < CSG_INF ? p : NULL, 0, 0, 0};
+}
+
+/* The linear case of quadric_intervals (a treated as 0): 2 b t + c <= 0.  Rare (a ray along
+ * a cylinder's or paraboloid's axis), so out of line. */
+static int linear_intervals(const CsgPrim *p, double b, double c, CsgInterval out[2])
+{
+    if (b == 0.0) {  /* constant: inside everywhere or nowhere */
+        if (c > 0)
+            return 0;
         out[0].in = NO_END(-CSG_INF);
         out[0].out = NO_END(CSG_INF);
         return 1;
     }
-    out[0].in = NO_END(-CSG_INF);
-    out[0].out = end_at(t[0], p, 0);
-    out[1].in = end_at(t[1], p, 0);
+    double t = -c / (2 * b);
+    bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
+    out[0].in = end_at(below ? -CSG_INF : t, p, 0);
+    out[0].out = end_at(below ? t : CSG_INF, p, 0);
+    return 1;
+}
+
+/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2; out[1]
+ * is written whatever the count.  The roots are the stable quadratic's (solve_quadratic),
+ * but a random ray's outcome -- the sign of a, hit or miss -- is no branch: a negative
+ * discriminant gives NaN roots (sqrt without errno) and a miss by the comparison, and each
+ * end is picked from {-inf, t0, t1, +inf} by an index computed from the outcome.  The cases:
+ *   a > 0: [t0, t1] on a hit, nothing on a miss (or a tangent touch: t0 = t1, no volume);
+ *   a < 0: (-inf, t0] and [t1, +inf) on a hit, the whole line on a miss. */
+static inline int quadric_intervals(const CsgPrim *p, double a, double b, double c,
+                                    const KRay *kr, CsgInterval out[2])
+{
+    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd || a == 0.0)
+        return linear_intervals(p, b, c, out);
+    double disc = b * b - a * c;
+    double q = -(b + copysign(sqrt(disc), b));
+    double r0 = q / a, r1 = c / q;
+    /* minsd and maxsd (written as one comparison GCC makes a branch); they differ from
+     * ordering by one comparison only where r0 = r1 or one is NaN, a miss either way */
+    double t0 = r0 < r1 ? r0 : r1, t1 = r0 > r1 ? r0 : r1;
+    /* q = 0 (b = 0, disc = 0: a double root at 0) is a miss too */
+    int pos = a > 0, hit = (disc >= 0) & (q != 0.0) & (t0 < t1);
+    double end[4] = {-CSG_INF, t0, t1, CSG_INF};
+    out[0].in = quadric_end(end[pos], p);
+    out[0].out = quadric_end(end[3 - 2 * hit + (pos & hit)], p);
+    out[1].in = quadric_end(t1, p);
     out[1].out = NO_END(CSG_INF);
-    return 2;
+    return hit + 1 - pos;
 }
 
 /* The quadric's intervals on the whole line o + t d (d from kr), at most 2. */
