@@ -5,6 +5,7 @@
 #include "mesh.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 /* ---- local descriptions ------------------------------------------------------------------ */
@@ -437,55 +438,91 @@ static inline double dot4(const double h[4], const double v[3], double w)
 /* An infinite end: no surface. */
 #define NO_END(t) ((CsgEnd){(t), NULL, 0, 0, 0})
 
-/* An end on p's quadric, or at infinity (no surface: prim NULL). */
-static inline CsgEnd quadric_end(double t, const CsgPrim *p)
+/* An end on p's quadric, or at infinity (no surface: prim NULL).  surface, flip and tri are
+ * zeroed by one 8-byte store over them and the padding between (field by field, GCC
+ * writes them in two). */
+static inline void put_end(CsgEnd *e, double t, const CsgPrim *p)
 {
-    return (CsgEnd){t, fabs(t) < CSG_INF ? p : NULL, 0, 0, 0};
+    e->t = t;
+    e->prim = fabs(t) < CSG_INF ? p : NULL;
+    memset((char *)e + offsetof(CsgEnd, surface), 0, sizeof *e - offsetof(CsgEnd, surface));
 }
 
-/* The linear case of quadric_intervals (a treated as 0): 2 b t + c <= 0.  Rare (a ray along
- * a cylinder's or paraboloid's axis), so out of line. */
-static int linear_intervals(const CsgPrim *p, double b, double c, CsgInterval out[2])
+/* quadric_intervals where a is not clearly away from 0: the linear case (a within
+ * CSG_EPS_LINEAR of 0 is taken as 0: 2 b t + c <= 0), and a or the threshold NaN (a ray with
+ * an infinite or NaN component).  Rare, so out of line and written plainly, with branches. */
+static int rare_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
+                          CsgInterval out[2])
 {
-    if (b == 0.0) {  /* constant: inside everywhere or nowhere */
-        if (c > 0)
-            return 0;
+    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
+        a = 0.0;
+    double t[2];
+    int n = solve_quadratic(a, b, c, t);
+    if (a == 0.0) {
+        if (n == 0) {  /* constant: inside everywhere or nowhere */
+            if (c > 0)
+                return 0;
+            out[0].in = NO_END(-CSG_INF);
+            out[0].out = NO_END(CSG_INF);
+            return 1;
+        }
+        bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
+        out[0].in = end_at(below ? -CSG_INF : t[0], p, 0);
+        out[0].out = end_at(below ? t[0] : CSG_INF, p, 0);
+        return 1;
+    }
+    if (a > 0) {
+        if (n == 0 || !(t[0] < t[1]))
+            return 0;  /* missed, or a tangent touch (no volume) */
+        out[0].in = end_at(t[0], p, 0);
+        out[0].out = end_at(t[1], p, 0);
+        return 1;
+    }
+    if (n == 0 || !(t[0] < t[1])) {
         out[0].in = NO_END(-CSG_INF);
         out[0].out = NO_END(CSG_INF);
         return 1;
     }
-    double t = -c / (2 * b);
-    bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
-    out[0].in = end_at(below ? -CSG_INF : t, p, 0);
-    out[0].out = end_at(below ? t : CSG_INF, p, 0);
-    return 1;
+    out[0].in = NO_END(-CSG_INF);
+    out[0].out = end_at(t[0], p, 0);
+    out[1].in = end_at(t[1], p, 0);
+    out[1].out = NO_END(CSG_INF);
+    return 2;
 }
+
+/* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
+static const double signed_inf[2] = {-CSG_INF, CSG_INF};
 
 /* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2; out[1]
  * is written whatever the count.  The roots are the stable quadratic's (solve_quadratic),
- * but a random ray's outcome -- the sign of a, hit or miss -- is no branch: a negative
- * discriminant gives NaN roots (sqrt without errno) and a miss by the comparison, and each
- * end is picked from {-inf, t0, t1, +inf} by an index computed from the outcome.  The cases:
+ * but a random ray's outcome -- the sign of a, hit or miss -- is no branch (0.9 mispredicted
+ * branches per test cost more than all the arithmetic): a negative discriminant gives NaN
+ * roots (sqrt without errno) that fail the comparison t0 < t1 like a miss, and the ends are
+ * picked by minsd/maxsd against infinities chosen by the outcome.  The cases:
  *   a > 0: [t0, t1] on a hit, nothing on a miss (or a tangent touch: t0 = t1, no volume);
  *   a < 0: (-inf, t0] and [t1, +inf) on a hit, the whole line on a miss. */
 static inline int quadric_intervals(const CsgPrim *p, double a, double b, double c,
                                     const KRay *kr, CsgInterval out[2])
 {
-    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd || a == 0.0)
-        return linear_intervals(p, b, c, out);
+    if (!(fabs(a) > CSG_EPS_LINEAR * p->qnorm * kr->dd))
+        return rare_intervals(p, a, b, c, kr, out);
     double disc = b * b - a * c;
     double q = -(b + copysign(sqrt(disc), b));
     double r0 = q / a, r1 = c / q;
-    /* minsd and maxsd (written as one comparison GCC makes a branch); they differ from
-     * ordering by one comparison only where r0 = r1 or one is NaN, a miss either way */
+    /* minsd and maxsd (one comparison for both makes GCC branch); they differ from ordering
+     * by one comparison only where r0 = r1 or one is NaN, a miss either way */
     double t0 = r0 < r1 ? r0 : r1, t1 = r0 > r1 ? r0 : r1;
-    /* q = 0 (b = 0, disc = 0: a double root at 0) is a miss too */
-    int pos = a > 0, hit = (disc >= 0) & (q != 0.0) & (t0 < t1);
-    double end[4] = {-CSG_INF, t0, t1, CSG_INF};
-    out[0].in = quadric_end(end[pos], p);
-    out[0].out = quadric_end(end[3 - 2 * hit + (pos & hit)], p);
-    out[1].in = quadric_end(t1, p);
-    out[1].out = NO_END(CSG_INF);
+    /* q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double root at 0 */
+    int pos = a > 0, hit = (q != 0.0) & (t0 < t1);
+    double kp = signed_inf[pos], kh = signed_inf[1 - hit];
+    double lo = t0 < kp ? t0 : kp;   /* a > 0: t0; a < 0: -inf */
+    double m = t1 < kp ? t1 : kp;    /* a > 0: t1; a < 0: -inf */
+    double hi = t0 > m ? t0 : m;     /* on a hit, a > 0: t1; a < 0: t0 */
+    hi = hi > kh ? hi : kh;          /* on a miss: +inf (a NaN compares false) */
+    put_end(&out[0].in, lo, p);
+    put_end(&out[0].out, hi, p);
+    put_end(&out[1].in, t1, p);
+    put_end(&out[1].out, CSG_INF, p);
     return hit + 1 - pos;
 }
 
@@ -643,6 +680,8 @@ static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
  * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
 int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
 {
+    if (p->kind == PK_GENERIC && p->nplanes == 0 && !p->bounded)  /* a bare, unbounded quadric */
+        return quadric_spans(p, r->r.o, r, out);
     if (p->kind == PK_SPHERE)
         return sphere_spans(p, r, out);
     if (p->kind == PK_BOX)
