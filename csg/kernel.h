@@ -47,6 +47,7 @@ struct CsgPrim {
     bool has_quadric;
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */
+    double lin_eps;                    /* CSG_EPS_LINEAR * qnorm, computed once */
     int nplanes;
     double plane[PRIM_MAX_PLANES][4]; /* unit normals (n, -d): h . [p 1] is a distance */
     bool bounded;                      /* box finite: rays are re-based at its middle */

@@ -362,6 +362,7 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
             for (int j = 0; j < 3; j++)
                 if (fabs(p->Q[i][j]) > p->qnorm)
                     p->qnorm = fabs(p->Q[i][j]);
+        p->lin_eps = CSG_EPS_LINEAR * p->qnorm;
     }
     p->nplanes = l.nplanes;
     for (int k = 0; k < l.nplanes; k++) {
@@ -504,7 +505,7 @@ static const double signed_inf[2] = {-CSG_INF, CSG_INF};
 static inline int quadric_intervals(const CsgPrim *p, double a, double b, double c,
                                     const KRay *kr, CsgInterval out[2])
 {
-    if (!(fabs(a) > CSG_EPS_LINEAR * p->qnorm * kr->dd))
+    if (!(fabs(a) > p->lin_eps * kr->dd))  /* the same product as rare_intervals' test */
         return rare_intervals(p, a, b, c, kr, out);
     double disc = b * b - a * c;
     double q = -(b + copysign(sqrt(disc), b));
@@ -513,7 +514,7 @@ static inline int quadric_intervals(const CsgPrim *p, double a, double b, double
      * by one comparison only where r0 = r1 or one is NaN, a miss either way */
     double t0 = r0 < r1 ? r0 : r1, t1 = r0 > r1 ? r0 : r1;
     /* q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double root at 0 */
-    int pos = a > 0, hit = (q != 0.0) & (t0 < t1);
+    int pos = a > 0, hit = (fabs(q) > 0) & (t0 < t1);
     double kp = signed_inf[pos], kh = signed_inf[1 - hit];
     double lo = t0 < kp ? t0 : kp;   /* a > 0: t0; a < 0: -inf */
     double m = t1 < kp ? t1 : kp;    /* a > 0: t1; a < 0: -inf */
@@ -678,16 +679,9 @@ static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 /* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
  * the quadric's constant term is then of the order of the solid's size, not of the squared
  * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
-int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
+static int rebased_spans(const CsgPrim *p, const KRay *r, double t0, double t1,
+                         CsgInterval out[2])
 {
-    if (p->kind == PK_GENERIC && p->nplanes == 0 && !p->bounded)  /* a bare, unbounded quadric */
-        return quadric_spans(p, r->r.o, r, out);
-    if (p->kind == PK_SPHERE)
-        return sphere_spans(p, r, out);
-    if (p->kind == PK_BOX)
-        return box_spans(p, r, out);
-    if (!p->bounded)
-        return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
     double shift = (t0 + t1) / 2;
     double o[3];
     for (int i = 0; i < 3; i++)
@@ -698,6 +692,21 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
         out[i].out.t += shift;
     }
     return n;
+}
+
+/* A flat dispatch of tail calls (no stack frame of its own), the bare unbounded quadric
+ * first: the general form's commonest use and the benchmark's. */
+int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
+{
+    if (p->kind == PK_GENERIC && p->nplanes == 0 && !p->bounded)
+        return quadric_spans(p, r->r.o, r, out);
+    if (p->kind == PK_SPHERE)
+        return sphere_spans(p, r, out);
+    if (p->kind == PK_BOX)
+        return box_spans(p, r, out);
+    if (p->bounded)
+        return rebased_spans(p, r, t0, t1, out);
+    return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
 }
 
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
