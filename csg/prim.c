@@ -5,6 +5,7 @@
 #include "mesh.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 /* ---- local descriptions ------------------------------------------------------------------ */
@@ -361,6 +362,7 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
             for (int j = 0; j < 3; j++)
                 if (fabs(p->Q[i][j]) > p->qnorm)
                     p->qnorm = fabs(p->Q[i][j]);
+        p->lin_eps = CSG_EPS_LINEAR * p->qnorm;
     }
     p->nplanes = l.nplanes;
     for (int k = 0; k < l.nplanes; k++) {
@@ -437,9 +439,21 @@ static inline double dot4(const double h[4], const double v[3], double w)
 /* An infinite end: no surface. */
 #define NO_END(t) ((CsgEnd){(t), NULL, 0, 0, 0})
 
-/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2. */
-static int quadric_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
-                             CsgInterval out[2])
+/* An end on p's quadric, or at infinity (no surface: prim NULL).  surface, flip and tri are
+ * zeroed by one 8-byte store over them and the padding between (field by field, GCC
+ * writes them in two). */
+static inline void put_end(CsgEnd *e, double t, const CsgPrim *p)
+{
+    e->t = t;
+    e->prim = fabs(t) < CSG_INF ? p : NULL;
+    memset((char *)e + offsetof(CsgEnd, surface), 0, sizeof *e - offsetof(CsgEnd, surface));
+}
+
+/* quadric_intervals where a is not clearly away from 0: the linear case (a within
+ * CSG_EPS_LINEAR of 0 is taken as 0: 2 b t + c <= 0), and a or the threshold NaN (a ray with
+ * an infinite or NaN component).  Rare, so out of line and written plainly, with branches. */
+static int rare_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
+                          CsgInterval out[2])
 {
     if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
         a = 0.0;
@@ -475,6 +489,42 @@ static int quadric_intervals(const CsgPrim *p, double a, double b, double c, con
     out[1].in = end_at(t[1], p, 0);
     out[1].out = NO_END(CSG_INF);
     return 2;
+}
+
+/* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
+static const double signed_inf[2] = {-CSG_INF, CSG_INF};
+
+/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2; out[1]
+ * is written whatever the count.  The roots are the stable quadratic's (solve_quadratic),
+ * but a random ray's outcome -- the sign of a, hit or miss -- is no branch (0.9 mispredicted
+ * branches per test cost more than all the arithmetic): a negative discriminant gives NaN
+ * roots (sqrt without errno) that fail the comparison t0 < t1 like a miss, and the ends are
+ * picked by minsd/maxsd against infinities chosen by the outcome.  The cases:
+ *   a > 0: [t0, t1] on a hit, nothing on a miss (or a tangent touch: t0 = t1, no volume);
+ *   a < 0: (-inf, t0] and [t1, +inf) on a hit, the whole line on a miss. */
+static inline int quadric_intervals(const CsgPrim *p, double a, double b, double c,
+                                    const KRay *kr, CsgInterval out[2])
+{
+    if (!(fabs(a) > p->lin_eps * kr->dd))  /* the same product as rare_intervals' test */
+        return rare_intervals(p, a, b, c, kr, out);
+    double disc = b * b - a * c;
+    double q = -(b + copysign(sqrt(disc), b));
+    double r0 = q / a, r1 = c / q;
+    /* minsd and maxsd (one comparison for both makes GCC branch); they differ from ordering
+     * by one comparison only where r0 = r1 or one is NaN, a miss either way */
+    double t0 = r0 < r1 ? r0 : r1, t1 = r0 > r1 ? r0 : r1;
+    /* q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double root at 0 */
+    int pos = a > 0, hit = (fabs(q) > 0) & (t0 < t1);
+    double kp = signed_inf[pos], kh = signed_inf[1 - hit];
+    double lo = t0 < kp ? t0 : kp;   /* a > 0: t0; a < 0: -inf */
+    double m = t1 < kp ? t1 : kp;    /* a > 0: t1; a < 0: -inf */
+    double hi = t0 > m ? t0 : m;     /* on a hit, a > 0: t1; a < 0: t0 */
+    hi = hi > kh ? hi : kh;          /* on a miss: +inf (a NaN compares false) */
+    put_end(&out[0].in, lo, p);
+    put_end(&out[0].out, hi, p);
+    put_end(&out[1].in, t1, p);
+    put_end(&out[1].out, CSG_INF, p);
+    return hit + 1 - pos;
 }
 
 /* The quadric's intervals on the whole line o + t d (d from kr), at most 2. */
@@ -681,14 +731,9 @@ static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 /* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
  * the quadric's constant term is then of the order of the solid's size, not of the squared
  * distance to it, so a solid 1e6 units away loses nothing to cancellation. */
-int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
+static int rebased_spans(const CsgPrim *p, const KRay *r, double t0, double t1,
+                         CsgInterval out[2])
 {
-    if (p->kind == PK_SPHERE)
-        return sphere_spans(p, r, out);
-    if (p->kind == PK_BOX)
-        return box_spans(p, r, out);
-    if (!p->bounded)
-        return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
     double shift = (t0 + t1) / 2;
     double o[3];
     for (int i = 0; i < 3; i++)
@@ -699,6 +744,21 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
         out[i].out.t += shift;
     }
     return n;
+}
+
+/* A flat dispatch of tail calls (no stack frame of its own), the bare unbounded quadric
+ * first: the general form's commonest use and the benchmark's. */
+int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2])
+{
+    if (p->kind == PK_GENERIC && p->nplanes == 0 && !p->bounded)
+        return quadric_spans(p, r->r.o, r, out);
+    if (p->kind == PK_SPHERE)
+        return sphere_spans(p, r, out);
+    if (p->kind == PK_BOX)
+        return box_spans(p, r, out);
+    if (p->bounded)
+        return rebased_spans(p, r, t0, t1, out);
+    return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
 }
 
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
