@@ -15,7 +15,7 @@
 CC ?= cc
 PREFIX ?= /usr/local
 BUILD ?= build
-OPT ?= -O3 -g -fno-math-errno
+OPT ?= -O3 -g
 SAN ?=
 WARN := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
         -Wdouble-promotion -Wundef -Wwrite-strings -Werror
