@@ -305,6 +305,83 @@ Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, dou
     return bvh->nodes ? bvh : NULL;
 }
 
+/* ---- the 4-wide form ----------------------------------------------------------------- */
+
+typedef struct Widen {
+    const BvhNode *bin;
+    Bvh4Node *out;
+    uint32_t n;
+} Widen;
+
+static double node_area(const BvhNode *b)
+{
+    CsgBox x = {{b->bb[0], b->bb[1], b->bb[2]}, {b->bb[3], b->bb[4], b->bb[5]}};
+    return area(&x);
+}
+
+/* Wide node w takes binary node b's place: its children, then repeatedly the two children
+ * of its largest inner child in place of that child (the one a ray is likeliest to open),
+ * up to four, kept in the binary tree's left-to-right order. */
+static void widen(Widen *wd, uint32_t b, uint32_t w)
+{
+    const BvhNode *bin = wd->bin;
+    uint32_t kids[4] = {bin[b].first, bin[b].first + 1};
+    uint32_t nk = bin[b].count ? 1 : 2;
+    if (bin[b].count)
+        kids[0] = b;  /* a root that is a leaf: one child, itself */
+    while (nk < 4) {
+        int best = -1;
+        double ba = -1;
+        for (uint32_t k = 0; k < nk; k++)
+            if (bin[kids[k]].count == 0 && node_area(&bin[kids[k]]) > ba) {
+                ba = node_area(&bin[kids[k]]);
+                best = (int)k;
+            }
+        if (best < 0)
+            break;
+        uint32_t c = kids[best];
+        for (uint32_t k = nk; k > (uint32_t)best + 1; k--)
+            kids[k] = kids[k - 1];
+        kids[best] = bin[c].first;
+        kids[best + 1] = bin[c].first + 1;
+        nk++;
+    }
+    Bvh4Node *o = &wd->out[w];
+    o->n = nk;
+    for (uint32_t k = 0; k < 4; k++) {
+        for (int f = 0; f < 6; f++)
+            o->bb[f][k] = k < nk ? bin[kids[k]].bb[f] : f < 3 ? CSG_INF : -CSG_INF;
+        o->kid[k] = o->cnt[k] = 0;
+        if (k < nk && bin[kids[k]].count) {
+            o->kid[k] = bin[kids[k]].first;
+            o->cnt[k] = bin[kids[k]].count;
+        } else if (k < nk) {
+            o->kid[k] = wd->n++;
+        }
+    }
+    for (uint32_t k = 0; k < nk; k++)
+        if (!o->cnt[k])
+            widen(wd, kids[k], o->kid[k]);
+}
+
+/* Collapses bvh's binary tree into its 4-wide form, in arena a; -1 when out of memory. */
+static int bvh_widen(CsgArena *a, Bvh *bvh)
+{
+    bvh->wide = NULL;
+    bvh->nwide = 0;
+    if (!bvh->nnodes)
+        return 0;
+    /* every wide node but a leaf root stands for a distinct inner binary node */
+    Bvh4Node *out = csg_arena_alloc(a, (bvh->nnodes / 2 + 1) * sizeof *out);
+    if (!out)
+        return -1;
+    Widen wd = {bvh->nodes, out, 1};
+    widen(&wd, 0, 0);
+    bvh->wide = out;
+    bvh->nwide = wd.n;
+    return 0;
+}
+
 static void box_at(const void *ctx, uint32_t i, CsgBox *out)
 {
     *out = *((const CsgBox *const *)ctx)[i];
@@ -312,5 +389,6 @@ static void box_at(const void *ctx, uint32_t i, CsgBox *out)
 
 Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n)
 {
-    return bvh_build_fn(a, n, box_at, boxes, COST_KID, LEAF_MAX);
+    Bvh *bvh = bvh_build_fn(a, n, box_at, boxes, COST_KID, LEAF_MAX);
+    return bvh && !bvh_widen(a, bvh) ? bvh : NULL;
 }

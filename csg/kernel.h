@@ -6,6 +6,9 @@
 #include "tolerance.h"
 
 #include <math.h>
+#ifdef __SSE2__
+#include <emmintrin.h>  /* x86-64 baseline: bvh4_hit's two-lane doubles */
+#endif
 
 enum { PRIM_MAX_PLANES = 6 };
 
@@ -71,6 +74,18 @@ typedef struct BvhNode {
 /* A sphere kid's numbers copied into the BVH in item order, so a leaf tests its spheres
  * without following pointers to the kids (r2 is NaN for a kid that is not a sphere). */
 typedef struct BvhSphere { double c[3], r2; } BvhSphere;
+/* The binary tree collapsed to four children per node (bvh_widen), which the union queries
+ * walk: a ray tests a node's four boxes at once (bvh4_hit) instead of one box per node,
+ * roughly halving the nodes it visits.  The boxes are the binary tree's own, in double and
+ * laid out by face then child, so bb[KRay.near[i]] holds the four near faces on axis i.
+ * Child k is a leaf of items[kid[k] .. kid[k] + cnt[k]) when cnt[k] > 0, otherwise the wide
+ * node kid[k]; slots n..3 are unused and their boxes empty (lo +inf, hi -inf: every ray
+ * misses them). */
+typedef struct Bvh4Node {
+    double bb[6][4];
+    uint32_t kid[4], cnt[4];
+    uint32_t n;
+} Bvh4Node;
 typedef struct Bvh {
     BvhNode *nodes;
     uint32_t *items;   /* kid indices */
@@ -78,6 +93,9 @@ typedef struct Bvh {
     uint32_t nnodes;
     uint32_t *loose;   /* unbounded kids, tested on every ray */
     uint32_t nloose;
+    Bvh4Node *wide;    /* the 4-wide form (bvh_build only; NULL from bvh_build_fn) */
+    uint32_t nwide;    /* 0 when no item is bounded */
+    bool all_spheres;  /* every item is a sphere (set with sph) */
 } Bvh;
 
 typedef struct WNode WNode;
@@ -122,8 +140,8 @@ static inline int scratch_room(CsgScratch *s, size_t need)
 
 /* ---- bvh.c ------------------------------------------------------------------------------- */
 
-/* Builds a BVH over n boxes with the surface-area heuristic, in arena a; NULL when out of
- * memory. */
+/* Builds a BVH over n boxes with the surface-area heuristic, in arena a, and its 4-wide form
+ * (Bvh.wide); NULL when out of memory. */
 Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n);
 /* The same over n items whose boxes box_of gives, with SAH costs relative to one box test
  * (cost_item: testing one item) and leaves of at most leaf_max items.  Temporary storage is
@@ -215,6 +233,64 @@ static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, dou
     *t0 = lo;
     *t1 = hi;
     return lo <= hi;
+}
+
+/* The boxes of wide node n that the ray crosses within [tmin, tmax] (tmin <= tmax), as bits
+ * 0..3, with each crossed box's entry (not clamped to tmin) in t0[k].  The same arithmetic
+ * as bvh_node_hit (differences, products, max and min in double), so a box is crossed here
+ * exactly when bvh_node_hit says so; with SSE2 two children share each instruction. */
+static inline unsigned bvh4_hit(const Bvh4Node *n, const KRay *r, double tmin, double tmax,
+                                double t0[4])
+{
+    unsigned m = 0;
+    if (r->axial) {
+        for (uint32_t k = 0; k < n->n; k++) {
+            CsgBox b = {{n->bb[0][k], n->bb[1][k], n->bb[2][k]},
+                        {n->bb[3][k], n->bb[4][k], n->bb[5][k]}};
+            double a, c;
+            if (box_hit_axial(&b, r, &a, &c) && c >= tmin && a <= tmax) {
+                t0[k] = a;
+                m |= 1u << k;
+            }
+        }
+        return m;
+    }
+    const double *o = r->r.o, *inv = r->inv;
+#ifdef __SSE2__
+    const __m128d ox = _mm_set1_pd(o[0]), oy = _mm_set1_pd(o[1]), oz = _mm_set1_pd(o[2]);
+    const __m128d ix = _mm_set1_pd(inv[0]), iy = _mm_set1_pd(inv[1]), iz = _mm_set1_pd(inv[2]);
+    const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
+    for (int h = 0; h < 4; h += 2) {
+        __m128d nx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->near[0]][h]), ox), ix);
+        __m128d fx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->far[0]][h]), ox), ix);
+        __m128d ny = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->near[1]][h]), oy), iy);
+        __m128d fy = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->far[1]][h]), oy), iy);
+        __m128d nz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->near[2]][h]), oz), iz);
+        __m128d fz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->far[2]][h]), oz), iz);
+        __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
+        __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
+        _mm_storeu_pd(&t0[h], lo);
+        /* lo <= hi, hi >= tmin and lo <= tmax, as max(lo, tmin) <= min(hi, tmax) */
+        __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
+        m |= (unsigned)_mm_movemask_pd(ok) << h;
+    }
+#else
+    for (int k = 0; k < 4; k++) {
+        double nx = (n->bb[r->near[0]][k] - o[0]) * inv[0];
+        double fx = (n->bb[r->far[0]][k] - o[0]) * inv[0];
+        double ny = (n->bb[r->near[1]][k] - o[1]) * inv[1];
+        double fy = (n->bb[r->far[1]][k] - o[1]) * inv[1];
+        double nz = (n->bb[r->near[2]][k] - o[2]) * inv[2];
+        double fz = (n->bb[r->far[2]][k] - o[2]) * inv[2];
+        double lo = nx > ny ? nx : ny, hi = fx < fy ? fx : fy;
+        lo = nz > lo ? nz : lo;
+        hi = fz < hi ? fz : hi;
+        t0[k] = lo;
+        if (lo <= hi && hi >= tmin && lo <= tmax)
+            m |= 1u << k;
+    }
+#endif
+    return m;
 }
 
 #endif

@@ -433,7 +433,10 @@ static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k
     return 0;
 }
 
-enum { BVH_STACK = 128 };
+/* A walk pushes at most three children per wide level; wide trees are at most about 40
+ * levels deep (bvh.c's SAH_DEPTH binary levels, then medians, at least one binary level per
+ * wide level and usually two). */
+enum { BVH_STACK = 256 };
 
 /* Item j of BVH union n into a list at the top of the scratch: a sphere from the BVH's own
  * copy of its numbers (the kid is only touched on a hit), any other kid evaluated. */
@@ -473,22 +476,22 @@ static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, Csg
             return rc;
     uint32_t stack[BVH_STACK];
     int top = 0;
-    if (bvh->nnodes)
+    if (bvh->nwide)
         stack[top++] = 0;
     while (top > 0) {
-        const BvhNode *b = &bvh->nodes[stack[--top]];
-        double t0, t1;
-        st->box_tests++;
-        if (!bvh_node_hit(b, r, &t0, &t1) || t1 < tmin || t0 > tmax)
-            continue;
-        if (b->count == 0) {
-            stack[top++] = b->first;
-            stack[top++] = b->first + 1;
-            continue;
+        const Bvh4Node *b = &bvh->wide[stack[--top]];
+        double t0[4];
+        st->box_tests += b->n;
+        for (unsigned m = bvh4_hit(b, r, tmin, tmax, t0); m; m &= m - 1) {
+            int k = __builtin_ctz(m);
+            if (!b->cnt[k]) {
+                stack[top++] = b->kid[k];
+                continue;
+            }
+            for (uint32_t i = b->kid[k]; i < b->kid[k] + b->cnt[k]; i++)
+                if ((rc = visit(n, NULL, i, ctx)))
+                    return rc;
         }
-        for (uint32_t i = 0; i < b->count; i++)
-            if ((rc = visit(n, NULL, b->first + i, ctx)))
-                return rc;
     }
     return 0;
 }
@@ -685,7 +688,9 @@ static inline bool node_window(const BvhNode *n, const KRay *r, double tmin, dou
     return bvh_node_hit(n, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
-typedef struct Pending { uint32_t node; double t0; } Pending;
+/* A child waiting on the first hit's stack: wide node `node`, or when cnt > 0 the leaf of
+ * items node .. node + cnt; t0 is where the ray enters its box. */
+typedef struct Pending { uint32_t node, cnt; double t0; } Pending;
 
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
  * cut to the best visible end so far; -1 when out of memory. */
@@ -726,8 +731,9 @@ static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const 
 
 /* The first hit through a BVH union at the root, front to back: a kid whose box the ray
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
- * wholly behind tmin cannot either, so both are skipped.  The nearer child of a node is
- * visited at once, the farther one pushed. */
+ * wholly behind tmin cannot either, so both are skipped.  A wide node's crossed children
+ * are pushed farthest first, so the nearest is taken next; a child popped after the cut
+ * has moved in front of its entry is dropped. */
 static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                           CsgStats *st, CsgEnd *hit)
 {
@@ -742,38 +748,30 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
         cut = best->t;
     Pending stack[BVH_STACK];
     int top = 0;
-    double t0, t1;
-    st->box_tests++;
-    if (!bvh->nnodes || !node_window(&bvh->nodes[0], r, tmin, cut, &t0, &t1))
-        goto done;
-    for (uint32_t node = 0;;) {
-        const BvhNode *b = &bvh->nodes[node];
-        if (b->count == 0) {
-            const BvhNode *c = &bvh->nodes[b->first];
-            double a0, a1, b0, b1;
-            bool ha = node_window(&c[0], r, tmin, cut, &a0, &a1);
-            bool hb = node_window(&c[1], r, tmin, cut, &b0, &b1);
-            st->box_tests += 2;
-            if (ha && hb) {
-                bool near0 = a0 <= b0;
-                stack[top++] = near0 ? (Pending){b->first + 1, b0} : (Pending){b->first, a0};
-                node = near0 ? b->first : b->first + 1;
-                continue;
-            }
-            if (ha || hb) {
-                node = ha ? b->first : b->first + 1;
-                continue;
-            }
-        } else if (first_hit_leaf(n, b->first, b->count, r, tmin, s, st, &acc, &cut)) {
-            return -1;
+    if (bvh->nwide)
+        stack[top++] = (Pending){0, 0, tmin};
+    while (top > 0) {
+        Pending p = stack[--top];
+        if (p.t0 > cut)
+            continue;
+        if (p.cnt) {
+            if (first_hit_leaf(n, p.node, p.cnt, r, tmin, s, st, &acc, &cut))
+                return -1;
+            continue;
         }
-        do {
-            if (top == 0)
-                goto done;
-        } while (stack[--top].t0 > cut);
-        node = stack[top].node;
+        const Bvh4Node *b = &bvh->wide[p.node];
+        double t0[4];
+        st->box_tests += b->n;
+        unsigned m = bvh4_hit(b, r, tmin, cut, t0);
+        /* insertion into the stack, ordered by entry, farthest deepest */
+        int base = top;
+        for (; m; m &= m - 1) {
+            int c = __builtin_ctz(m), i = top++;
+            for (; i > base && stack[i - 1].t0 < t0[c]; i--)
+                stack[i] = stack[i - 1];
+            stack[i] = (Pending){b->kid[c], b->cnt[c], t0[c]};
+        }
     }
-done:
     best = first_visible(view(s, acc), tmin, CSG_INF);
     if (best)
         *hit = *best;
