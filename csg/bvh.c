@@ -319,6 +319,38 @@ static double node_area(const BvhNode *b)
     return area(&x);
 }
 
+/* The axis binary node c splits along: the one its children's centres differ most on (the
+ * left child holds the lower centroids). */
+static int split_axis(const BvhNode *bin, uint32_t c)
+{
+    const double *l = bin[bin[c].first].bb, *r = bin[bin[c].first + 1].bb;
+    int best = 0;
+    double bd = -1;
+    for (int k = 0; k < 3; k++) {
+        double d = fabs((r[k] + r[3 + k]) - (l[k] + l[3 + k]));
+        if (d > bd) {
+            bd = d;
+            best = k;
+        }
+    }
+    return best;
+}
+
+/* Appends to *ord (2 bits a slot, from the lowest) the slots of kids[0..nk) under binary node
+ * c, near first for a ray in octant oct (bit i: negative along axis i). */
+static void near_order(const BvhNode *bin, uint32_t c, const uint32_t *kids, uint32_t nk,
+                       unsigned oct, unsigned *ord, int *len)
+{
+    for (uint32_t k = 0; k < nk; k++)
+        if (kids[k] == c) {
+            *ord |= k << (2 * (*len)++);
+            return;
+        }
+    bool neg = oct >> split_axis(bin, c) & 1;
+    near_order(bin, bin[c].first + neg, kids, nk, oct, ord, len);
+    near_order(bin, bin[c].first + !neg, kids, nk, oct, ord, len);
+}
+
 /* Wide node w takes binary node b's place: its children, then repeatedly the two children
  * of its largest inner child in place of that child (the one a ray is likeliest to open),
  * up to four, kept in the binary tree's left-to-right order. */
@@ -347,17 +379,25 @@ static void widen(Widen *wd, uint32_t b, uint32_t w)
         nk++;
     }
     Bvh4Node *o = &wd->out[w];
-    o->n = nk;
+    o->n = (uint8_t)nk;
     for (uint32_t k = 0; k < 4; k++) {
         for (int f = 0; f < 6; f++)
             o->bb[f][k] = k < nk ? bin[kids[k]].bb[f] : f < 3 ? CSG_INF : -CSG_INF;
         o->kid[k] = o->cnt[k] = 0;
         if (k < nk && bin[kids[k]].count) {
             o->kid[k] = bin[kids[k]].first;
-            o->cnt[k] = bin[kids[k]].count;
+            o->cnt[k] = (uint8_t)bin[kids[k]].count;  /* at most LEAF_MAX */
         } else if (k < nk) {
             o->kid[k] = wd->n++;
         }
+    }
+    for (unsigned oct = 0; oct < 8; oct++) {
+        unsigned ord = 0;
+        int len = 0;
+        near_order(bin, b, kids, nk, oct, &ord, &len);
+        for (uint32_t k = nk; k < 4; k++)  /* the unused slots last */
+            ord |= k << (2 * len++);
+        o->ord[oct] = (uint8_t)ord;
     }
     for (uint32_t k = 0; k < nk; k++)
         if (!o->cnt[k])

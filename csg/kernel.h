@@ -83,8 +83,11 @@ typedef struct BvhSphere { double c[3], r2; } BvhSphere;
  * misses them). */
 typedef struct Bvh4Node {
     double bb[6][4];
-    uint32_t kid[4], cnt[4];
-    uint32_t n;
+    uint32_t kid[4];
+    uint8_t cnt[4];    /* a leaf's item count (at most bvh.c's LEAF_MAX), 0 for a node */
+    uint8_t ord[8];    /* per ray octant (Bvh4Ray.oct): the child slots near first, 2 bits
+                          each from the lowest (the binary tree's near-first order) */
+    uint8_t n;         /* children in use, 1..4 */
 } Bvh4Node;
 typedef struct Bvh {
     BvhNode *nodes;
@@ -235,38 +238,83 @@ static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, dou
     return lo <= hi;
 }
 
+/* A ray as the wide traversal wants it, set up once per walk (bvh4_ray): the origin and
+ * inverse direction in registers (stores to the traversal's stack could otherwise alias a
+ * KRay's doubles and force reloads at every node), and the octant of the direction. */
+typedef struct Bvh4Ray {
+#ifdef __SSE2__
+    __m128d o[3], inv[3];
+#else
+    double o[3], inv[3];
+#endif
+    const KRay *r;
+    uint32_t near[3], far[3];
+    unsigned oct;      /* bit i: d[i] < 0; selects Bvh4Node.ord */
+} Bvh4Ray;
+
+static inline Bvh4Ray bvh4_ray(const KRay *r)
+{
+    Bvh4Ray w;
+    for (int i = 0; i < 3; i++) {
+#ifdef __SSE2__
+        w.o[i] = _mm_set1_pd(r->r.o[i]);
+        w.inv[i] = _mm_set1_pd(r->inv[i]);
+#else
+        w.o[i] = r->r.o[i];
+        w.inv[i] = r->inv[i];
+#endif
+        w.near[i] = r->near[i];
+        w.far[i] = r->far[i];
+    }
+    w.r = r;
+    w.oct = (unsigned)r->neg[0] | (unsigned)r->neg[1] << 1 | (unsigned)r->neg[2] << 2;
+    return w;
+}
+
+#ifdef __SSE2__
+/* (face - o) * inv for two children's faces at f. */
+static inline __m128d slab2(const double *f, __m128d o, __m128d inv)
+{
+    return _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(f), o), inv);
+}
+#endif
+
 /* The boxes of wide node n that the ray crosses within [tmin, tmax] (tmin <= tmax), as bits
  * 0..3, with each crossed box's entry (not clamped to tmin) in t0[k].  The same arithmetic
  * as bvh_node_hit (differences, products, max and min in double), so a box is crossed here
  * exactly when bvh_node_hit says so; with SSE2 two children share each instruction. */
-static inline unsigned bvh4_hit(const Bvh4Node *n, const KRay *r, double tmin, double tmax,
+#if defined(__GNUC__) || defined(__clang__)
+#define KERNEL_INLINE static inline __attribute__((always_inline))
+#else
+#define KERNEL_INLINE static inline
+#endif
+
+/* The boxes of wide node n ... (see below); inlined into each traversal loop. */
+KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin, double tmax,
                                 double t0[4])
 {
     unsigned m = 0;
-    if (r->axial) {
+    if (w->r->axial) {
         for (uint32_t k = 0; k < n->n; k++) {
             CsgBox b = {{n->bb[0][k], n->bb[1][k], n->bb[2][k]},
                         {n->bb[3][k], n->bb[4][k], n->bb[5][k]}};
             double a, c;
-            if (box_hit_axial(&b, r, &a, &c) && c >= tmin && a <= tmax) {
+            if (box_hit_axial(&b, w->r, &a, &c) && c >= tmin && a <= tmax) {
                 t0[k] = a;
                 m |= 1u << k;
             }
         }
         return m;
     }
-    const double *o = r->r.o, *inv = r->inv;
 #ifdef __SSE2__
-    const __m128d ox = _mm_set1_pd(o[0]), oy = _mm_set1_pd(o[1]), oz = _mm_set1_pd(o[2]);
-    const __m128d ix = _mm_set1_pd(inv[0]), iy = _mm_set1_pd(inv[1]), iz = _mm_set1_pd(inv[2]);
     const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
     for (int h = 0; h < 4; h += 2) {
-        __m128d nx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->near[0]][h]), ox), ix);
-        __m128d fx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->far[0]][h]), ox), ix);
-        __m128d ny = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->near[1]][h]), oy), iy);
-        __m128d fy = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->far[1]][h]), oy), iy);
-        __m128d nz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->near[2]][h]), oz), iz);
-        __m128d fz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(&n->bb[r->far[2]][h]), oz), iz);
+        __m128d nx = slab2(&n->bb[w->near[0]][h], w->o[0], w->inv[0]);
+        __m128d fx = slab2(&n->bb[w->far[0]][h], w->o[0], w->inv[0]);
+        __m128d ny = slab2(&n->bb[w->near[1]][h], w->o[1], w->inv[1]);
+        __m128d fy = slab2(&n->bb[w->far[1]][h], w->o[1], w->inv[1]);
+        __m128d nz = slab2(&n->bb[w->near[2]][h], w->o[2], w->inv[2]);
+        __m128d fz = slab2(&n->bb[w->far[2]][h], w->o[2], w->inv[2]);
         __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
         __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
         _mm_storeu_pd(&t0[h], lo);
@@ -276,18 +324,17 @@ static inline unsigned bvh4_hit(const Bvh4Node *n, const KRay *r, double tmin, d
     }
 #else
     for (int k = 0; k < 4; k++) {
-        double nx = (n->bb[r->near[0]][k] - o[0]) * inv[0];
-        double fx = (n->bb[r->far[0]][k] - o[0]) * inv[0];
-        double ny = (n->bb[r->near[1]][k] - o[1]) * inv[1];
-        double fy = (n->bb[r->far[1]][k] - o[1]) * inv[1];
-        double nz = (n->bb[r->near[2]][k] - o[2]) * inv[2];
-        double fz = (n->bb[r->far[2]][k] - o[2]) * inv[2];
+        double nx = (n->bb[w->near[0]][k] - w->o[0]) * w->inv[0];
+        double fx = (n->bb[w->far[0]][k] - w->o[0]) * w->inv[0];
+        double ny = (n->bb[w->near[1]][k] - w->o[1]) * w->inv[1];
+        double fy = (n->bb[w->far[1]][k] - w->o[1]) * w->inv[1];
+        double nz = (n->bb[w->near[2]][k] - w->o[2]) * w->inv[2];
+        double fz = (n->bb[w->far[2]][k] - w->o[2]) * w->inv[2];
         double lo = nx > ny ? nx : ny, hi = fx < fy ? fx : fy;
         lo = nz > lo ? nz : lo;
         hi = fz < hi ? fz : hi;
         t0[k] = lo;
-        if (lo <= hi && hi >= tmin && lo <= tmax)
-            m |= 1u << k;
+        m |= (unsigned)(lo <= hi && hi >= tmin && lo <= tmax) << k;
     }
 #endif
     return m;

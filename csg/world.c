@@ -478,11 +478,12 @@ static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, Csg
     int top = 0;
     if (bvh->nwide)
         stack[top++] = 0;
+    Bvh4Ray w = bvh4_ray(r);
     while (top > 0) {
         const Bvh4Node *b = &bvh->wide[stack[--top]];
         double t0[4];
         st->box_tests += b->n;
-        for (unsigned m = bvh4_hit(b, r, tmin, tmax, t0); m; m &= m - 1) {
+        for (unsigned m = bvh4_hit(b, &w, tmin, tmax, t0); m; m &= m - 1) {
             int k = __builtin_ctz(m);
             if (!b->cnt[k]) {
                 stack[top++] = b->kid[k];
@@ -692,6 +693,15 @@ static inline bool node_window(const BvhNode *n, const KRay *r, double tmin, dou
  * items node .. node + cnt; t0 is where the ray enters its box. */
 typedef struct Pending { uint32_t node, cnt; double t0; } Pending;
 
+/* Child c of b onto the stack if the ray crosses it (bit c of m): the slot is written either
+ * way and the stack grows only for a crossed child, so there is no branch on the outcome. */
+static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigned m,
+                             const double t0[4], unsigned c)
+{
+    stack[top] = (Pending){b->kid[c], b->cnt[c], t0[c]};
+    return top + (int)(m >> c & 1);
+}
+
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
  * cut to the best visible end so far; -1 when out of memory. */
 static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const KRay *r,
@@ -750,6 +760,7 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
     int top = 0;
     if (bvh->nwide)
         stack[top++] = (Pending){0, 0, tmin};
+    Bvh4Ray w = bvh4_ray(r);
     while (top > 0) {
         Pending p = stack[--top];
         if (p.t0 > cut)
@@ -762,15 +773,13 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
         const Bvh4Node *b = &bvh->wide[p.node];
         double t0[4];
         st->box_tests += b->n;
-        unsigned m = bvh4_hit(b, r, tmin, cut, t0);
-        /* insertion into the stack, ordered by entry, farthest deepest */
-        int base = top;
-        for (; m; m &= m - 1) {
-            int c = __builtin_ctz(m), i = top++;
-            for (; i > base && stack[i - 1].t0 < t0[c]; i--)
-                stack[i] = stack[i - 1];
-            stack[i] = (Pending){b->kid[c], b->cnt[c], t0[c]};
-        }
+        unsigned m = bvh4_hit(b, &w, tmin, cut, t0), ord = b->ord[w.oct];
+        /* the crossed children pushed far first, in the binary tree's near-first order for
+         * the ray's octant (written out: GCC keeps the loop) */
+        top = push_child(stack, top, b, m, t0, ord >> 6);
+        top = push_child(stack, top, b, m, t0, ord >> 4 & 3);
+        top = push_child(stack, top, b, m, t0, ord >> 2 & 3);
+        top = push_child(stack, top, b, m, t0, ord & 3);
     }
     best = first_visible(view(s, acc), tmin, CSG_INF);
     if (best)
