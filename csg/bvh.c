@@ -383,13 +383,11 @@ static void widen(Widen *wd, uint32_t b, uint32_t w)
     for (uint32_t k = 0; k < 4; k++) {
         for (int f = 0; f < 6; f++)
             o->bb[f][k] = k < nk ? bin[kids[k]].bb[f] : f < 3 ? CSG_INF : -CSG_INF;
-        o->kid[k] = o->cnt[k] = 0;
-        if (k < nk && bin[kids[k]].count) {
-            o->kid[k] = bin[kids[k]].first;
-            o->cnt[k] = (uint8_t)bin[kids[k]].count;  /* at most LEAF_MAX */
-        } else if (k < nk) {
-            o->kid[k] = wd->n++;
-        }
+        o->ref[k] = 0;
+        if (k < nk && bin[kids[k]].count)
+            o->ref[k] = bin[kids[k]].first | (uint64_t)bin[kids[k]].count << 32;
+        else if (k < nk)
+            o->ref[k] = wd->n++;
     }
     for (unsigned oct = 0; oct < 8; oct++) {
         unsigned ord = 0;
@@ -400,8 +398,8 @@ static void widen(Widen *wd, uint32_t b, uint32_t w)
         o->ord[oct] = (uint8_t)ord;
     }
     for (uint32_t k = 0; k < nk; k++)
-        if (!o->cnt[k])
-            widen(wd, kids[k], o->kid[k]);
+        if (!bvh4_count(o->ref[k]))
+            widen(wd, kids[k], bvh4_index(o->ref[k]));
 }
 
 /* Collapses bvh's binary tree into its 4-wide form, in arena a; -1 when out of memory. */

@@ -75,20 +75,22 @@ typedef struct BvhNode {
  * without following pointers to the kids (r2 is NaN for a kid that is not a sphere). */
 typedef struct BvhSphere { double c[3], r2; } BvhSphere;
 /* The binary tree collapsed to four children per node (bvh_widen), which the union queries
- * walk: a ray tests a node's four boxes at once (bvh4_hit) instead of one box per node,
- * roughly halving the nodes it visits.  The boxes are the binary tree's own, in double and
- * laid out by face then child, so bb[KRay.near[i]] holds the four near faces on axis i.
- * Child k is a leaf of items[kid[k] .. kid[k] + cnt[k]) when cnt[k] > 0, otherwise the wide
- * node kid[k]; slots n..3 are unused and their boxes empty (lo +inf, hi -inf: every ray
- * misses them). */
+ * walk: a ray tests a node's four boxes at once (bvh4_hit) instead of one box per node.  The
+ * boxes are the binary tree's own, in double and laid out by face then child, so
+ * bb[KRay.near[i]] holds the four near faces on axis i.  Child k is ref[k]: its low 32 bits
+ * are the first item of a leaf of ref >> 32 items (bvh4_count), or the wide node's index
+ * when that count is 0.  Slots n..3 are unused and their boxes empty (lo +inf, hi -inf:
+ * every ray misses them). */
 typedef struct Bvh4Node {
     double bb[6][4];
-    uint32_t kid[4];
-    uint8_t cnt[4];    /* a leaf's item count (at most bvh.c's LEAF_MAX), 0 for a node */
+    uint64_t ref[4];
     uint8_t ord[8];    /* per ray octant (Bvh4Ray.oct): the child slots near first, 2 bits
                           each from the lowest (the binary tree's near-first order) */
     uint8_t n;         /* children in use, 1..4 */
 } Bvh4Node;
+
+static inline uint32_t bvh4_index(uint64_t ref) { return (uint32_t)ref; }
+static inline uint32_t bvh4_count(uint64_t ref) { return (uint32_t)(ref >> 32); }
 typedef struct Bvh {
     BvhNode *nodes;
     uint32_t *items;   /* kid indices */
@@ -279,17 +281,37 @@ static inline __m128d slab2(const double *f, __m128d o, __m128d inv)
 }
 #endif
 
-/* The boxes of wide node n that the ray crosses within [tmin, tmax] (tmin <= tmax), as bits
- * 0..3, with each crossed box's entry (not clamped to tmin) in t0[k].  The same arithmetic
- * as bvh_node_hit (differences, products, max and min in double), so a box is crossed here
- * exactly when bvh_node_hit says so; with SSE2 two children share each instruction. */
 #if defined(__GNUC__) || defined(__clang__)
 #define KERNEL_INLINE static inline __attribute__((always_inline))
 #else
 #define KERNEL_INLINE static inline
 #endif
 
-/* The boxes of wide node n ... (see below); inlined into each traversal loop. */
+#ifdef __SSE2__
+/* bvh4_hit for children h and h + 1: bits 0 and 1. */
+KERNEL_INLINE unsigned bvh4_hit2(const Bvh4Node *n, const Bvh4Ray *w, __m128d wlo, __m128d whi,
+                                 int h, double t0[4])
+{
+    __m128d nx = slab2(&n->bb[w->near[0]][h], w->o[0], w->inv[0]);
+    __m128d fx = slab2(&n->bb[w->far[0]][h], w->o[0], w->inv[0]);
+    __m128d ny = slab2(&n->bb[w->near[1]][h], w->o[1], w->inv[1]);
+    __m128d fy = slab2(&n->bb[w->far[1]][h], w->o[1], w->inv[1]);
+    __m128d nz = slab2(&n->bb[w->near[2]][h], w->o[2], w->inv[2]);
+    __m128d fz = slab2(&n->bb[w->far[2]][h], w->o[2], w->inv[2]);
+    __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
+    __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
+    _mm_storeu_pd(&t0[h], lo);
+    /* lo <= hi, hi >= tmin and lo <= tmax, as max(lo, tmin) <= min(hi, tmax) */
+    __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
+    return (unsigned)_mm_movemask_pd(ok);
+}
+#endif
+
+/* The boxes of wide node n that the ray crosses within [tmin, tmax] (tmin <= tmax), as bits
+ * 0..3, with each crossed box's entry (not clamped to tmin) in t0[k].  The same arithmetic
+ * as bvh_node_hit (differences, products, max and min in double), so a box is crossed here
+ * exactly when bvh_node_hit says so; with SSE2 two children share each instruction.
+ * Inlined into each traversal loop. */
 KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin, double tmax,
                                 double t0[4])
 {
@@ -308,20 +330,7 @@ KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin
     }
 #ifdef __SSE2__
     const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
-    for (int h = 0; h < 4; h += 2) {
-        __m128d nx = slab2(&n->bb[w->near[0]][h], w->o[0], w->inv[0]);
-        __m128d fx = slab2(&n->bb[w->far[0]][h], w->o[0], w->inv[0]);
-        __m128d ny = slab2(&n->bb[w->near[1]][h], w->o[1], w->inv[1]);
-        __m128d fy = slab2(&n->bb[w->far[1]][h], w->o[1], w->inv[1]);
-        __m128d nz = slab2(&n->bb[w->near[2]][h], w->o[2], w->inv[2]);
-        __m128d fz = slab2(&n->bb[w->far[2]][h], w->o[2], w->inv[2]);
-        __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
-        __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
-        _mm_storeu_pd(&t0[h], lo);
-        /* lo <= hi, hi >= tmin and lo <= tmax, as max(lo, tmin) <= min(hi, tmax) */
-        __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
-        m |= (unsigned)_mm_movemask_pd(ok) << h;
-    }
+    m = bvh4_hit2(n, w, wlo, whi, 0, t0) | bvh4_hit2(n, w, wlo, whi, 2, t0) << 2;
 #else
     for (int k = 0; k < 4; k++) {
         double nx = (n->bb[w->near[0]][k] - w->o[0]) * w->inv[0];

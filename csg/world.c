@@ -485,11 +485,12 @@ static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, Csg
         st->box_tests += b->n;
         for (unsigned m = bvh4_hit(b, &w, tmin, tmax, t0); m; m &= m - 1) {
             int k = __builtin_ctz(m);
-            if (!b->cnt[k]) {
-                stack[top++] = b->kid[k];
+            uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
+            if (!cnt) {
+                stack[top++] = first;
                 continue;
             }
-            for (uint32_t i = b->kid[k]; i < b->kid[k] + b->cnt[k]; i++)
+            for (uint32_t i = first; i < first + cnt; i++)
                 if ((rc = visit(n, NULL, i, ctx)))
                     return rc;
         }
@@ -689,16 +690,16 @@ static inline bool node_window(const BvhNode *n, const KRay *r, double tmin, dou
     return bvh_node_hit(n, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
-/* A child waiting on the first hit's stack: wide node `node`, or when cnt > 0 the leaf of
- * items node .. node + cnt; t0 is where the ray enters its box. */
-typedef struct Pending { uint32_t node, cnt; double t0; } Pending;
+/* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
+ * its box. */
+typedef struct Pending { uint64_t ref; double t0; } Pending;
 
 /* Child c of b onto the stack if the ray crosses it (bit c of m): the slot is written either
  * way and the stack grows only for a crossed child, so there is no branch on the outcome. */
 static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigned m,
                              const double t0[4], unsigned c)
 {
-    stack[top] = (Pending){b->kid[c], b->cnt[c], t0[c]};
+    stack[top] = (Pending){b->ref[c], t0[c]};
     return top + (int)(m >> c & 1);
 }
 
@@ -759,18 +760,19 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
     Pending stack[BVH_STACK];
     int top = 0;
     if (bvh->nwide)
-        stack[top++] = (Pending){0, 0, tmin};
+        stack[top++] = (Pending){0, tmin};
     Bvh4Ray w = bvh4_ray(r);
     while (top > 0) {
         Pending p = stack[--top];
         if (p.t0 > cut)
             continue;
-        if (p.cnt) {
-            if (first_hit_leaf(n, p.node, p.cnt, r, tmin, s, st, &acc, &cut))
+        if (bvh4_count(p.ref)) {
+            if (first_hit_leaf(n, bvh4_index(p.ref), bvh4_count(p.ref), r, tmin, s, st, &acc,
+                               &cut))
                 return -1;
             continue;
         }
-        const Bvh4Node *b = &bvh->wide[p.node];
+        const Bvh4Node *b = &bvh->wide[bvh4_index(p.ref)];
         double t0[4];
         st->box_tests += b->n;
         unsigned m = bvh4_hit(b, &w, tmin, cut, t0), ord = b->ord[w.oct];
