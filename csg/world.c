@@ -713,8 +713,19 @@ static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const 
         List k;
         const BvhSphere *q = &bvh->sph[j];
         if (q->r2 == q->r2) {
-            if (eval_item(n, j, r, s, st, &k))
+            /* a sphere, here without a call: most miss.  Its interval is dropped when it
+             * ends before the window (as eval_prim's windowed does) or starts after the cut
+             * (as a box entered after it is) */
+            double t0, t1;
+            st->prim_tests++;
+            if (!sphere_roots(q->c, q->r2, r, &t0, &t1) || t1 < r->wlo || t0 > *cut)
+                continue;
+            if (reserve(s, 1))
                 return -1;
+            const CsgPrim *p = n->kids[bvh->items[j]]->prim;
+            s->buf[s->top].in = (CsgEnd){t0, p, 0, 0, 0};
+            s->buf[s->top].out = (CsgEnd){t1, p, 0, 0, 0};
+            k = (List){s->top++, 1};
         } else {
             const WNode *kid = n->kids[bvh->items[j]];
             double t0, t1;
