@@ -770,30 +770,43 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
         cut = best->t;
     Pending stack[BVH_STACK];
     int top = 0;
-    if (bvh->nwide)
-        stack[top++] = (Pending){0, tmin};
     Bvh4Ray w = bvh4_ray(r);
-    while (top > 0) {
-        Pending p = stack[--top];
-        if (p.t0 > cut)
-            continue;
-        if (bvh4_count(p.ref)) {
-            if (first_hit_leaf(n, bvh4_index(p.ref), bvh4_count(p.ref), r, tmin, s, st, &acc,
-                               &cut))
+    uint64_t ref = 0;  /* the root */
+    if (!bvh->nwide)
+        goto done;
+    for (;;) {
+        if (bvh4_count(ref)) {
+            if (first_hit_leaf(n, bvh4_index(ref), bvh4_count(ref), r, tmin, s, st, &acc, &cut))
                 return -1;
-            continue;
+        } else {
+            const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
+            double t0[4];
+            st->box_tests += b->n;
+            unsigned m = bvh4_hit(b, &w, tmin, cut, t0), ord = b->ord[w.oct];
+            /* the crossed children pushed far first, in the binary tree's near-first order
+             * for the ray's octant (written out: GCC keeps the loop) */
+            top = push_child(stack, top, b, m, t0, ord >> 6);
+            top = push_child(stack, top, b, m, t0, ord >> 4 & 3);
+            top = push_child(stack, top, b, m, t0, ord >> 2 & 3);
+            top = push_child(stack, top, b, m, t0, ord & 3);
+            if (m) {
+                /* the nearest, now on top, taken at once and found by branches: neighbouring
+                 * rays take the same ones, so the next node loads while this one's test
+                 * is still in flight, instead of waiting for the stack */
+                while (!(m >> (ord & 3) & 1))
+                    ord >>= 2;
+                top--;
+                ref = b->ref[ord & 3];
+                continue;
+            }
         }
-        const Bvh4Node *b = &bvh->wide[bvh4_index(p.ref)];
-        double t0[4];
-        st->box_tests += b->n;
-        unsigned m = bvh4_hit(b, &w, tmin, cut, t0), ord = b->ord[w.oct];
-        /* the crossed children pushed far first, in the binary tree's near-first order for
-         * the ray's octant (written out: GCC keeps the loop) */
-        top = push_child(stack, top, b, m, t0, ord >> 6);
-        top = push_child(stack, top, b, m, t0, ord >> 4 & 3);
-        top = push_child(stack, top, b, m, t0, ord >> 2 & 3);
-        top = push_child(stack, top, b, m, t0, ord & 3);
+        do {
+            if (top == 0)
+                goto done;
+        } while (stack[--top].t0 > cut);
+        ref = stack[top].ref;
     }
+done:
     best = first_visible(view(s, acc), tmin, CSG_INF);
     if (best)
         *hit = *best;
