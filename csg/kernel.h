@@ -100,7 +100,6 @@ typedef struct Bvh {
     uint32_t nloose;
     Bvh4Node *wide;    /* the 4-wide form (bvh_build only; NULL from bvh_build_fn) */
     uint32_t nwide;    /* 0 when no item is bounded */
-    bool all_spheres;  /* every item is a sphere (set with sph) */
 } Bvh;
 
 typedef struct WNode WNode;

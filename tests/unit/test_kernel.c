@@ -519,6 +519,146 @@ Test(kernel, bvh_matches_brute_force)
     csg_world_free(wc);
 }
 
+/* Every end of l with |t| below lim, in order: the comparable part of two lists whose
+ * unbounded solids were clipped differently far away. */
+static size_t near_ends(CsgSpans l, double lim, double *out)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < l.count; i++) {
+        if (fabs(l.items[i].in.t) < lim)
+            out[n++] = l.items[i].in.t;
+        if (fabs(l.items[i].out.t) < lim)
+            out[n++] = l.items[i].out.t;
+    }
+    return n;
+}
+
+/* random_prim without its half-spaces. */
+static CsgNode *bounded_prim(unsigned *seed)
+{
+    for (;;) {
+        CsgNode *n = random_prim(seed);
+        if (n->children[0]->kind != CSG_PLANE)
+            return n;
+    }
+}
+
+/* random_tree over bounded_prim. */
+static CsgNode *bounded_tree(unsigned *seed, int depth)
+{
+    if (depth == 0 || rand_r(seed) % 4 == 0)
+        return bounded_prim(seed);
+    static const CsgKind ops[] = {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE};
+    CsgKind op = ops[rand_r(seed) % 3];
+    CsgNode *a = bounded_tree(seed, depth - 1);
+    CsgNode *b = bounded_tree(seed, depth - 1);
+    return op2(op, a, b);
+}
+
+static CsgNode *half_space(double nx, double ny, double nz, double d)
+{
+    CsgNode *p = node(CSG_PLANE, 0, NULL);
+    p->u.plane.n[0] = nx;
+    p->u.plane.n[1] = ny;
+    p->u.plane.n[2] = nz;
+    p->u.plane.d = d;
+    return p;
+}
+
+/* The 4-wide BVH walks against brute force on mixed unions: spheres (tested from the BVH's
+ * copy), random CSG trees of every primitive kind (boxes, quadrics, differences, nested
+ * unions that flatten into the top one), unbounded half-spaces (kept out of the tree), with
+ * a quarter of the rays parallel to an axis plane (the careful box test) and rays starting
+ * inside solids.  The reference is a chain of two-kid unions, each clipped by a cube far
+ * larger than the region the rays look at, so nothing flattens into a BVH; hits and ends
+ * past that region are where the clipping shows, and are left out. */
+Test(kernel, wide_bvh_matches_brute_force_on_mixed_unions)
+{
+    unsigned seed = 2027;
+    enum { N = 240, SCENES = 4, RAYS = 600 };
+    const double far = 1e3;  /* the cube is 2e4 wide: inside this, the sets agree */
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    int hits = 0, blocked = 0;
+    for (int sc = 0; sc < SCENES; sc++) {
+        CsgNode *flat[N];
+        for (int i = 0; i < N; i++) {
+            double x = 24 * rnd(&seed) - 12, y = 24 * rnd(&seed) - 12;
+            double z = 24 * rnd(&seed) - 12;
+            CsgNode *k = rand_r(&seed) % 2 ? sphere(0.2 + 0.6 * rnd(&seed))
+                                           : bounded_tree(&seed, 2);
+            flat[i] = translate(x, y, z, k);
+        }
+        /* two unbounded kids: a floor, and a wall with a hole (not a primitive) */
+        flat[0] = half_space(0.1 * sc, 0, 1, -13);
+        flat[1] = op2(CSG_DIFFERENCE, half_space(1, 0.2, 0, -13 + sc),
+                      translate(-13 + sc, 0, 0, sphere(3)));
+        set_root(node(CSG_UNION, N, flat));
+        CsgWorld *wb = world();
+        CsgNode *chain = flat[0];
+        for (int i = 1; i < N; i++)
+            chain = op2(CSG_UNION, flat[i],
+                        op2(CSG_INTERSECTION, chain, cube(2e4, 2e4, 2e4, true)));
+        set_root(chain);
+        CsgWorld *wc = world();
+        /* a shadow ray is blocked by any top-level solid's surface, even one inside another
+         * solid (POV-Ray's union keeps them all): its reference is each kid alone */
+        CsgWorld *alone[N];
+        for (int i = 0; i < N; i++) {
+            set_root(flat[i]);
+            alone[i] = world();
+        }
+        for (int k = 0; k < RAYS; k++) {
+            CsgRay r;
+            random_ray(&seed, &r);
+            for (int i = 0; i < 3; i++)
+                r.o[i] *= 8;  /* -16 .. 16: outside the cloud and inside it */
+            double tmin = k % 3 ? 0.0 : rnd(&seed), tmax = 3 + 30 * rnd(&seed);
+            CsgEnd hb, hc;
+            bool gb = csg_world_first_hit(wb, &r, tmin, &s, NULL, &hb);
+            bool gc = csg_world_first_hit(wc, &r, tmin, &s, NULL, &hc);
+            gb = gb && fabs(hb.t) < far;
+            gc = gc && fabs(hc.t) < far;
+            cr_assert_eq(gb, gc, "scene %d ray %d: hit or miss", sc, k);
+            if (gb) {
+                cr_assert_eq(hb.t, hc.t, "scene %d ray %d: %.17g vs %.17g", sc, k, hb.t, hc.t);
+                /* the worlds are built apart: the same primitive is two copies, so its
+                 * surface is compared by index and normal */
+                cr_assert_eq(hb.surface, hc.surface, "scene %d ray %d: surface", sc, k);
+                double p[3], nb[3], nc[3];
+                for (int i = 0; i < 3; i++)
+                    p[i] = r.o[i] + hb.t * r.d[i];
+                csg_end_normal(&hb, p, nb);
+                csg_end_normal(&hc, p, nc);
+                for (int i = 0; i < 3; i++)
+                    cr_assert_eq(nb[i], nc[i], "scene %d ray %d: normal", sc, k);
+                hits++;
+            }
+            bool ob = csg_world_occluded(wb, &r, tmin, tmax, &s, NULL), oc = false;
+            for (int i = 0; i < N && !oc; i++)
+                oc = csg_world_occluded(alone[i], &r, tmin, tmax, &s, NULL);
+            cr_assert_eq(ob, oc, "scene %d ray %d: shadow", sc, k);
+            blocked += ob;
+            CsgSpans a, b;
+            cr_assert_eq(csg_world_spans(wb, &r, &s, NULL, &a), 0);
+            double ea[4 * N], eb[4 * N];
+            size_t na = near_ends(a, far, ea);
+            cr_assert_eq(csg_world_spans(wc, &r, &s, NULL, &b), 0);
+            size_t nb = near_ends(b, far, eb);
+            cr_assert_eq(na, nb, "scene %d ray %d: ends", sc, k);
+            for (size_t i = 0; i < na; i++)
+                cr_assert_eq(ea[i], eb[i], "scene %d ray %d: end %zu", sc, k, i);
+        }
+        csg_world_free(wb);
+        csg_world_free(wc);
+        for (int i = 0; i < N; i++)
+            csg_world_free(alone[i]);
+    }
+    cr_assert_gt(hits, SCENES * RAYS / 5, "only %d hits", hits);
+    cr_assert_gt(blocked, SCENES * RAYS / 10, "only %d shadow rays blocked", blocked);
+    csg_scratch_fini(&s);
+}
+
 Test(kernel, reshot_ray_does_not_hit_the_same_surface)
 {
     unsigned seed = 4242;
