@@ -79,8 +79,8 @@ typedef struct BvhSphere { double c[3], r2; } BvhSphere;
  * boxes are the binary tree's own, in double and laid out by face then child, so
  * bb[KRay.near[i]] holds the four near faces on axis i.  Child k is ref[k]: its low 32 bits
  * are the first item of a leaf of ref >> 32 items (bvh4_count), or the wide node's index
- * when that count is 0.  Slots n..3 are unused and their boxes empty (lo +inf, hi -inf:
- * every ray misses them). */
+ * when that count is 0.  Slots n..3 are unused; their boxes are empty (lo +inf, hi -inf),
+ * which the SSE2 and plain slab tests miss, and the axial test skips them. */
 typedef struct Bvh4Node {
     double bb[6][4];
     uint64_t ref[4];
@@ -316,14 +316,17 @@ KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin
 {
     unsigned m = 0;
     if (w->r->axial) {
-        for (uint32_t k = 0; k < n->n; k++) {
+        /* box_hit_axial orders each slab's two faces, so an unused slot's empty box would
+         * become the whole space: those are skipped (their t0 set all the same) */
+        for (uint32_t k = 0; k < 4; k++) {
+            t0[k] = CSG_INF;
+            if (k >= n->n)
+                continue;
             CsgBox b = {{n->bb[0][k], n->bb[1][k], n->bb[2][k]},
                         {n->bb[3][k], n->bb[4][k], n->bb[5][k]}};
-            double a, c;
-            if (box_hit_axial(&b, w->r, &a, &c) && c >= tmin && a <= tmax) {
-                t0[k] = a;
-                m |= 1u << k;
-            }
+            double c;
+            m |= (unsigned)(box_hit_axial(&b, w->r, &t0[k], &c) && c >= tmin && t0[k] <= tmax)
+                 << k;
         }
         return m;
     }

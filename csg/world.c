@@ -683,13 +683,6 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
-/* As box_window, for a BVH node. */
-static inline bool node_window(const BvhNode *n, const KRay *r, double tmin, double tmax,
-                               double *t0, double *t1)
-{
-    return bvh_node_hit(n, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
-}
-
 /* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
  * its box. */
 typedef struct Pending { uint64_t ref; double t0; } Pending;
