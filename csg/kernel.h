@@ -6,6 +6,9 @@
 #include "tolerance.h"
 
 #include <math.h>
+#ifdef __SSE2__
+#include <emmintrin.h>  /* x86-64 baseline: bvh4_hit's two-lane doubles */
+#endif
 
 enum { PRIM_MAX_PLANES = 6 };
 
@@ -72,6 +75,23 @@ typedef struct BvhNode {
 /* A sphere kid's numbers copied into the BVH in item order, so a leaf tests its spheres
  * without following pointers to the kids (r2 is NaN for a kid that is not a sphere). */
 typedef struct BvhSphere { double c[3], r2; } BvhSphere;
+/* The binary tree collapsed to four children per node (bvh_widen), which the union queries
+ * walk: a ray tests a node's four boxes at once (bvh4_hit) instead of one box per node.  The
+ * boxes are the binary tree's own, in double and laid out by face then child, so
+ * bb[KRay.near[i]] holds the four near faces on axis i.  Child k is ref[k]: its low 32 bits
+ * are the first item of a leaf of ref >> 32 items (bvh4_count), or the wide node's index
+ * when that count is 0.  Slots n..3 are unused; their boxes are empty (lo +inf, hi -inf),
+ * which the SSE2 and plain slab tests miss, and the axial test skips them. */
+typedef struct Bvh4Node {
+    double bb[6][4];
+    uint64_t ref[4];
+    uint8_t ord[8];    /* per ray octant (Bvh4Ray.oct): the child slots near first, 2 bits
+                          each from the lowest (the binary tree's near-first order) */
+    uint8_t n;         /* children in use, 1..4 */
+} Bvh4Node;
+
+static inline uint32_t bvh4_index(uint64_t ref) { return (uint32_t)ref; }
+static inline uint32_t bvh4_count(uint64_t ref) { return (uint32_t)(ref >> 32); }
 typedef struct Bvh {
     BvhNode *nodes;
     uint32_t *items;   /* kid indices */
@@ -79,6 +99,8 @@ typedef struct Bvh {
     uint32_t nnodes;
     uint32_t *loose;   /* unbounded kids, tested on every ray */
     uint32_t nloose;
+    Bvh4Node *wide;    /* the 4-wide form (bvh_build only; NULL from bvh_build_fn) */
+    uint32_t nwide;    /* 0 when no item is bounded */
 } Bvh;
 
 typedef struct WNode WNode;
@@ -126,8 +148,8 @@ static inline int scratch_room(CsgScratch *s, size_t need)
 
 /* ---- bvh.c ------------------------------------------------------------------------------- */
 
-/* Builds a BVH over n boxes with the surface-area heuristic, in arena a; NULL when out of
- * memory. */
+/* Builds a BVH over n boxes with the surface-area heuristic, in arena a, and its 4-wide form
+ * (Bvh.wide); NULL when out of memory. */
 Bvh *bvh_build(CsgArena *a, const CsgBox *const *boxes, uint32_t n);
 /* The same over n items whose boxes box_of gives, with SAH costs relative to one box test
  * (cost_item: testing one item) and leaves of at most leaf_max items.  Temporary storage is
@@ -219,6 +241,118 @@ static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, dou
     *t0 = lo;
     *t1 = hi;
     return lo <= hi;
+}
+
+/* A ray as the wide traversal wants it, set up once per walk (bvh4_ray): the origin and
+ * inverse direction in registers (stores to the traversal's stack could otherwise alias a
+ * KRay's doubles and force reloads at every node), and the octant of the direction. */
+typedef struct Bvh4Ray {
+#ifdef __SSE2__
+    __m128d o[3], inv[3];
+#else
+    double o[3], inv[3];
+#endif
+    const KRay *r;
+    uint32_t near[3], far[3];
+    unsigned oct;      /* bit i: d[i] < 0; selects Bvh4Node.ord */
+} Bvh4Ray;
+
+static inline Bvh4Ray bvh4_ray(const KRay *r)
+{
+    Bvh4Ray w;
+    for (int i = 0; i < 3; i++) {
+#ifdef __SSE2__
+        w.o[i] = _mm_set1_pd(r->r.o[i]);
+        w.inv[i] = _mm_set1_pd(r->inv[i]);
+#else
+        w.o[i] = r->r.o[i];
+        w.inv[i] = r->inv[i];
+#endif
+        w.near[i] = r->near[i];
+        w.far[i] = r->far[i];
+    }
+    w.r = r;
+    w.oct = (unsigned)r->neg[0] | (unsigned)r->neg[1] << 1 | (unsigned)r->neg[2] << 2;
+    return w;
+}
+
+#ifdef __SSE2__
+/* (face - o) * inv for two children's faces at f. */
+static inline __m128d slab2(const double *f, __m128d o, __m128d inv)
+{
+    return _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(f), o), inv);
+}
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define KERNEL_INLINE static inline __attribute__((always_inline))
+#else
+#define KERNEL_INLINE static inline
+#endif
+
+#ifdef __SSE2__
+/* bvh4_hit for children h and h + 1: bits 0 and 1. */
+KERNEL_INLINE unsigned bvh4_hit2(const Bvh4Node *n, const Bvh4Ray *w, __m128d wlo, __m128d whi,
+                                 int h, double t0[4])
+{
+    __m128d nx = slab2(&n->bb[w->near[0]][h], w->o[0], w->inv[0]);
+    __m128d fx = slab2(&n->bb[w->far[0]][h], w->o[0], w->inv[0]);
+    __m128d ny = slab2(&n->bb[w->near[1]][h], w->o[1], w->inv[1]);
+    __m128d fy = slab2(&n->bb[w->far[1]][h], w->o[1], w->inv[1]);
+    __m128d nz = slab2(&n->bb[w->near[2]][h], w->o[2], w->inv[2]);
+    __m128d fz = slab2(&n->bb[w->far[2]][h], w->o[2], w->inv[2]);
+    __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
+    __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
+    _mm_storeu_pd(&t0[h], lo);
+    /* lo <= hi, hi >= tmin and lo <= tmax, as max(lo, tmin) <= min(hi, tmax) */
+    __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
+    return (unsigned)_mm_movemask_pd(ok);
+}
+#endif
+
+/* The boxes of wide node n that the ray crosses within [tmin, tmax] (tmin <= tmax), as bits
+ * 0..3, with each crossed box's entry (not clamped to tmin) in t0[k].  The same arithmetic
+ * as bvh_node_hit (differences, products, max and min in double), so a box is crossed here
+ * exactly when bvh_node_hit says so; with SSE2 two children share each instruction.
+ * Inlined into each traversal loop. */
+KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin, double tmax,
+                                double t0[4])
+{
+    unsigned m = 0;
+    if (w->r->axial) {
+        /* box_hit_axial orders each slab's two faces, so an unused slot's empty box would
+         * become the whole space: those are skipped (their t0 set all the same) */
+        for (uint32_t k = 0; k < 4; k++) {
+            t0[k] = CSG_INF;
+            if (k >= n->n)
+                continue;
+            CsgBox b = {{n->bb[0][k], n->bb[1][k], n->bb[2][k]},
+                        {n->bb[3][k], n->bb[4][k], n->bb[5][k]}};
+            double c;
+            m |= (unsigned)(box_hit_axial(&b, w->r, &t0[k], &c) && c >= tmin && t0[k] <= tmax)
+                 << k;
+        }
+        return m;
+    }
+#ifdef __SSE2__
+    const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
+    m = bvh4_hit2(n, w, wlo, whi, 0, t0) | bvh4_hit2(n, w, wlo, whi, 2, t0) << 2;
+#else
+    for (int k = 0; k < 4; k++) {
+        double nx = (n->bb[w->near[0]][k] - w->o[0]) * w->inv[0];
+        double fx = (n->bb[w->far[0]][k] - w->o[0]) * w->inv[0];
+        double ny = (n->bb[w->near[1]][k] - w->o[1]) * w->inv[1];
+        double fy = (n->bb[w->far[1]][k] - w->o[1]) * w->inv[1];
+        double nz = (n->bb[w->near[2]][k] - w->o[2]) * w->inv[2];
+        double fz = (n->bb[w->far[2]][k] - w->o[2]) * w->inv[2];
+        double lo = nx > ny ? nx : ny, hi = fx < fy ? fx : fy;
+        lo = nz > lo ? nz : lo;
+        hi = fz < hi ? fz : hi;
+        t0[k] = lo;
+        m |= (unsigned)(lo <= hi && hi >= tmin && lo <= tmax) << k;
+    }
+#endif
+    return m;
 }
 
 #endif

@@ -452,7 +452,10 @@ static int combine(CsgScratch *s, WNodeKind kind, size_t base, List *acc, List k
     return 0;
 }
 
-enum { BVH_STACK = 128 };
+/* A walk pushes at most three children per wide level; wide trees are at most about 40
+ * levels deep (bvh.c's SAH_DEPTH binary levels, then medians, at least one binary level per
+ * wide level and usually two). */
+enum { BVH_STACK = 256 };
 
 /* Item j of BVH union n into a list at the top of the scratch: a sphere from the BVH's own
  * copy of its numbers (the kid is only touched on a hit), any other kid evaluated. */
@@ -492,22 +495,24 @@ static int bvh_walk(const WNode *n, const KRay *r, double tmin, double tmax, Csg
             return rc;
     uint32_t stack[BVH_STACK];
     int top = 0;
-    if (bvh->nnodes)
+    if (bvh->nwide)
         stack[top++] = 0;
+    Bvh4Ray w = bvh4_ray(r);
     while (top > 0) {
-        const BvhNode *b = &bvh->nodes[stack[--top]];
-        double t0, t1;
-        st->box_tests++;
-        if (!bvh_node_hit(b, r, &t0, &t1) || t1 < tmin || t0 > tmax)
-            continue;
-        if (b->count == 0) {
-            stack[top++] = b->first;
-            stack[top++] = b->first + 1;
-            continue;
+        const Bvh4Node *b = &bvh->wide[stack[--top]];
+        double t0[4];
+        st->box_tests += b->n;
+        for (unsigned m = bvh4_hit(b, &w, tmin, tmax, t0); m; m &= m - 1) {
+            int k = __builtin_ctz(m);
+            uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
+            if (!cnt) {
+                stack[top++] = first;
+                continue;
+            }
+            for (uint32_t i = first; i < first + cnt; i++)
+                if ((rc = visit(n, NULL, i, ctx)))
+                    return rc;
         }
-        for (uint32_t i = 0; i < b->count; i++)
-            if ((rc = visit(n, NULL, b->first + i, ctx)))
-                return rc;
     }
     return 0;
 }
@@ -755,14 +760,18 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
-/* As box_window, for a BVH node. */
-static inline bool node_window(const BvhNode *n, const KRay *r, double tmin, double tmax,
-                               double *t0, double *t1)
-{
-    return bvh_node_hit(n, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
-}
+/* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
+ * its box. */
+typedef struct Pending { uint64_t ref; double t0; } Pending;
 
-typedef struct Pending { uint32_t node; double t0; } Pending;
+/* Child c of b onto the stack if the ray crosses it (bit c of m): the slot is written either
+ * way and the stack grows only for a crossed child, so there is no branch on the outcome. */
+static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigned m,
+                             const double t0[4], unsigned c)
+{
+    stack[top] = (Pending){b->ref[c], t0[c]};
+    return top + (int)(m >> c & 1);
+}
 
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
  * cut to the best visible end so far; -1 when out of memory. */
@@ -774,8 +783,19 @@ static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const 
         List k;
         const BvhSphere *q = &bvh->sph[j];
         if (q->r2 == q->r2) {
-            if (eval_item(n, j, r, s, st, &k))
+            /* a sphere, here without a call: most miss.  Its interval is dropped when it
+             * ends before the window (as eval_prim's windowed does) or starts after the cut
+             * (as a box entered after it is) */
+            double t0, t1;
+            st->prim_tests++;
+            if (!sphere_roots(q->c, q->r2, r, &t0, &t1) || t1 < r->wlo || t0 > *cut)
+                continue;
+            if (reserve(s, 1))
                 return -1;
+            const CsgPrim *p = n->kids[bvh->items[j]]->prim;
+            s->buf[s->top].in = (CsgEnd){t0, p, 0, 0, 0};
+            s->buf[s->top].out = (CsgEnd){t1, p, 0, 0, 0};
+            k = (List){s->top++, 1};
         } else {
             const WNode *kid = n->kids[bvh->items[j]];
             double t0, t1;
@@ -803,8 +823,9 @@ static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const 
 
 /* The first hit through a BVH union at the root, front to back: a kid whose box the ray
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
- * wholly behind tmin cannot either, so both are skipped.  The nearer child of a node is
- * visited at once, the farther one pushed. */
+ * wholly behind tmin cannot either, so both are skipped.  A wide node's crossed children
+ * are pushed farthest first, so the nearest is taken next; a child popped after the cut
+ * has moved in front of its entry is dropped. */
 static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                           CsgStats *st, CsgEnd *hit)
 {
@@ -819,36 +840,41 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
         cut = best->t;
     Pending stack[BVH_STACK];
     int top = 0;
-    double t0, t1;
-    st->box_tests++;
-    if (!bvh->nnodes || !node_window(&bvh->nodes[0], r, tmin, cut, &t0, &t1))
+    Bvh4Ray w = bvh4_ray(r);
+    uint64_t ref = 0;  /* the root */
+    if (!bvh->nwide)
         goto done;
-    for (uint32_t node = 0;;) {
-        const BvhNode *b = &bvh->nodes[node];
-        if (b->count == 0) {
-            const BvhNode *c = &bvh->nodes[b->first];
-            double a0, a1, b0, b1;
-            bool ha = node_window(&c[0], r, tmin, cut, &a0, &a1);
-            bool hb = node_window(&c[1], r, tmin, cut, &b0, &b1);
-            st->box_tests += 2;
-            if (ha && hb) {
-                bool near0 = a0 <= b0;
-                stack[top++] = near0 ? (Pending){b->first + 1, b0} : (Pending){b->first, a0};
-                node = near0 ? b->first : b->first + 1;
+    for (;;) {
+        if (bvh4_count(ref)) {
+            if (first_hit_leaf(n, bvh4_index(ref), bvh4_count(ref), r, tmin, s, st, &acc, &cut))
+                return -1;
+        } else {
+            const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
+            double t0[4];
+            st->box_tests += b->n;
+            unsigned m = bvh4_hit(b, &w, tmin, cut, t0), ord = b->ord[w.oct];
+            /* the crossed children pushed far first, in the binary tree's near-first order
+             * for the ray's octant (written out: GCC keeps the loop) */
+            top = push_child(stack, top, b, m, t0, ord >> 6);
+            top = push_child(stack, top, b, m, t0, ord >> 4 & 3);
+            top = push_child(stack, top, b, m, t0, ord >> 2 & 3);
+            top = push_child(stack, top, b, m, t0, ord & 3);
+            if (m) {
+                /* the nearest, now on top, taken at once and found by branches: neighbouring
+                 * rays take the same ones, so the next node loads while this one's test
+                 * is still in flight, instead of waiting for the stack */
+                while (!(m >> (ord & 3) & 1))
+                    ord >>= 2;
+                top--;
+                ref = b->ref[ord & 3];
                 continue;
             }
-            if (ha || hb) {
-                node = ha ? b->first : b->first + 1;
-                continue;
-            }
-        } else if (first_hit_leaf(n, b->first, b->count, r, tmin, s, st, &acc, &cut)) {
-            return -1;
         }
         do {
             if (top == 0)
                 goto done;
         } while (stack[--top].t0 > cut);
-        node = stack[top].node;
+        ref = stack[top].ref;
     }
 done:
     best = first_visible(view(s, acc), tmin, CSG_INF);
