@@ -280,9 +280,19 @@ void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 
-/* True if a visible surface crosses r strictly between tmin and tmax (a shadow ray). */
+/* True if a visible surface crosses r strictly between tmin and tmax (a shadow ray).  Out of
+ * memory it returns false and sets s->failed.  st may be NULL. */
 bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
                         CsgScratch *s, CsgStats *st);
+/* csg_world_occluded with POV-Ray's shadow cache: *hint names the top-level solid that
+ * blocked an earlier shadow ray (1 + its index among the world's top-level solids; 0 for
+ * none), which is tested first, as neighbouring shadow rays towards one light are often
+ * blocked by the same solid.  When another solid blocks, *hint is set to it; otherwise it is
+ * left alone.  Keep one hint per light and per thread, starting at 0.  The answer is
+ * csg_world_occluded's whatever the hint: a stale or out-of-range value only costs the
+ * time of one test.  hint may be NULL (no cache). */
+bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
+                             CsgScratch *s, CsgStats *st, uint32_t *hint);
 /* The material of the primitive at an interval end (the innermost material around it in the
  * scene), or NULL for the default. */
 const CsgMaterial *csg_end_material(const CsgEnd *e);

@@ -944,57 +944,156 @@ static int occluded_kid(const WNode *kid, const KRay *r, double tmin, double tma
     return first_visible(view(s, k), tmin, tmax) != NULL;
 }
 
-typedef struct OccludeCtx {
-    const KRay *r;
-    double tmin, tmax;
-    CsgScratch *s;
-    CsgStats *st;
-} OccludeCtx;
-
-static int occlude_kid(const WNode *n, const WNode *kid, uint32_t j, void *vctx)
+/* A sphere item of a BVH: is a surface of it strictly inside the window?  (A sphere's
+ * surface is visible everywhere; the same answer as occluded_kid on the kid.) */
+static inline bool sphere_occludes(const BvhSphere *q, const KRay *r, double tmin, double tmax)
 {
-    const OccludeCtx *c = vctx;
-    if (kid)
-        return occluded_kid(kid, c->r, c->tmin, c->tmax, c->s, c->st);
-    const BvhSphere *q = &n->bvh->sph[j];
-    if (!(q->r2 == q->r2))
-        return occluded_kid(n->kids[n->bvh->items[j]], c->r, c->tmin, c->tmax, c->s, c->st);
-    double t0, t1;  /* a sphere's surface is visible everywhere */
-    c->st->prim_tests++;
-    return sphere_roots(q->c, q->r2, c->r, &t0, &t1) &&
-           ((t0 > c->tmin && t0 < c->tmax) || (t1 > c->tmin && t1 < c->tmax));
+    double t0, t1;
+    return sphere_roots(q->c, q->r2, r, &t0, &t1) &&
+           ((t0 > tmin && t0 < tmax) || (t1 > tmin && t1 < tmax));
 }
 
-bool csg_world_occluded(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,
-                        CsgScratch *s, CsgStats *st)
+/* Leaf items first..first+count of BVH union n: 1 with the blocking kid's index + 1 in
+ * *hit, 0, or -1 when out of memory.  Spheres are tested here from the BVH's copy (most
+ * miss, and a call per item would cost as much as the test); kid skip - 1 was tested
+ * already and is passed over (skip 0: none). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static int occluded_leaf(const WNode *n, uint32_t first, uint32_t count, const KRay *r,
+                         double tmin, double tmax, uint32_t skip, CsgScratch *s, CsgStats *st,
+                         uint32_t *hit)
 {
+    const Bvh *bvh = n->bvh;
+    for (uint32_t j = first; j < first + count; j++) {
+        const BvhSphere *q = &bvh->sph[j];
+        int rc;
+        if (q->r2 == q->r2) {
+            st->prim_tests++;
+            rc = sphere_occludes(q, r, tmin, tmax);
+        } else {
+            if (bvh->items[j] + 1 == skip)
+                continue;
+            rc = occluded_kid(n->kids[bvh->items[j]], r, tmin, tmax, s, st);
+        }
+        if (rc) {
+            *hit = bvh->items[j] + 1;
+            return rc;
+        }
+    }
+    return 0;
+}
+
+/* A shadow ray through a BVH union: the unbounded kids, then the tree, stopping at the first
+ * kid that blocks (1, its index + 1 in *hit; -1 when out of memory).  Kid skip - 1 is passed
+ * over (0: none), as it has been tested. */
+static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax, uint32_t skip,
+                        CsgScratch *s, CsgStats *st, uint32_t *hit)
+{
+    const Bvh *bvh = n->bvh;
+    for (uint32_t i = 0; i < bvh->nloose; i++) {
+        uint32_t k = bvh->loose[i];
+        int rc = k + 1 == skip ? 0 : occluded_kid(n->kids[k], r, tmin, tmax, s, st);
+        if (rc) {
+            *hit = k + 1;
+            return rc;
+        }
+    }
+    uint32_t stack[BVH_STACK];
+    int top = 0;
+    if (bvh->nwide)
+        stack[top++] = 0;
+    Bvh4Ray w = bvh4_ray(r);
+    while (top > 0) {
+        const Bvh4Node *b = &bvh->wide[stack[--top]];
+        double t0[4];
+        st->box_tests += b->n;
+        for (unsigned m = bvh4_hit(b, &w, tmin, tmax, t0); m; m &= m - 1) {
+            int k = __builtin_ctz(m);
+            uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
+            if (!cnt) {
+                stack[top++] = first;
+                continue;
+            }
+            int rc = occluded_leaf(n, first, cnt, r, tmin, tmax, skip, s, st, hit);
+            if (rc)
+                return rc;
+        }
+    }
+    return 0;
+}
+
+/* The hinted kid first.  Its test is the one the walk would make, behind its own box for a
+ * primitive (a kid of a BVH is reached only through boxes that hold its box, so a block
+ * found here is one the walk would find); a kid tested in full this way is not tested
+ * again.  A primitive whose box the ray misses is left in the walk, which repeats the cheap
+ * test: its answer there is then the walk's own. */
+static int occluded_hinted(const WNode *n, uint32_t h, const KRay *r, double tmin, double tmax,
+                           CsgScratch *s, CsgStats *st, uint32_t *skip)
+{
+    const WNode *kid = n->kids[h - 1];
+    *skip = 0;
+    if (kid->kind == WN_PRIM) {
+        double t0, t1;
+        st->box_tests++;
+        if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
+            return 0;
+    }
+    *skip = h;
+    return occluded_kid(kid, r, tmin, tmax, s, st);
+}
+
+/* The solids' part of csg_world_occluded_hint: 1, 0, or -1 when out of memory. */
+static int solids_occluded(const WNode *n, const KRay *r, double tmin, double tmax,
+                           CsgScratch *s, CsgStats *st, uint32_t *hint)
+{
+    if (n->kind != WN_UNION)
+        return occluded_kid(n, r, tmin, tmax, s, st);
+    uint32_t skip = 0, h = *hint;
+    int rc = 0;
+    if (h >= 1 && h <= n->count && (rc = occluded_hinted(n, h, r, tmin, tmax, s, st, &skip)))
+        return rc;
+    if (n->bvh)
+        return occluded_bvh(n, r, tmin, tmax, skip, s, st, hint);
+    for (uint32_t i = 0; i < n->count; i++) {
+        if (i + 1 == skip)
+            continue;
+        if ((rc = occluded_kid(n->kids[i], r, tmin, tmax, s, st))) {
+            *hint = i + 1;
+            return rc;
+        }
+    }
+    return 0;
+}
+
+bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,
+                             CsgScratch *s, CsgStats *st, uint32_t *hint)
+{
+    CsgStats dummy;
+    uint32_t none = 0;
+    if (!st)
+        st = &dummy;
+    if (!hint)
+        hint = &none;
+    st->rays++;
+    if (w->surfaces && mesh_surfaces_occluded(w, ray, tmin, tmax, st))
+        return true;
+    if (!w->root)
+        return false;
     KRay kr;
     kray_init(&kr, ray);
     kr.wlo = tmin;
     kr.whi = tmax;
-    const KRay *r = &kr;
-    CsgStats dummy;
-    if (!st)
-        st = &dummy;
-    st->rays++;
-    if (w->surfaces && mesh_surfaces_occluded(w, ray, tmin, tmax, st))
-        return true;
-    const WNode *n = w->root;
-    int rc = 0;
-    if (!n)
-        return false;
-    if (n->kind != WN_UNION) {
-        rc = occluded_kid(n, r, tmin, tmax, s, st);
-    } else if (!n->bvh) {
-        for (uint32_t i = 0; i < n->count && !rc; i++)
-            rc = occluded_kid(n->kids[i], r, tmin, tmax, s, st);
-    } else {
-        OccludeCtx c = {r, tmin, tmax, s, st};
-        rc = bvh_walk(n, r, tmin, tmax, st, occlude_kid, &c);
-    }
+    int rc = solids_occluded(w->root, &kr, tmin, tmax, s, st, hint);
     if (rc < 0)
         s->failed = true;
     return rc > 0;
+}
+
+bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
+                        CsgScratch *s, CsgStats *st)
+{
+    return csg_world_occluded_hint(w, r, tmin, tmax, s, st, NULL);
 }
 
 /* ---- volume ------------------------------------------------------------------------------ */

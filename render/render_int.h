@@ -102,11 +102,17 @@ typedef struct Setup {
     bool want_aux;               /* keep depth, normal and id of the first hit */
 } Setup;
 
+/* Lights that get a shadow cache (csg_world_occluded_hint); the others' shadow rays go
+ * without.  A hint is 4 bytes, and scenes rarely have more lights than this. */
+enum { RENDER_SHADOW_HINTS = 16 };
+
 /* One thread's state: kernel scratch and counters.  Nothing is allocated per ray. */
 typedef struct Tracer {
     const Setup *s;
     CsgScratch scratch;
     CsgStats kst;
+    uint32_t shadow_hint[RENDER_SHADOW_HINTS]; /* per light: the solid that blocked its last
+                                                  blocked shadow ray (0 at the start: none) */
     uint64_t camera_rays, reflected_rays, shadow_rays, shadow_blocked;
 } Tracer;
 

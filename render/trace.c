@@ -141,8 +141,13 @@ static void light_one(Tracer *t, const Light *L, const Hit *h, const double d[3]
         memcpy(sr.o, h->p, sizeof sr.o);
         memcpy(sr.d, l, sizeof sr.d);
         t->shadow_rays++;
-        if (csg_world_occluded(t->s->world, &sr, RENDER_SHADOW_EPS, dist - RENDER_SHADOW_EPS,
-                               &t->scratch, &t->kst)) {
+        /* the shadow cache: the solid that blocked this light last is tried first, as
+         * neighbouring pixels are mostly shadowed by the same one (the answer does not
+         * depend on it) */
+        size_t k = (size_t)(L - t->s->lights);
+        uint32_t *hint = k < RENDER_SHADOW_HINTS ? &t->shadow_hint[k] : NULL;
+        if (csg_world_occluded_hint(t->s->world, &sr, RENDER_SHADOW_EPS,
+                                    dist - RENDER_SHADOW_EPS, &t->scratch, &t->kst, hint)) {
             t->shadow_blocked++;
             return;
         }
