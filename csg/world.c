@@ -984,31 +984,60 @@ static int occluded_leaf(const WNode *n, uint32_t first, uint32_t count, const K
     return 0;
 }
 
-/* A shadow ray through a BVH union: the unbounded kids, then the tree, stopping at the first
- * kid that blocks (1, its index + 1 in *hit; -1 when out of memory).  Kid skip - 1 is passed
- * over (0: none), as it has been tested. */
-static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax, uint32_t skip,
-                        CsgScratch *s, CsgStats *st, uint32_t *hit)
+/* The boxes of wide node b that a shadow ray crosses within [tmin, tmax] (wlo, whi), as
+ * bits 0..3: bvh4_hit without the entries, for rays of octant oct (Bvh4Ray.oct), a constant
+ * where this is inlined, so the faces are fixed offsets and the walk keeps its registers.
+ * The same arithmetic as bvh4_hit, so the same boxes are crossed. */
+#ifdef __SSE2__
+KERNEL_INLINE unsigned shadow_hit4(const Bvh4Node *b, const Bvh4Ray *w, __m128d wlo,
+                                   __m128d whi, unsigned oct)
+{
+    unsigned m = 0;
+    for (int h = 0; h < 4; h += 2) {
+        __m128d nx = slab2(&b->bb[oct & 1 ? 3 : 0][h], w->o[0], w->inv[0]);
+        __m128d fx = slab2(&b->bb[oct & 1 ? 0 : 3][h], w->o[0], w->inv[0]);
+        __m128d ny = slab2(&b->bb[oct & 2 ? 4 : 1][h], w->o[1], w->inv[1]);
+        __m128d fy = slab2(&b->bb[oct & 2 ? 1 : 4][h], w->o[1], w->inv[1]);
+        __m128d nz = slab2(&b->bb[oct & 4 ? 5 : 2][h], w->o[2], w->inv[2]);
+        __m128d fz = slab2(&b->bb[oct & 4 ? 2 : 5][h], w->o[2], w->inv[2]);
+        __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
+        __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
+        __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
+        m |= (unsigned)_mm_movemask_pd(ok) << h;
+    }
+    return m;
+}
+#endif
+
+/* The tree of BVH union n for a shadow ray: 1 with the blocking kid's index + 1 in *hit, 0,
+ * or -1 when out of memory.  oct is 8 for the general box test (bvh4_hit), else the ray's
+ * octant, a constant where this is inlined (shadow_hit4). */
+KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, double tmax,
+                                uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit,
+                                unsigned oct)
 {
     const Bvh *bvh = n->bvh;
-    for (uint32_t i = 0; i < bvh->nloose; i++) {
-        uint32_t k = bvh->loose[i];
-        int rc = k + 1 == skip ? 0 : occluded_kid(n->kids[k], r, tmin, tmax, s, st);
-        if (rc) {
-            *hit = k + 1;
-            return rc;
-        }
-    }
     uint32_t stack[BVH_STACK];
     int top = 0;
-    if (bvh->nwide)
-        stack[top++] = 0;
+    stack[top++] = 0;
     Bvh4Ray w = bvh4_ray(r);
+#ifdef __SSE2__
+    const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
+#endif
     while (top > 0) {
         const Bvh4Node *b = &bvh->wide[stack[--top]];
-        double t0[4];
         st->box_tests += b->n;
-        for (unsigned m = bvh4_hit(b, &w, tmin, tmax, t0); m; m &= m - 1) {
+        unsigned m;
+#ifdef __SSE2__
+        if (oct < 8) {
+            m = shadow_hit4(b, &w, wlo, whi, oct);
+        } else
+#endif
+        {
+            double t0[4];
+            m = bvh4_hit(b, &w, tmin, tmax, t0);
+        }
+        for (; m; m &= m - 1) {
             int k = __builtin_ctz(m);
             uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
             if (!cnt) {
@@ -1021,6 +1050,41 @@ static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax,
         }
     }
     return 0;
+}
+
+/* A shadow ray through a BVH union: the unbounded kids, then the tree, stopping at the first
+ * kid that blocks (1, its index + 1 in *hit; -1 when out of memory).  Kid skip - 1 is passed
+ * over (0: none), as it has been tested.  The tree walk is compiled once per ray octant
+ * (with SSE2, for rays without a zero direction component). */
+static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax, uint32_t skip,
+                        CsgScratch *s, CsgStats *st, uint32_t *hit)
+{
+    const Bvh *bvh = n->bvh;
+    for (uint32_t i = 0; i < bvh->nloose; i++) {
+        uint32_t k = bvh->loose[i];
+        int rc = k + 1 == skip ? 0 : occluded_kid(n->kids[k], r, tmin, tmax, s, st);
+        if (rc) {
+            *hit = k + 1;
+            return rc;
+        }
+    }
+    if (!bvh->nwide)
+        return 0;
+#ifdef __SSE2__
+    if (!r->axial) {
+        switch ((unsigned)r->neg[0] | (unsigned)r->neg[1] << 1 | (unsigned)r->neg[2] << 2) {
+        case 0: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 0);
+        case 1: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 1);
+        case 2: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 2);
+        case 3: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 3);
+        case 4: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 4);
+        case 5: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 5);
+        case 6: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 6);
+        default: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 7);
+        }
+    }
+#endif
+    return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 8);
 }
 
 /* The hinted kid first.  Its test is the one the walk would make, behind its own box for a
