@@ -838,3 +838,95 @@ Test(kernel, many_cutters_match_one_at_a_time)
     }
     csg_scratch_fini(&s);
 }
+
+/* The shadow cache (csg_world_occluded_hint) never changes a shadow ray's answer: on a BVH
+ * union of mixed kids (spheres, CSG trees, unbounded kids outside the tree), a small union
+ * scanned in order and a lone solid, every ray is shot without a hint, with the hint a
+ * renderer would keep (the last blocker, carried from ray to ray), and with a random one:
+ * stale, out of range, or UINT32_MAX.  Rays come in runs from neighbouring points towards
+ * one light, as a renderer's do, so the carried hint is often right, and a quarter are
+ * parallel to an axis plane (the careful box test). */
+Test(kernel, shadow_hint_does_not_change_the_answer)
+{
+    unsigned seed = 4242;
+    enum { N = 200, SCENES = 3, RAYS = 3000 };
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    for (int sc = 0; sc < SCENES; sc++) {
+        int nk = sc == 0 ? N : sc == 1 ? 5 : 1;
+        CsgNode *kids[N];
+        double sp = sc == 0 ? 16 : 3;  /* the small scenes packed closer */
+        for (int i = 0; i < nk; i++) {
+            double x = sp * (rnd(&seed) - 0.5), y = sp * (rnd(&seed) - 0.5);
+            double z = sp * (rnd(&seed) - 0.5);
+            CsgNode *k = rand_r(&seed) % 2 ? sphere(0.3 + 0.9 * rnd(&seed))
+                                           : bounded_tree(&seed, 2);
+            kids[i] = translate(x, y, z, k);
+        }
+        if (sc == 0) {
+            kids[0] = half_space(0.1, 0, 1, -9);
+            kids[1] = op2(CSG_DIFFERENCE, half_space(1, 0.2, 0, -9),
+                          translate(-9, 0, 0, sphere(3)));
+        }
+        set_root(nk == 1 ? kids[0] : node(CSG_UNION, (size_t)nk, kids));
+        CsgWorld *w = world();
+        uint32_t run = 0;
+        int blocked = 0;
+        CsgStats with = {0}, without = {0};
+        double light[3], o[3];
+        for (int k = 0; k < RAYS; k++) {
+            CsgRay r;
+            if (k % 50 == 0) {  /* a new run: another light, another neighbourhood */
+                for (int i = 0; i < 3; i++) {
+                    light[i] = 1.5 * sp * (rnd(&seed) - 0.5);
+                    o[i] = sp * (rnd(&seed) - 0.5);
+                }
+            }
+            double tmin = 1e-3, tmax;
+            if (k % 4 == 3) {
+                random_ray(&seed, &r);
+                for (int i = 0; i < 3; i++)
+                    r.o[i] *= 5;
+                tmin = rnd(&seed);
+                tmax = tmin + 20 * rnd(&seed);
+            } else {
+                for (int i = 0; i < 3; i++) {
+                    o[i] += 0.2 * rnd(&seed) - 0.1;
+                    r.o[i] = o[i];
+                    r.d[i] = light[i] - o[i];
+                }
+                tmax = 1 - 1e-3;
+            }
+            bool ref = csg_world_occluded(w, &r, tmin, tmax, &s, &without);
+            uint32_t before = run;
+            cr_assert_eq(csg_world_occluded_hint(w, &r, tmin, tmax, &s, &with, &run), ref,
+                         "scene %d ray %d: carried hint %u", sc, k, before);
+            if (ref && sc < 2) {
+                cr_assert_geq(run, 1, "scene %d ray %d: a blocker is named", sc, k);
+                uint32_t again = run;
+                cr_assert(csg_world_occluded_hint(w, &r, tmin, tmax, &s, NULL, &again));
+                cr_assert_eq(again, run, "scene %d ray %d: the named blocker blocks", sc, k);
+            } else if (!ref) {
+                cr_assert_eq(run, before, "scene %d ray %d: a miss keeps the hint", sc, k);
+            }
+            uint32_t stale = k % 7 == 0 ? UINT32_MAX : (uint32_t)rand_r(&seed) % (3 * N);
+            cr_assert_eq(csg_world_occluded_hint(w, &r, tmin, tmax, &s, NULL, &stale), ref,
+                         "scene %d ray %d: stale hint", sc, k);
+            if (k % 10 == 0)  /* every hint, so each kid is once the one passed over */
+                for (uint32_t h = 0; h < 2 * N + 2; h++) {
+                    uint32_t any = h;
+                    cr_assert_eq(csg_world_occluded_hint(w, &r, tmin, tmax, &s, NULL, &any),
+                                 ref, "scene %d ray %d: hint %u", sc, k, h);
+                }
+            blocked += ref;
+        }
+        cr_assert_not(s.failed);
+        cr_assert_gt(blocked, RAYS / 10, "scene %d: only %d rays blocked", sc, blocked);
+        if (sc == 0)
+            cr_assert_lt(with.box_tests + with.prim_tests,
+                         without.box_tests + without.prim_tests,
+                         "the carried hint saves tests");
+        csg_world_free(w);
+    }
+    csg_scratch_fini(&s);
+}
