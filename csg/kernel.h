@@ -47,6 +47,8 @@ struct CsgPrim {
                                           face; the box is `box` */
     uint8_t pax[PRIM_MAX_PLANES];      /* PK_AXIS: the axis plane k is normal to */
     double pc[PRIM_MAX_PLANES];        /* PK_AXIS: plane k is x[pax[k]] = pc[k] */
+    bool slab;                         /* PK_AXIS: just planes 0 and 1, on one axis, facing
+                                          apart (a capped cylinder or cone) */
     bool has_quadric;
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */
@@ -181,6 +183,8 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
 /* As prim_spans, testing p's box first where that is cheaper than the primitive (counted in
  * st->box_tests). */
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
+/* prim_query for a bounded PK_AXIS primitive (the caller has checked the kind). */
+int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
 bool prim_inside(const CsgPrim *p, const double x[3]);
 
 /* ---- interval.c -------------------------------------------------------------------------- */

@@ -329,6 +329,8 @@ static void axis_fast_path(CsgPrim *p)
         p->pc[k] = -h[3] * h[ax];  /* the plane is x_ax = pc (h[ax] = +-1) */
     }
     p->kind = PK_AXIS;
+    p->slab = p->nplanes == 2 && p->pax[0] == p->pax[1] &&
+              p->plane[0][p->pax[0]] == -p->plane[1][p->pax[1]];
 }
 
 bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err)
@@ -565,36 +567,72 @@ static int clip_window(const CsgInterval q[2], int nq, CsgEnd lo, CsgEnd hi, Csg
     return n;
 }
 
+/* The planes' window of a PK_AXIS primitive on the line o + t d: [*lo, *hi] with the
+ * surfaces (plane + 1, 0 for none) that give them; false when a plane parallel to the ray
+ * leaves it outside.  The loop of every axis plane, in order: a later plane replaces an end
+ * only when strictly tighter. */
+static bool axis_window(const CsgPrim *p, const double o[3], const KRay *kr, double *lo,
+                        double *hi, int *slo, int *shi)
+{
+    const double *d = kr->r.d, *inv = kr->inv;
+    for (int k = 0; k < p->nplanes; k++) {
+        int ax = p->pax[k];
+        const double *h = p->plane[k];
+        if (fabs(d[ax]) <= CSG_EPS_PARALLEL * kr->dlen) {
+            if (h[ax] * o[ax] + h[3] > 0)
+                return false;
+            continue;
+        }
+        double t = (p->pc[k] - o[ax]) * inv[ax];
+        if (h[ax] * d[ax] > 0) {
+            if (t < *hi) {
+                *hi = t;
+                *shi = k + 1;
+            }
+        } else if (t > *lo) {
+            *lo = t;
+            *slo = k + 1;
+        }
+    }
+    return true;
+}
+
 /* PK_AXIS: a quadric with no cross terms (its axes are the world's) clipped by planes
  * normal to world axes: a cylinder, cone, paraboloid or hyperboloid standing along an axis,
  * as OpenSCAD scripts mostly place them.  A third of the general form's products, and the
  * planes cut by the ray's inverse direction instead of a division each.  The camera's
  * hottest test, so ends are kept as (t, surface) pairs and made CsgEnds only on output
  * (prim NULL at an infinite end, as end_at): the same intervals as clipping
- * quadric_intervals to the planes' window, with no CsgEnd copied on the way. */
-static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgInterval out[2])
+ * quadric_intervals to the planes' window, with no CsgEnd copied on the way.
+ *
+ * o is the ray's origin, moved by shift along d when `shifted` (rebased_spans): every end
+ * is found from o and written out as t + shift, its primitive still chosen by the unshifted
+ * t (a constant argument: each caller gets its own copy, and the unshifted one adds nothing,
+ * which keeps a -0 end -0).  Two caps on one axis, facing apart (CsgPrim.slab: a capped
+ * cylinder or cone), are the window without the loop: the cap the ray leaves through is the
+ * one whose outward normal points along d, and each is compared with its own infinity, as
+ * the loop does when the two fall on different sides. */
+KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr, double shift,
+                            bool shifted, CsgInterval out[2])
 {
-    const double *d = kr->r.d, *inv = kr->inv;
+    const double *d = kr->r.d;
     double lo = -CSG_INF, hi = CSG_INF;
     int slo = 0, shi = 0;
-    for (int k = 0; k < p->nplanes; k++) {
-        int ax = p->pax[k];
-        const double *h = p->plane[k];
-        if (fabs(d[ax]) <= CSG_EPS_PARALLEL * kr->dlen) {
-            if (h[ax] * o[ax] + h[3] > 0)
-                return 0;
-            continue;
+    int ax = p->pax[0];
+    double x = p->slab ? p->plane[0][ax] * d[ax] : 0.0;
+    if (p->slab && fabs(d[ax]) > CSG_EPS_PARALLEL * kr->dlen && (x > 0 || x < 0)) {
+        double ta = (p->pc[0] - o[ax]) * kr->inv[ax], tb = (p->pc[1] - o[ax]) * kr->inv[ax];
+        double tx = x > 0 ? ta : tb, tn = x > 0 ? tb : ta;  /* exit, entry */
+        if (tx < hi) {
+            hi = tx;
+            shi = x > 0 ? 1 : 2;
         }
-        double t = (p->pc[k] - o[ax]) * inv[ax];
-        if (h[ax] * d[ax] > 0) {
-            if (t < hi) {
-                hi = t;
-                shi = k + 1;
-            }
-        } else if (t > lo) {
-            lo = t;
-            slo = k + 1;
+        if (tn > lo) {
+            lo = tn;
+            slo = x > 0 ? 2 : 1;
         }
+    } else if (!axis_window(p, o, kr, &lo, &hi, &slo, &shi)) {
+        return 0;
     }
     if (!(lo < hi))
         return 0;
@@ -648,10 +686,31 @@ static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgIn
         if (a0 < b0) {
             out[m].in = end_at(a0, p, qin ? 0 : slo);
             out[m].out = end_at(b0, p, qout ? 0 : shi);
+            if (shifted) {
+                out[m].in.t = a0 + shift;
+                out[m].out.t = b0 + shift;
+            }
             m++;
         }
     }
     return m;
+}
+
+static int axis_spans(const CsgPrim *p, const double o[3], const KRay *kr, CsgInterval out[2])
+{
+    return axis_core(p, o, kr, 0.0, false, out);
+}
+
+/* A bounded PK_AXIS primitive whose box the ray crosses over [t0, t1]: re-based at the
+ * middle of the crossing, as rebased_spans does. */
+static int axis_rebased(const CsgPrim *p, const KRay *r, double t0, double t1,
+                        CsgInterval out[2])
+{
+    double shift = (t0 + t1) / 2;
+    double o[3];
+    for (int i = 0; i < 3; i++)
+        o[i] = r->r.o[i] + shift * r->r.d[i];
+    return axis_core(p, o, r, shift, true, out);
 }
 
 /* The clipped quadric's intervals on the line o + t d: the planes cut the line to one
@@ -734,11 +793,13 @@ static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 static int rebased_spans(const CsgPrim *p, const KRay *r, double t0, double t1,
                          CsgInterval out[2])
 {
+    if (p->kind == PK_AXIS)
+        return axis_rebased(p, r, t0, t1, out);
     double shift = (t0 + t1) / 2;
     double o[3];
     for (int i = 0; i < 3; i++)
         o[i] = r->r.o[i] + shift * r->r.d[i];
-    int n = p->kind == PK_AXIS ? axis_spans(p, o, r, out) : spans_local(p, o, r, out);
+    int n = spans_local(p, o, r, out);
     for (int i = 0; i < n; i++) {
         out[i].in.t += shift;
         out[i].out.t += shift;
@@ -761,12 +822,24 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
     return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
 }
 
+int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
+{
+    double t0, t1;
+    st->box_tests++;
+    if (!box_hit(&p->box, r, &t0, &t1))
+        return 0;
+    st->prim_tests++;
+    return axis_rebased(p, r, t0, t1, out);
+}
+
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
 {
     if (p->kind == PK_SPHERE || p->kind == PK_BOX) {
         st->prim_tests++;
         return p->kind == PK_SPHERE ? sphere_spans(p, r, out) : box_spans(p, r, out);
     }
+    if (p->kind == PK_AXIS && p->bounded)
+        return prim_axis_query(p, r, st, out);
     double t0 = 0, t1 = 0;
     if (p->bounded) {
         st->box_tests++;
