@@ -422,9 +422,13 @@ static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List
 static size_t windowed(const KRay *r, CsgInterval *iv, int n)
 {
     size_t m = 0;
+    double wlo = r->wlo, whi = r->whi;
     for (int i = 0; i < n; i++)
-        if (iv[i].out.t >= r->wlo && iv[i].in.t <= r->whi)
-            iv[m++] = iv[i];
+        if (iv[i].out.t >= wlo && iv[i].in.t <= whi) {
+            if (m != (size_t)i)  /* mostly every interval is kept: no copy onto itself */
+                iv[m] = iv[i];
+            m++;
+        }
     return m;
 }
 
@@ -582,7 +586,8 @@ static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterva
         acc = res;
         res = t;
     }
-    memcpy(out, acc, na * sizeof *acc);
+    for (size_t i = 0; i < na; i++)  /* a few intervals: no call to memcpy */
+        out[i] = acc[i];
     return na;
 }
 
