@@ -185,6 +185,25 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
 /* prim_query for a bounded PK_AXIS primitive (the caller has checked the kind). */
 int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
+/* prim_query with its commonest kinds dispatched where it is called (flat operations,
+ * eval_prim): a sphere's roots inline, a bounded PK_AXIS primitive straight to
+ * prim_axis_query, the rest through prim_query.  The same intervals and counts. */
+static inline int prim_query_inline(const CsgPrim *p, const KRay *r, CsgStats *st,
+                                    CsgInterval out[2])
+{
+    if (p->kind == PK_SPHERE) {
+        st->prim_tests++;
+        double t0, t1;
+        if (!sphere_roots(p->center, p->r2, r, &t0, &t1))
+            return 0;
+        out[0].in = (CsgEnd){t0, p, 0, 0, 0};
+        out[0].out = (CsgEnd){t1, p, 0, 0, 0};
+        return 1;
+    }
+    if (p->kind == PK_AXIS && p->bounded)
+        return prim_axis_query(p, r, st, out);
+    return prim_query(p, r, st, out);
+}
 bool prim_inside(const CsgPrim *p, const double x[3]);
 
 /* ---- interval.c -------------------------------------------------------------------------- */

@@ -555,7 +555,7 @@ static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterva
 static size_t flat_kid(const WNode *k, const KRay *r, CsgStats *st, CsgInterval *out)
 {
     if (k->kind == WN_PRIM)
-        return windowed(r, out, prim_query(k->prim, r, st, out));
+        return windowed(r, out, prim_query_inline(k->prim, r, st, out));
     st->box_tests++;
     double t0, t1;
     if (!box_hit(&k->box, r, &t0, &t1) || t1 < r->wlo || t0 > r->whi)
@@ -649,7 +649,7 @@ static int eval_prim(const CsgPrim *p, const KRay *r, CsgScratch *s, CsgStats *s
     if (reserve(s, 2))
         return -1;
     CsgInterval *iv = s->buf + s->top;
-    out->count = windowed(r, iv, prim_query(p, r, st, iv));
+    out->count = windowed(r, iv, prim_query_inline(p, r, st, iv));
     s->top += out->count;
     return 0;
 }
