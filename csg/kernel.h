@@ -49,6 +49,8 @@ struct CsgPrim {
     double pc[PRIM_MAX_PLANES];        /* PK_AXIS: plane k is x[pax[k]] = pc[k] */
     bool slab;                         /* PK_AXIS: just planes 0 and 1, on one axis, facing
                                           apart (a capped cylinder or cone) */
+    double bb[6];                      /* PK_AXIS: box as lo x, y, z, hi x, y, z, indexed by
+                                          KRay.near and far (prim_axis_query) */
     bool has_quadric;
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */

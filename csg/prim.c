@@ -329,6 +329,10 @@ static void axis_fast_path(CsgPrim *p)
         p->pc[k] = -h[3] * h[ax];  /* the plane is x_ax = pc (h[ax] = +-1) */
     }
     p->kind = PK_AXIS;
+    for (int i = 0; i < 3; i++) {
+        p->bb[i] = p->box.lo[i];
+        p->bb[3 + i] = p->box.hi[i];
+    }
     p->slab = p->nplanes == 2 && p->pax[0] == p->pax[1] &&
               p->plane[0][p->pax[0]] == -p->plane[1][p->pax[1]];
 }
@@ -822,11 +826,29 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
     return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
 }
 
+/* box_hit on p->bb, the faces picked by the ray's near and far indices instead of a
+ * branch on each sign (the same faces, so the same crossing bit for bit). */
+static inline bool axis_box_hit(const CsgPrim *p, const KRay *r, double *t0, double *t1)
+{
+    if (r->axial)
+        return box_hit_axial(&p->box, r, t0, t1);
+    const double *bb = p->bb, *o = r->r.o, *inv = r->inv;
+    double n0 = (bb[r->near[0]] - o[0]) * inv[0], f0 = (bb[r->far[0]] - o[0]) * inv[0];
+    double n1 = (bb[r->near[1]] - o[1]) * inv[1], f1 = (bb[r->far[1]] - o[1]) * inv[1];
+    double n2 = (bb[r->near[2]] - o[2]) * inv[2], f2 = (bb[r->far[2]] - o[2]) * inv[2];
+    double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
+    lo = n2 > lo ? n2 : lo;
+    hi = f2 < hi ? f2 : hi;
+    *t0 = lo;
+    *t1 = hi;
+    return lo <= hi;
+}
+
 int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
 {
     double t0, t1;
     st->box_tests++;
-    if (!box_hit(&p->box, r, &t0, &t1))
+    if (!axis_box_hit(p, r, &t0, &t1))
         return 0;
     st->prim_tests++;
     return axis_rebased(p, r, t0, t1, out);
