@@ -66,10 +66,38 @@ size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out
     return n;
 }
 
+/* spans_difference for one cutting interval y (a cylinder through a solid): the loop below
+ * with b's index either at y or past it, so the same emits in the same order. */
+static size_t minus_one(const CsgSpans *a, const CsgInterval *y, CsgInterval *out)
+{
+    size_t n = 0, i = 0;
+    for (; i < a->count; i++) {
+        const CsgEnd *in = &a->items[i].in, *end = &a->items[i].out;
+        if (y->out.t <= in->t)
+            break;  /* y lies behind this interval and every later one */
+        int fin = 0;
+        if (y->in.t < end->t) {
+            if (y->in.t > in->t)
+                n = emit(out, n, in, 0, &y->in, 1);
+            if (y->out.t > in->t) {
+                in = &y->out;
+                fin = 1;
+            }
+        }
+        if (in->t < end->t)
+            n = emit(out, n, in, fin, end, 0);
+    }
+    for (; i < a->count; i++)
+        n = emit(out, n, &a->items[i].in, 0, &a->items[i].out, 0);
+    return n;
+}
+
 /* a minus b: each interval of a, cut by the intervals of b that overlap it.  A cut's ends
  * are b's surfaces, flipped (the solid is on their outer side). */
 size_t spans_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
 {
+    if (b->count == 1)
+        return minus_one(a, b->items, out);
     size_t j = 0, n = 0;
     for (size_t i = 0; i < a->count; i++) {
         const CsgEnd *in = &a->items[i].in, *end = &a->items[i].out;
