@@ -500,3 +500,257 @@ Test(quadric, clipped_quadrics_match_the_reference)
         cr_assert_gt(kinds[i], 20, "kind %d: %d", i, kinds[i]);
     cr_assert_gt(hits, 10000);
 }
+
+/* prim_query (the box test, then prim_spans; bounded PK_AXIS primitives through
+ * prim_axis_query) and prim_query_inline against the box test and the reference. */
+static int check_query(const CsgPrim *p, const CsgRay *ray)
+{
+    KRay kr;
+    kray_init(&kr, ray);
+    CsgInterval got[2], inl[2], want[2];
+    CsgStats st = {0}, st2 = {0};
+    int ng = prim_query(p, &kr, &st, got);
+    int ni = prim_query_inline(p, &kr, &st2, inl);
+    double t0 = 0, t1 = 0;
+    int nw = !p->bounded || box_hit(&p->box, &kr, &t0, &t1) ? ref_prim_spans(p, &kr, t0, t1, want)
+                                                            : 0;
+    cr_assert_eq(ng, nw, "count %d, want %d: o (%a %a %a) d (%a %a %a)", ng, nw, ray->o[0],
+                 ray->o[1], ray->o[2], ray->d[0], ray->d[1], ray->d[2]);
+    cr_assert_eq(ni, nw);
+    cr_assert(memcmp(&st, &st2, sizeof st) == 0);
+    for (int i = 0; i < nw; i++)
+        cr_assert(same_end(&got[i].in, &want[i].in) && same_end(&got[i].out, &want[i].out) &&
+                      same_end(&inl[i].in, &want[i].in) && same_end(&inl[i].out, &want[i].out),
+                  "interval %d: [%a %a] want [%a %a]: o (%a %a %a) d (%a %a %a)", i,
+                  got[i].in.t, got[i].out.t, want[i].in.t, want[i].out.t, ray->o[0],
+                  ray->o[1], ray->o[2], ray->d[0], ray->d[1], ray->d[2]);
+    return nw;
+}
+
+/* A direction component that is often exactly 0 or -0 (a ray parallel to the caps), tiny
+ * (the parallel threshold), or +-1. */
+static double pick_dir(unsigned *seed)
+{
+    switch (rand_r(seed) % 10) {
+    case 0: return 0.0;
+    case 1: return -0.0;
+    case 2: return ldexp(rnd(seed) - 0.5, -50);
+    case 3: return 1.0;
+    case 4: return -1.0;
+    default: return 2 * rnd(seed) - 1;
+    }
+}
+
+/* Capped cylinders and cones standing along x, y and z (the slab of PK_AXIS: two caps on
+ * one axis facing apart), mirrored or not, and a one-cap paraboloid (the plane loop): rays
+ * parallel to the caps, in a cap's plane, from a cap, along the axis, and at random. */
+Test(quadric, axis_slabs_match_the_reference)
+{
+    unsigned seed = 4242;
+    int slabs = 0, hits = 0;
+    for (int k = 0; k < 240; k++) {
+        CsgNode *n;
+        if (k % 8 == 7) {
+            n = csg_node_new(scene, CSG_PARABOLOID);
+            n->u.paraboloid.r = 0.3 + rnd(&seed);
+            n->u.paraboloid.h = 0.5 + rnd(&seed);
+            n->u.paraboloid.bounded = true;
+        } else {
+            n = csg_node_new(scene, CSG_CYLINDER);
+            n->u.cylinder.h = 0.5 + rnd(&seed);
+            n->u.cylinder.r1 = 0.2 + rnd(&seed);
+            n->u.cylinder.r2 = k % 3 ? n->u.cylinder.r1 : rnd(&seed);
+            n->u.cylinder.center = k % 2;
+            n->u.cylinder.open = k % 5 == 0;
+        }
+        CsgMat4 m;
+        csg_mat4_identity(&m);
+        int ax = k % 3;  /* the axis the solid stands along: z, then x, then y */
+        if (ax != 2) {
+            int i = ax, j = 2;  /* swap axes i and z (a mirror when odd) */
+            m.m[i][i] = m.m[j][j] = 0;
+            m.m[i][j] = 1;
+            m.m[j][i] = k % 4 < 2 ? 1 : -1;
+        }
+        for (int i = 0; i < 3; i++)
+            m.m[i][3] = rnd(&seed) - 0.5;
+        CsgPrim p;
+        const char *err = NULL;
+        cr_assert(prim_from_node(n, &m, &p, &err));
+        cr_assert_eq(p.kind, PK_AXIS);
+        cr_assert(p.bounded);
+        cr_assert_eq(p.slab, n->kind == CSG_CYLINDER);
+        slabs += p.slab;
+        int cax = p.pax[0];
+        for (int j = 0; j < 400; j++) {
+            CsgRay r;
+            for (int i = 0; i < 3; i++) {
+                r.o[i] = 4 * rnd(&seed) - 2;
+                r.d[i] = pick_dir(&seed);
+            }
+            if (j % 7 == 0)  /* from a cap's plane */
+                r.o[cax] = p.pc[rand_r(&seed) % p.nplanes];
+            if (j % 11 == 0) {  /* along the axis */
+                r.d[0] = r.d[1] = r.d[2] = 0;
+                r.d[cax] = j % 2 ? 1 : -1;
+            }
+            if (r.d[0] == 0 && r.d[1] == 0 && r.d[2] == 0)
+                r.d[cax ^ 1] = 1;
+            hits += check_query(&p, &r);
+            KRay kr;
+            kray_init(&kr, &r);
+            double t0, t1;
+            if (box_hit(&p.box, &kr, &t0, &t1))
+                check_ray(&p, &r, t0, t1);
+        }
+    }
+    cr_assert_gt(slabs, 150);
+    cr_assert_gt(hits, 10000, "hits %d", hits);
+}
+
+/* Spheres and the general kinds through prim_query and prim_query_inline. */
+Test(quadric, queries_match_the_reference)
+{
+    unsigned seed = 31;
+    int hits = 0;
+    for (int k = 0; k < 60; k++) {
+        CsgNode *n = csg_node_new(scene, CSG_SPHERE);
+        n->u.sphere.r = 0.2 + rnd(&seed);
+        CsgMat4 m;
+        csg_mat4_identity(&m);
+        if (k % 2)
+            m.m[0][1] = 0.4;  /* sheared: a bounded general quadric */
+        for (int i = 0; i < 3; i++)
+            m.m[i][3] = rnd(&seed) - 0.5;
+        CsgPrim p;
+        const char *err = NULL;
+        cr_assert(prim_from_node(n, &m, &p, &err));
+        cr_assert_eq(p.kind, k % 2 ? PK_GENERIC : PK_SPHERE);
+        for (int j = 0; j < 300; j++) {
+            CsgRay r;
+            for (int i = 0; i < 3; i++) {
+                r.o[i] = 4 * rnd(&seed) - 2;
+                r.d[i] = 2 * rnd(&seed) - 1;
+            }
+            if (p.kind == PK_SPHERE) {  /* the sphere's own roots */
+                KRay kr;
+                kray_init(&kr, &r);
+                CsgInterval got[2];
+                CsgStats st = {0};
+                double t0, t1;
+                bool hit = sphere_roots(p.center, p.r2, &kr, &t0, &t1);
+                int ng = prim_query_inline(&p, &kr, &st, got);
+                cr_assert_eq(ng, hit);
+                cr_assert_eq(ng, prim_query(&p, &kr, &st, got));
+                if (hit)
+                    cr_assert(got[0].in.t == t0 && got[0].out.t == t1 &&
+                              got[0].in.prim == &p && got[0].out.surface == 0);
+                hits += ng;
+            } else {
+                hits += check_query(&p, &r);
+            }
+        }
+    }
+    cr_assert_gt(hits, 2000);
+}
+
+/* ---- the difference by one interval ----------------------------------------------------- */
+
+static bool ref_tiny(double t0, double t1)
+{
+    double s = fabs(t0) > 1.0 ? fabs(t0) : 1.0;
+    return t1 - t0 <= CSG_EPS_SLIVER * s && !isinf(t0) && !isinf(t1);
+}
+
+static size_t ref_emit(CsgInterval *out, size_t n, const CsgEnd *in, int fin,
+                       const CsgEnd *outend, int fout)
+{
+    if (!(in->t < outend->t) || ref_tiny(in->t, outend->t))
+        return n;
+    if (n > 0 && (in->t <= out[n - 1].out.t || ref_tiny(out[n - 1].out.t, in->t))) {
+        if (outend->t > out[n - 1].out.t) {
+            out[n - 1].out = *outend;
+            out[n - 1].out.flip ^= (uint8_t)fout;
+        }
+        return n;
+    }
+    out[n].in = *in;
+    out[n].in.flip ^= (uint8_t)fin;
+    out[n].out = *outend;
+    out[n].out.flip ^= (uint8_t)fout;
+    return n + 1;
+}
+
+/* interval.c's general difference, as it was before the one-cutter path. */
+static size_t ref_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
+{
+    size_t j = 0, n = 0;
+    for (size_t i = 0; i < a->count; i++) {
+        const CsgEnd *in = &a->items[i].in, *end = &a->items[i].out;
+        int fin = 0;
+        while (j < b->count && b->items[j].out.t <= in->t)
+            j++;
+        for (size_t k = j; k < b->count && b->items[k].in.t < end->t; k++) {
+            const CsgInterval *y = &b->items[k];
+            if (y->in.t > in->t)
+                n = ref_emit(out, n, in, fin, &y->in, 1);
+            if (y->out.t > in->t) {
+                in = &y->out;
+                fin = 1;
+            }
+            if (!(in->t < end->t))
+                break;
+        }
+        if (in->t < end->t)
+            n = ref_emit(out, n, in, fin, end, 0);
+    }
+    return n;
+}
+
+/* Ends on a coarse grid (ties between a and b), sometimes a sliver apart or infinite. */
+static double grid_t(unsigned *seed, double base)
+{
+    double t = base + (double)(rand_r(seed) % 4);
+    switch (rand_r(seed) % 6) {
+    case 0: return t + 1e-10 * (t > 1 ? t : 1);
+    case 1: return t - 1e-10 * (t > 1 ? t : 1);
+    default: return t;
+    }
+}
+
+static size_t random_list(unsigned *seed, CsgInterval *iv, size_t max, uint8_t surface)
+{
+    size_t n = (size_t)rand_r(seed) % (max + 1);
+    double t = -3;
+    for (size_t i = 0; i < n; i++) {
+        double t0 = i == 0 && rand_r(seed) % 5 == 0 ? -CSG_INF : grid_t(seed, t);
+        double t1 = grid_t(seed, t0 > t ? t0 + 0.5 : t + 0.5);
+        if (i + 1 == n && rand_r(seed) % 5 == 0)
+            t1 = CSG_INF;
+        iv[i].in = (CsgEnd){t0, NULL, surface, 0, 0};
+        iv[i].out = (CsgEnd){t1, NULL, (uint8_t)(surface + 1), (uint8_t)(rand_r(seed) % 2), 0};
+        t = t1;
+        if (isinf(t))
+            return i + 1;
+    }
+    return n;
+}
+
+Test(quadric, difference_by_one_interval_matches_the_reference)
+{
+    unsigned seed = 5;
+    int cut = 0;
+    for (int k = 0; k < 200000; k++) {
+        CsgInterval ai[5], bi[2], got[8], want[8];
+        CsgSpans a = {random_list(&seed, ai, 4, 1), ai};
+        CsgSpans b = {random_list(&seed, bi, 1, 5), bi};
+        if (b.count == 0)
+            continue;
+        size_t ng = spans_difference(&a, &b, got), nw = ref_difference(&a, &b, want);
+        cr_assert_eq(ng, nw);
+        for (size_t i = 0; i < nw; i++)
+            cr_assert(same_end(&got[i].in, &want[i].in) && same_end(&got[i].out, &want[i].out));
+        cut += nw != a.count;
+    }
+    cr_assert_gt(cut, 10000);
+}
