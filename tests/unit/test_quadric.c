@@ -595,7 +595,7 @@ Test(quadric, axis_slabs_match_the_reference)
                 r.d[cax] = j % 2 ? 1 : -1;
             }
             if (r.d[0] == 0 && r.d[1] == 0 && r.d[2] == 0)
-                r.d[cax ^ 1] = 1;
+                r.d[(cax + 1) % 3] = 1;
             hits += check_query(&p, &r);
             KRay kr;
             kray_init(&kr, &r);
