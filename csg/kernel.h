@@ -47,6 +47,10 @@ struct CsgPrim {
                                           face; the box is `box` */
     uint8_t pax[PRIM_MAX_PLANES];      /* PK_AXIS: the axis plane k is normal to */
     double pc[PRIM_MAX_PLANES];        /* PK_AXIS: plane k is x[pax[k]] = pc[k] */
+    bool slab;                         /* PK_AXIS: just planes 0 and 1, on one axis, facing
+                                          apart (a capped cylinder or cone) */
+    double bb[6];                      /* PK_AXIS: box as lo x, y, z, hi x, y, z, indexed by
+                                          KRay.near and far (prim_axis_query) */
     bool has_quadric;
     double Q[4][4];                    /* symmetric */
     double qnorm;                      /* max |Q[i][j]| over the 3x3 part, for CSG_EPS_LINEAR */
@@ -181,6 +185,27 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
 /* As prim_spans, testing p's box first where that is cheaper than the primitive (counted in
  * st->box_tests). */
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
+/* prim_query for a bounded PK_AXIS primitive (the caller has checked the kind). */
+int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);
+/* prim_query with its commonest kinds dispatched where it is called (flat operations,
+ * eval_prim): a sphere's roots inline, a bounded PK_AXIS primitive straight to
+ * prim_axis_query, the rest through prim_query.  The same intervals and counts. */
+static inline int prim_query_inline(const CsgPrim *p, const KRay *r, CsgStats *st,
+                                    CsgInterval out[2])
+{
+    if (p->kind == PK_SPHERE) {
+        st->prim_tests++;
+        double t0, t1;
+        if (!sphere_roots(p->center, p->r2, r, &t0, &t1))
+            return 0;
+        out[0].in = (CsgEnd){t0, p, 0, 0, 0};
+        out[0].out = (CsgEnd){t1, p, 0, 0, 0};
+        return 1;
+    }
+    if (p->kind == PK_AXIS && p->bounded)
+        return prim_axis_query(p, r, st, out);
+    return prim_query(p, r, st, out);
+}
 bool prim_inside(const CsgPrim *p, const double x[3]);
 
 /* ---- interval.c -------------------------------------------------------------------------- */

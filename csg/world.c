@@ -422,9 +422,13 @@ static int eval(const WNode *n, const KRay *r, CsgScratch *s, CsgStats *st, List
 static size_t windowed(const KRay *r, CsgInterval *iv, int n)
 {
     size_t m = 0;
+    double wlo = r->wlo, whi = r->whi;
     for (int i = 0; i < n; i++)
-        if (iv[i].out.t >= r->wlo && iv[i].in.t <= r->whi)
-            iv[m++] = iv[i];
+        if (iv[i].out.t >= wlo && iv[i].in.t <= whi) {
+            if (m != (size_t)i)  /* mostly every interval is kept: no copy onto itself */
+                iv[m] = iv[i];
+            m++;
+        }
     return m;
 }
 
@@ -551,7 +555,7 @@ static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterva
 static size_t flat_kid(const WNode *k, const KRay *r, CsgStats *st, CsgInterval *out)
 {
     if (k->kind == WN_PRIM)
-        return windowed(r, out, prim_query(k->prim, r, st, out));
+        return windowed(r, out, prim_query_inline(k->prim, r, st, out));
     st->box_tests++;
     double t0, t1;
     if (!box_hit(&k->box, r, &t0, &t1) || t1 < r->wlo || t0 > r->whi)
@@ -582,7 +586,8 @@ static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterva
         acc = res;
         res = t;
     }
-    memcpy(out, acc, na * sizeof *acc);
+    for (size_t i = 0; i < na; i++)  /* a few intervals: no call to memcpy */
+        out[i] = acc[i];
     return na;
 }
 
@@ -644,7 +649,7 @@ static int eval_prim(const CsgPrim *p, const KRay *r, CsgScratch *s, CsgStats *s
     if (reserve(s, 2))
         return -1;
     CsgInterval *iv = s->buf + s->top;
-    out->count = windowed(r, iv, prim_query(p, r, st, iv));
+    out->count = windowed(r, iv, prim_query_inline(p, r, st, iv));
     s->top += out->count;
     return 0;
 }
