@@ -301,15 +301,21 @@ static CsgNode *random_prim(unsigned *seed)
     return xform(m, n);
 }
 
-static CsgNode *random_tree(unsigned *seed, int depth)
+/* A random CSG tree of the given depth at most over leaves from leaf. */
+static CsgNode *tree_of(unsigned *seed, int depth, CsgNode *(*leaf)(unsigned *))
 {
     if (depth == 0 || rand_r(seed) % 4 == 0)
-        return random_prim(seed);
+        return leaf(seed);
     static const CsgKind ops[] = {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE};
     CsgKind op = ops[rand_r(seed) % 3];
-    CsgNode *a = random_tree(seed, depth - 1);
-    CsgNode *b = random_tree(seed, depth - 1);
+    CsgNode *a = tree_of(seed, depth - 1, leaf);
+    CsgNode *b = tree_of(seed, depth - 1, leaf);
     return op2(op, a, b);
+}
+
+static CsgNode *random_tree(unsigned *seed, int depth)
+{
+    return tree_of(seed, depth, random_prim);
 }
 
 static void random_ray(unsigned *seed, CsgRay *r)
@@ -546,13 +552,7 @@ static CsgNode *bounded_prim(unsigned *seed)
 /* random_tree over bounded_prim. */
 static CsgNode *bounded_tree(unsigned *seed, int depth)
 {
-    if (depth == 0 || rand_r(seed) % 4 == 0)
-        return bounded_prim(seed);
-    static const CsgKind ops[] = {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE};
-    CsgKind op = ops[rand_r(seed) % 3];
-    CsgNode *a = bounded_tree(seed, depth - 1);
-    CsgNode *b = bounded_tree(seed, depth - 1);
-    return op2(op, a, b);
+    return tree_of(seed, depth, bounded_prim);
 }
 
 static CsgNode *half_space(double nx, double ny, double nz, double d)
