@@ -442,9 +442,6 @@ static inline double dot4(const double h[4], const double v[3], double w)
     return h[0] * v[0] + h[1] * v[1] + h[2] * v[2] + h[3] * w;
 }
 
-/* An infinite end: no surface. */
-#define NO_END(t) ((CsgEnd){(t), NULL, 0, 0, 0})
-
 /* An end on p's quadric, or at infinity (no surface: prim NULL).  surface, flip and tri are
  * zeroed by one 8-byte store over them and the padding between (field by field, GCC
  * writes them in two). */
@@ -455,11 +452,11 @@ static inline void put_end(CsgEnd *e, double t, const CsgPrim *p)
     memset((char *)e + offsetof(CsgEnd, surface), 0, sizeof *e - offsetof(CsgEnd, surface));
 }
 
-/* quadric_intervals where a is not clearly away from 0: the linear case (a within
- * CSG_EPS_LINEAR of 0 is taken as 0: 2 b t + c <= 0), and a or the threshold NaN (a ray with
- * an infinite or NaN component).  Rare, so out of line and written plainly, with branches. */
-static int rare_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
-                          CsgInterval out[2])
+/* The intervals where a t^2 + 2 b t + c <= 0 as pairs of ends q[2 i], q[2 i + 1] (at most
+ * 2; infinite where unbounded), written plainly with branches: a within CSG_EPS_LINEAR of 0
+ * is taken as 0 (2 b t + c <= 0, or a constant), a tangent touch has no volume. */
+static inline int quadric_ends(const CsgPrim *p, double a, double b, double c, const KRay *kr,
+                               double q[4])
 {
     if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
         a = 0.0;
@@ -469,32 +466,45 @@ static int rare_intervals(const CsgPrim *p, double a, double b, double c, const 
         if (n == 0) {  /* constant: inside everywhere or nowhere */
             if (c > 0)
                 return 0;
-            out[0].in = NO_END(-CSG_INF);
-            out[0].out = NO_END(CSG_INF);
+            q[0] = -CSG_INF;
+            q[1] = CSG_INF;
             return 1;
         }
         bool below = b > 0;  /* 2 b t + c <= 0 for t below the root */
-        out[0].in = end_at(below ? -CSG_INF : t[0], p, 0);
-        out[0].out = end_at(below ? t[0] : CSG_INF, p, 0);
+        q[0] = below ? -CSG_INF : t[0];
+        q[1] = below ? t[0] : CSG_INF;
         return 1;
     }
     if (a > 0) {
         if (n == 0 || !(t[0] < t[1]))
-            return 0;  /* missed, or a tangent touch (no volume) */
-        out[0].in = end_at(t[0], p, 0);
-        out[0].out = end_at(t[1], p, 0);
+            return 0;  /* missed, or a tangent touch */
+        q[0] = t[0];
+        q[1] = t[1];
         return 1;
     }
+    q[0] = -CSG_INF;
     if (n == 0 || !(t[0] < t[1])) {
-        out[0].in = NO_END(-CSG_INF);
-        out[0].out = NO_END(CSG_INF);
+        q[1] = CSG_INF;
         return 1;
     }
-    out[0].in = NO_END(-CSG_INF);
-    out[0].out = end_at(t[0], p, 0);
-    out[1].in = end_at(t[1], p, 0);
-    out[1].out = NO_END(CSG_INF);
+    q[1] = t[0];
+    q[2] = t[1];
+    q[3] = CSG_INF;
     return 2;
+}
+
+/* quadric_intervals where a is not clearly away from 0: the linear case, and a or the
+ * threshold NaN (a ray with an infinite or NaN component).  Rare, so out of line. */
+static int rare_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
+                          CsgInterval out[2])
+{
+    double q[4];
+    int n = quadric_ends(p, a, b, c, kr, q);
+    for (int i = 0; i < n; i++) {
+        out[i].in = end_at(q[2 * i], p, 0);
+        out[i].out = end_at(q[2 * i + 1], p, 0);
+    }
+    return n;
 }
 
 /* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
@@ -646,42 +656,8 @@ KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr,
     double b = (A * o[0] + G) * d[0] + (B * o[1] + H) * d[1] + (C * o[2] + I) * d[2];
     double c = (A * o[0] + 2 * G) * o[0] + (B * o[1] + 2 * H) * o[1] +
                (C * o[2] + 2 * I) * o[2] + p->Q[3][3];
-    /* the quadric's intervals as quadric_intervals finds them: q[2 i], q[2 i + 1] */
     double q[4];
-    int nq;
-    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
-        a = 0.0;
-    double t[2];
-    int n = solve_quadratic(a, b, c, t);
-    if (a == 0.0) {
-        if (n == 0) {
-            if (c > 0)
-                return 0;
-            q[0] = -CSG_INF;
-            q[1] = CSG_INF;
-        } else {
-            bool below = b > 0;
-            q[0] = below ? -CSG_INF : t[0];
-            q[1] = below ? t[0] : CSG_INF;
-        }
-        nq = 1;
-    } else if (a > 0) {
-        if (n == 0 || !(t[0] < t[1]))
-            return 0;
-        q[0] = t[0];
-        q[1] = t[1];
-        nq = 1;
-    } else if (n == 0 || !(t[0] < t[1])) {
-        q[0] = -CSG_INF;
-        q[1] = CSG_INF;
-        nq = 1;
-    } else {
-        q[0] = -CSG_INF;
-        q[1] = t[0];
-        q[2] = t[1];
-        q[3] = CSG_INF;
-        nq = 2;
-    }
+    int nq = quadric_ends(p, a, b, c, kr, q);
     /* clipped to [lo, hi]: an end from the window where it is the tighter one */
     int m = 0;
     for (int i = 0; i < nq; i++) {
