@@ -170,3 +170,26 @@ for n in logo grid spheres; do
     else same="no: $(cat "$work/d.txt")"; fi
     echo "| $n | $p1 | $q1 | $(ratio "$p1" "$q1") | $p2 | $q2 | $(ratio "$p2" "$q2") | $(ratio "$q1" "$q2") | $same |"
 done
+
+# ---- what two cores give here ---------------------------------------------------------------
+# The 1T/2T column can only reach what the machine gives two independent processes: two
+# one-thread renders of the logo started together, against one alone (best of N each; for the
+# pair, the slower of the two).  On a VM whose two cores share a physical core this is below 2.
+pair_time() {
+    local all=()
+    for _ in $(seq "$runs"); do
+        "$QCSG" render -q "$work/logo.scad" -o "$work/a.png" -W "$W" -H "$H" --threads 1 \
+            --stats 2>"$work/a.err" >/dev/null &
+        "$QCSG" render -q "$work/logo.scad" -o "$work/b.png" -W "$W" -H "$H" --threads 1 \
+            --stats 2>"$work/b.err" >/dev/null &
+        wait
+        all+=("$(printf '%s\n' "$(trace_time "$work/a.err")" "$(trace_time "$work/b.err")" | sort -g | tail -1)")
+    done
+    best "${all[@]}"
+}
+logo
+alone=$(time_qcsg logo 1)
+pair=$(pair_time)
+echo
+echo "Two cores here: one 1T logo render alone ${alone} s, two at once ${pair} s each (the slower);" \
+     "the machine's own 1-to-2 scaling is $(awk -v a="$alone" -v p="$pair" 'BEGIN { printf "%.2f", 2 * a / p }')."
