@@ -164,25 +164,6 @@ void box_clip(CsgBox *b, const CsgBox *c)
     }
 }
 
-void kray_init(KRay *k, const CsgRay *r)
-{
-    k->r = *r;
-    for (int i = 0; i < 3; i++)
-        k->inv[i] = 1.0 / r->d[i];
-    k->dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
-    k->dlen = sqrt(k->dd);
-    k->idd = 1.0 / k->dd;
-    k->idlen = 1.0 / k->dlen;
-    for (int i = 0; i < 3; i++) {
-        k->neg[i] = k->inv[i] < 0;
-        k->near[i] = (uint32_t)(k->neg[i] ? 3 + i : i);
-        k->far[i] = (uint32_t)(k->neg[i] ? i : 3 + i);
-    }
-    k->wlo = -CSG_INF;
-    k->whi = CSG_INF;
-    k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
-}
-
 /* The slab test for a ray parallel to some slab.  A ray lying in a slab's face plane gives
  * 0 * inf = NaN there; that side then does not constrain (written as comparisons: fmin and
  * fmax are library calls).  Other rays take the inline box_hit of kernel.h. */

@@ -27,7 +27,26 @@ typedef struct KRay {
                         dropped as soon as it is found; infinite for a full list */
 } KRay;
 
-void kray_init(KRay *k, const CsgRay *r);
+/* Fills k from r with an unbounded window.  Inline: every camera and shadow ray pays it, and
+ * its callers overwrite the window at once (dead stores the compiler can then drop). */
+static inline void kray_init(KRay *k, const CsgRay *r)
+{
+    k->r = *r;
+    for (int i = 0; i < 3; i++)
+        k->inv[i] = 1.0 / r->d[i];
+    k->dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
+    k->dlen = sqrt(k->dd);
+    k->idd = 1.0 / k->dd;
+    k->idlen = 1.0 / k->dlen;
+    for (int i = 0; i < 3; i++) {
+        k->neg[i] = k->inv[i] < 0;
+        k->near[i] = (uint32_t)(k->neg[i] ? 3 + i : i);
+        k->far[i] = (uint32_t)(k->neg[i] ? i : 3 + i);
+    }
+    k->wlo = -CSG_INF;
+    k->whi = CSG_INF;
+    k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
+}
 
 /* A primitive in world space: the solid { p : f(p) <= 0 and every h_k(p) <= 0 } where
  * f(p) = [p 1] Q [p 1]' (if has_quadric) and h_k(p) = plane[k] . [p 1].  Every primitive
