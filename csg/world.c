@@ -904,8 +904,24 @@ static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, Cs
             s->failed = true;
         return rc > 0;
     }
+    const WNode *n = w->root;
+    if (n->flat) {
+        /* a root of a few solids (mark_flat): eval's box test and eval_in's flat path, the
+         * list in a local buffer rather than the scratch (the same intervals and counts) */
+        st->box_tests++;
+        double t0, t1;
+        if (!box_hit(&n->box, &kr, &t0, &t1) || t1 < kr.wlo || t0 > kr.whi)
+            return false;
+        st->csg_evals++;
+        CsgInterval buf[FLAT_SPANS + 1];
+        CsgSpans sp = {flat_spans(n, &kr, st, buf), buf};
+        const CsgEnd *e = first_visible(sp, tmin, CSG_INF);
+        if (e)
+            *hit = *e;
+        return e != NULL;
+    }
     List l;
-    if (eval(w->root, &kr, s, st, &l)) {
+    if (eval(n, &kr, s, st, &l)) {
         s->failed = true;
         return false;
     }
@@ -943,6 +959,12 @@ static int occluded_kid(const WNode *kid, const KRay *r, double tmin, double tma
         st->box_tests++;
         if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
             return 0;
+        if (kid->flat) {  /* eval_in's flat path, the list in a local buffer */
+            st->csg_evals++;
+            CsgInterval buf[FLAT_SPANS + 1];
+            CsgSpans sp = {flat_spans(kid, r, st, buf), buf};
+            return first_visible(sp, tmin, tmax) != NULL;
+        }
         if (eval_in(kid, r, t0, t1, s, st, &k))
             return -1;
     }
