@@ -141,17 +141,7 @@ int render_camera_look(const double eye[3], const double target[3], const double
 
 void render_camera_ray(const RenderCamera *c, double x0, double y0, CsgRay *out)
 {
-    if (c->orthographic) {
-        for (int i = 0; i < 3; i++)
-            out->o[i] = c->location[i] + x0 * c->right[i] + y0 * c->up[i];
-        v3_norm(c->direction, out->d);
-        return;
-    }
-    memcpy(out->o, c->location, sizeof out->o);
-    double v[3];
-    for (int i = 0; i < 3; i++)
-        v[i] = c->direction[i] + x0 * c->right[i] + y0 * c->up[i];
-    v3_norm(v, out->d);
+    camera_ray(c, x0, y0, out);
 }
 
 /* The camera's unit screen axes: right, up, and back (towards the viewer). */

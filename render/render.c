@@ -107,7 +107,7 @@ static void sample_at(Worker *w, double x, double y, Sample *out)
 {
     const Setup *s = w->job->s;
     CsgRay r;
-    render_camera_ray(s->cam, x / s->width - 0.5, 0.5 - y / s->height, &r);
+    camera_ray(s->cam, x / s->width - 0.5, 0.5 - y / s->height, &r);
     trace_camera_ray(&w->t, &r, out);
 }
 
@@ -198,19 +198,42 @@ static void pixel_refine(Worker *w, int i, int j)
 
 /* ---- tiles and threads ----------------------------------------------------------------- */
 
+/* The commonest first pass, one centre sample per pixel into the colour plane alone: what
+ * pixel_first and sample_at do for it (the same x0, y0 and ray), with their per-pixel
+ * branches on the options taken once per tile and each column's x0 computed once. */
+static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
+{
+    const Setup *s = w->job->s;
+    float *rgb = w->job->img->rgb;
+    double xs[RENDER_TILE];
+    for (int i = x0; i < x1; i++)
+        xs[i - x0] = (i + 0.5) / s->width - 0.5;
+    for (int j = y0; j < y1; j++) {
+        double ys = 0.5 - (j + 0.5) / s->height;
+        for (int i = x0; i < x1; i++) {
+            CsgRay r;
+            camera_ray(s->cam, xs[i - x0], ys, &r);
+            trace_camera_rgb(&w->t, &r, rgb + 3 * ((size_t)j * (size_t)s->width + (size_t)i));
+        }
+    }
+}
+
 static void do_tile(Worker *w, int k)
 {
     Job *jb = w->job;
     int x0 = (k % jb->tiles_x) * RENDER_TILE, y0 = (k / jb->tiles_x) * RENDER_TILE;
     int x1 = x0 + RENDER_TILE < jb->s->width ? x0 + RENDER_TILE : jb->s->width;
     int y1 = y0 + RENDER_TILE < jb->s->height ? y0 + RENDER_TILE : jb->s->height;
-    for (int j = y0; j < y1; j++)
-        for (int i = x0; i < x1; i++) {
-            if (jb->pass == 0)
-                pixel_first(w, i, j);
-            else
-                pixel_refine(w, i, j);
-        }
+    if (jb->pass == 0 && jb->o->aa != RENDER_AA_GRID && !jb->s->want_aux)
+        tile_plain(w, x0, y0, x1, y1);
+    else
+        for (int j = y0; j < y1; j++)
+            for (int i = x0; i < x1; i++) {
+                if (jb->pass == 0)
+                    pixel_first(w, i, j);
+                else
+                    pixel_refine(w, i, j);
+            }
     const Tracer *t = &w->t;
     atomic_store_explicit(&w->rays, t->camera_rays + t->shadow_rays + t->reflected_rays,
                           memory_order_relaxed);

@@ -8,6 +8,7 @@
 #include "render_tol.h"
 
 #include <math.h>
+#include <string.h>
 
 /* ---- small vectors (world units; double, as POV-Ray's geometry) -------------------------- */
 
@@ -127,6 +128,21 @@ typedef struct Sample {
 /* ---- functions shared inside render/ ------------------------------------------------------- */
 
 /* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
+/* render_camera_ray, inline for the tile loop (camera.c's definition calls it). */
+static inline void camera_ray(const RenderCamera *c, double x0, double y0, CsgRay *out)
+{
+    if (c->orthographic) {
+        for (int i = 0; i < 3; i++)
+            out->o[i] = c->location[i] + x0 * c->right[i] + y0 * c->up[i];
+        v3_norm(c->direction, out->d);
+        return;
+    }
+    memcpy(out->o, c->location, sizeof out->o);
+    double v[3];
+    for (int i = 0; i < 3; i++)
+        v[i] = c->direction[i] + x0 * c->right[i] + y0 * c->up[i];
+    v3_norm(v, out->d);
+}
 void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
 
 /* scheme.c: the setup of scene s for rendering: lights (the scene's or the default set),
@@ -140,5 +156,7 @@ void finish_of(const Setup *s, const CsgMaterial *m, Finish *out);
 
 /* trace.c: traces the camera ray r; fills out (aux fields only if the setup wants them). */
 void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out);
+/* trace_camera_ray's colour alone, for a setup that wants no aux fields. */
+void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3]);
 
 #endif

@@ -248,3 +248,9 @@ void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out)
     for (int i = 0; i < 3; i++)
         out->rgb[i] = (double)c[i];
 }
+
+void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3])
+{
+    t->camera_rays++;
+    trace(t, r, 0, 1.0, out, NULL);
+}
