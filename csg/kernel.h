@@ -252,12 +252,14 @@ static inline bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t
     /* the slab test, choosing each axis's near and far face by the sign of d (no NaN can
      * arise: every inverse component is finite) */
     const double *o = r->r.o, *inv = r->inv;
-    double n0 = ((r->neg[0] ? b->hi : b->lo)[0] - o[0]) * inv[0];
-    double f0 = ((r->neg[0] ? b->lo : b->hi)[0] - o[0]) * inv[0];
-    double n1 = ((r->neg[1] ? b->hi : b->lo)[1] - o[1]) * inv[1];
-    double f1 = ((r->neg[1] ? b->lo : b->hi)[1] - o[1]) * inv[1];
-    double n2 = ((r->neg[2] ? b->hi : b->lo)[2] - o[2]) * inv[2];
-    double f2 = ((r->neg[2] ? b->lo : b->hi)[2] - o[2]) * inv[2];
+    /* both faces' parameters, then the choice: the same products as choosing the faces first,
+     * and no branch on each sign */
+    double a0 = (b->lo[0] - o[0]) * inv[0], c0 = (b->hi[0] - o[0]) * inv[0];
+    double a1 = (b->lo[1] - o[1]) * inv[1], c1 = (b->hi[1] - o[1]) * inv[1];
+    double a2 = (b->lo[2] - o[2]) * inv[2], c2 = (b->hi[2] - o[2]) * inv[2];
+    double n0 = r->neg[0] ? c0 : a0, f0 = r->neg[0] ? a0 : c0;
+    double n1 = r->neg[1] ? c1 : a1, f1 = r->neg[1] ? a1 : c1;
+    double n2 = r->neg[2] ? c2 : a2, f2 = r->neg[2] ? a2 : c2;
     double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
     lo = n2 > lo ? n2 : lo;
     hi = f2 < hi ? f2 : hi;
