@@ -935,13 +935,14 @@ static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, Cs
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)
 {
-    CsgStats dummy;
-    if (!st)
-        st = &dummy;
+    if (!st) {
+        CsgStats dummy;
+        return csg_world_first_hit(w, r, tmin, s, &dummy, hit);
+    }
+    if (!w->surfaces)  /* the common case, a tail call: no local escapes on this path */
+        return solids_first_hit(w, r, tmin, s, st, hit);
     bool got = solids_first_hit(w, r, tmin, s, st, hit);
-    if (w->surfaces)
-        got = mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
-    return got;
+    return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the
