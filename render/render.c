@@ -204,15 +204,21 @@ static void pixel_refine(Worker *w, int i, int j)
 static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
 {
     const Setup *s = w->job->s;
+    const RenderCamera *cam = s->cam;
     float *rgb = w->job->img->rgb;
-    double xs[RENDER_TILE];
-    for (int i = x0; i < x1; i++)
+    double xs[RENDER_TILE], col[RENDER_TILE][3];
+    for (int i = x0; i < x1; i++) {
         xs[i - x0] = (i + 0.5) / s->width - 0.5;
+        camera_col(cam, xs[i - x0], col[i - x0]);
+    }
     for (int j = y0; j < y1; j++) {
         double ys = 0.5 - (j + 0.5) / s->height;
         for (int i = x0; i < x1; i++) {
             CsgRay r;
-            camera_ray(s->cam, xs[i - x0], ys, &r);
+            if (cam->orthographic)
+                camera_ray(cam, xs[i - x0], ys, &r);
+            else
+                camera_ray_col(cam, col[i - x0], ys, &r);
             trace_camera_rgb(&w->t, &r, rgb + 3 * ((size_t)j * (size_t)s->width + (size_t)i));
         }
     }

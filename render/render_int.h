@@ -143,6 +143,23 @@ static inline void camera_ray(const RenderCamera *c, double x0, double y0, CsgRa
         v[i] = c->direction[i] + x0 * c->right[i] + y0 * c->up[i];
     v3_norm(v, out->d);
 }
+/* camera_ray for a perspective camera in two steps, for a tile: the part of the direction
+ * that depends on x0 alone (col), computed once per column, then a pixel's ray from it.  The
+ * same operations in the same order: (direction + x0 right) + y0 up. */
+static inline void camera_col(const RenderCamera *c, double x0, double col[3])
+{
+    for (int i = 0; i < 3; i++)
+        col[i] = c->direction[i] + x0 * c->right[i];
+}
+static inline void camera_ray_col(const RenderCamera *c, const double col[3], double y0,
+                                  CsgRay *out)
+{
+    memcpy(out->o, c->location, sizeof out->o);
+    double v[3];
+    for (int i = 0; i < 3; i++)
+        v[i] = col[i] + y0 * c->up[i];
+    v3_norm(v, out->d);
+}
 void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
 
 /* scheme.c: the setup of scene s for rendering: lights (the scene's or the default set),
