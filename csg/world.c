@@ -1161,12 +1161,12 @@ static int solids_occluded(const WNode *n, const KRay *r, double tmin, double tm
 bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,
                              CsgScratch *s, CsgStats *st, uint32_t *hint)
 {
-    CsgStats dummy;
-    uint32_t none = 0;
-    if (!st)
-        st = &dummy;
-    if (!hint)
-        hint = &none;
+    if (!st || !hint) {  /* locals only on this path: the common one keeps none */
+        CsgStats dummy;
+        uint32_t none = 0;
+        return csg_world_occluded_hint(w, ray, tmin, tmax, s, st ? st : &dummy,
+                                       hint ? hint : &none);
+    }
     st->rays++;
     if (w->surfaces && mesh_surfaces_occluded(w, ray, tmin, tmax, st))
         return true;
