@@ -38,10 +38,19 @@ static inline void kray_init(KRay *k, const CsgRay *r)
     k->dlen = sqrt(k->dd);
     k->idd = 1.0 / k->dd;
     k->idlen = 1.0 / k->dlen;
+    /* the near and far faces by octant, from a table: fewer instructions than choosing each */
+    static const uint32_t face[8][6] = {
+        {0, 1, 2, 3, 4, 5}, {3, 1, 2, 0, 4, 5}, {0, 4, 2, 3, 1, 5}, {3, 4, 2, 0, 1, 5},
+        {0, 1, 5, 3, 4, 2}, {3, 1, 5, 0, 4, 2}, {0, 4, 5, 3, 1, 2}, {3, 4, 5, 0, 1, 2},
+    };
+    bool n0 = k->inv[0] < 0, n1 = k->inv[1] < 0, n2 = k->inv[2] < 0;
+    const uint32_t *f = face[(unsigned)n0 | (unsigned)n1 << 1 | (unsigned)n2 << 2];
+    k->neg[0] = n0;
+    k->neg[1] = n1;
+    k->neg[2] = n2;
     for (int i = 0; i < 3; i++) {
-        k->neg[i] = k->inv[i] < 0;
-        k->near[i] = (uint32_t)(k->neg[i] ? 3 + i : i);
-        k->far[i] = (uint32_t)(k->neg[i] ? i : 3 + i);
+        k->near[i] = f[i];
+        k->far[i] = f[3 + i];
     }
     k->wlo = -CSG_INF;
     k->whi = CSG_INF;
