@@ -888,8 +888,9 @@ done:
     return best != NULL;
 }
 
-static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
-                             CsgStats *st, CsgEnd *hit)
+/* inlined into its one caller: a call and a second prologue fewer per camera ray */
+KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin,
+                                    CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
     st->rays++;
     s->top = 0;
@@ -939,9 +940,9 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
         CsgStats dummy;
         return csg_world_first_hit(w, r, tmin, s, &dummy, hit);
     }
-    if (!w->surfaces)  /* the common case, a tail call: no local escapes on this path */
-        return solids_first_hit(w, r, tmin, s, st, hit);
     bool got = solids_first_hit(w, r, tmin, s, st, hit);
+    if (!w->surfaces)
+        return got;
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
