@@ -27,7 +27,35 @@ typedef struct KRay {
                         dropped as soon as it is found; infinite for a full list */
 } KRay;
 
-void kray_init(KRay *k, const CsgRay *r);
+/* Fills k from r with an unbounded window.  Inline: every camera and shadow ray pays it, and
+ * its callers overwrite the window at once (dead stores the compiler can then drop). */
+static inline void kray_init(KRay *k, const CsgRay *r)
+{
+    k->r = *r;
+    for (int i = 0; i < 3; i++)
+        k->inv[i] = 1.0 / r->d[i];
+    k->dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
+    k->dlen = sqrt(k->dd);
+    k->idd = 1.0 / k->dd;
+    k->idlen = 1.0 / k->dlen;
+    /* the near and far faces by octant, from a table: fewer instructions than choosing each */
+    static const uint32_t face[8][6] = {
+        {0, 1, 2, 3, 4, 5}, {3, 1, 2, 0, 4, 5}, {0, 4, 2, 3, 1, 5}, {3, 4, 2, 0, 1, 5},
+        {0, 1, 5, 3, 4, 2}, {3, 1, 5, 0, 4, 2}, {0, 4, 5, 3, 1, 2}, {3, 4, 5, 0, 1, 2},
+    };
+    bool n0 = k->inv[0] < 0, n1 = k->inv[1] < 0, n2 = k->inv[2] < 0;
+    const uint32_t *f = face[(unsigned)n0 | (unsigned)n1 << 1 | (unsigned)n2 << 2];
+    k->neg[0] = n0;
+    k->neg[1] = n1;
+    k->neg[2] = n2;
+    for (int i = 0; i < 3; i++) {
+        k->near[i] = f[i];
+        k->far[i] = f[3 + i];
+    }
+    k->wlo = -CSG_INF;
+    k->whi = CSG_INF;
+    k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
+}
 
 /* A primitive in world space: the solid { p : f(p) <= 0 and every h_k(p) <= 0 } where
  * f(p) = [p 1] Q [p 1]' (if has_quadric) and h_k(p) = plane[k] . [p 1].  Every primitive
@@ -233,12 +261,14 @@ static inline bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t
     /* the slab test, choosing each axis's near and far face by the sign of d (no NaN can
      * arise: every inverse component is finite) */
     const double *o = r->r.o, *inv = r->inv;
-    double n0 = ((r->neg[0] ? b->hi : b->lo)[0] - o[0]) * inv[0];
-    double f0 = ((r->neg[0] ? b->lo : b->hi)[0] - o[0]) * inv[0];
-    double n1 = ((r->neg[1] ? b->hi : b->lo)[1] - o[1]) * inv[1];
-    double f1 = ((r->neg[1] ? b->lo : b->hi)[1] - o[1]) * inv[1];
-    double n2 = ((r->neg[2] ? b->hi : b->lo)[2] - o[2]) * inv[2];
-    double f2 = ((r->neg[2] ? b->lo : b->hi)[2] - o[2]) * inv[2];
+    /* both faces' parameters, then the choice: the same products as choosing the faces first,
+     * and no branch on each sign */
+    double a0 = (b->lo[0] - o[0]) * inv[0], c0 = (b->hi[0] - o[0]) * inv[0];
+    double a1 = (b->lo[1] - o[1]) * inv[1], c1 = (b->hi[1] - o[1]) * inv[1];
+    double a2 = (b->lo[2] - o[2]) * inv[2], c2 = (b->hi[2] - o[2]) * inv[2];
+    double n0 = r->neg[0] ? c0 : a0, f0 = r->neg[0] ? a0 : c0;
+    double n1 = r->neg[1] ? c1 : a1, f1 = r->neg[1] ? a1 : c1;
+    double n2 = r->neg[2] ? c2 : a2, f2 = r->neg[2] ? a2 : c2;
     double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
     lo = n2 > lo ? n2 : lo;
     hi = f2 < hi ? f2 : hi;

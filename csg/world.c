@@ -888,8 +888,9 @@ done:
     return best != NULL;
 }
 
-static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
-                             CsgStats *st, CsgEnd *hit)
+/* inlined into its one caller: a call and a second prologue fewer per camera ray */
+KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin,
+                                    CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
     st->rays++;
     s->top = 0;
@@ -904,8 +905,24 @@ static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, Cs
             s->failed = true;
         return rc > 0;
     }
+    const WNode *n = w->root;
+    if (n->flat) {
+        /* a root of a few solids (mark_flat): eval's box test and eval_in's flat path, the
+         * list in a local buffer rather than the scratch (the same intervals and counts) */
+        st->box_tests++;
+        double t0, t1;
+        if (!box_hit(&n->box, &kr, &t0, &t1) || t1 < kr.wlo || t0 > kr.whi)
+            return false;
+        st->csg_evals++;
+        CsgInterval buf[FLAT_SPANS + 1];
+        CsgSpans sp = {flat_spans(n, &kr, st, buf), buf};
+        const CsgEnd *e = first_visible(sp, tmin, CSG_INF);
+        if (e)
+            *hit = *e;
+        return e != NULL;
+    }
     List l;
-    if (eval(w->root, &kr, s, st, &l)) {
+    if (eval(n, &kr, s, st, &l)) {
         s->failed = true;
         return false;
     }
@@ -919,13 +936,14 @@ static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, Cs
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)
 {
-    CsgStats dummy;
-    if (!st)
-        st = &dummy;
+    if (!st) {
+        CsgStats dummy;
+        return csg_world_first_hit(w, r, tmin, s, &dummy, hit);
+    }
     bool got = solids_first_hit(w, r, tmin, s, st, hit);
-    if (w->surfaces)
-        got = mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
-    return got;
+    if (!w->surfaces)
+        return got;
+    return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the
@@ -943,6 +961,12 @@ static int occluded_kid(const WNode *kid, const KRay *r, double tmin, double tma
         st->box_tests++;
         if (!box_window(&kid->box, r, tmin, tmax, &t0, &t1))
             return 0;
+        if (kid->flat) {  /* eval_in's flat path, the list in a local buffer */
+            st->csg_evals++;
+            CsgInterval buf[FLAT_SPANS + 1];
+            CsgSpans sp = {flat_spans(kid, r, st, buf), buf};
+            return first_visible(sp, tmin, tmax) != NULL;
+        }
         if (eval_in(kid, r, t0, t1, s, st, &k))
             return -1;
     }
@@ -1138,12 +1162,12 @@ static int solids_occluded(const WNode *n, const KRay *r, double tmin, double tm
 bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *ray, double tmin, double tmax,
                              CsgScratch *s, CsgStats *st, uint32_t *hint)
 {
-    CsgStats dummy;
-    uint32_t none = 0;
-    if (!st)
-        st = &dummy;
-    if (!hint)
-        hint = &none;
+    if (!st || !hint) {  /* locals only on this path: the common one keeps none */
+        CsgStats dummy;
+        uint32_t none = 0;
+        return csg_world_occluded_hint(w, ray, tmin, tmax, s, st ? st : &dummy,
+                                       hint ? hint : &none);
+    }
     st->rays++;
     if (w->surfaces && mesh_surfaces_occluded(w, ray, tmin, tmax, st))
         return true;
