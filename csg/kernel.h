@@ -9,6 +9,15 @@
 #ifdef __SSE2__
 #include <emmintrin.h>  /* x86-64 baseline: bvh4_hit's two-lane doubles */
 #endif
+/* KERNEL_AVX: bvh4_hit_avx and the walks compiled for AVX as well, chosen at run time
+ * (kernel_avx); the build itself stays x86-64 baseline. */
+#if defined(__x86_64__) && defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) \
+    && !defined(QCSG_NO_AVX)
+#define KERNEL_AVX 1
+#include <immintrin.h>
+#else
+#define KERNEL_AVX 0
+#endif
 
 enum { PRIM_MAX_PLANES = 6 };
 
@@ -335,6 +344,26 @@ KERNEL_INLINE unsigned bvh4_hit2(const Bvh4Node *n, const Bvh4Ray *w, __m128d wl
 }
 #endif
 
+/* bvh4_hit for a ray with a zero direction component: box_hit_axial per child. */
+KERNEL_INLINE unsigned bvh4_hit_axial(const Bvh4Node *n, const Bvh4Ray *w, double tmin,
+                                      double tmax, double t0[4])
+{
+    unsigned m = 0;
+    /* box_hit_axial orders each slab's two faces, so an unused slot's empty box would
+     * become the whole space: those are skipped (their t0 set all the same) */
+    for (uint32_t k = 0; k < 4; k++) {
+        t0[k] = CSG_INF;
+        if (k >= n->n)
+            continue;
+        CsgBox b = {{n->bb[0][k], n->bb[1][k], n->bb[2][k]},
+                    {n->bb[3][k], n->bb[4][k], n->bb[5][k]}};
+        double c;
+        m |= (unsigned)(box_hit_axial(&b, w->r, &t0[k], &c) && c >= tmin && t0[k] <= tmax)
+             << k;
+    }
+    return m;
+}
+
 /* The boxes of wide node n that the ray crosses within [tmin, tmax] (tmin <= tmax), as bits
  * 0..3, with each crossed box's entry (not clamped to tmin) in t0[k].  The same arithmetic
  * as bvh_node_hit (differences, products, max and min in double), so a box is crossed here
@@ -344,21 +373,8 @@ KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin
                                 double t0[4])
 {
     unsigned m = 0;
-    if (w->r->axial) {
-        /* box_hit_axial orders each slab's two faces, so an unused slot's empty box would
-         * become the whole space: those are skipped (their t0 set all the same) */
-        for (uint32_t k = 0; k < 4; k++) {
-            t0[k] = CSG_INF;
-            if (k >= n->n)
-                continue;
-            CsgBox b = {{n->bb[0][k], n->bb[1][k], n->bb[2][k]},
-                        {n->bb[3][k], n->bb[4][k], n->bb[5][k]}};
-            double c;
-            m |= (unsigned)(box_hit_axial(&b, w->r, &t0[k], &c) && c >= tmin && t0[k] <= tmax)
-                 << k;
-        }
-        return m;
-    }
+    if (w->r->axial)
+        return bvh4_hit_axial(n, w, tmin, tmax, t0);
 #ifdef __SSE2__
     const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
     m = bvh4_hit2(n, w, wlo, whi, 0, t0) | bvh4_hit2(n, w, wlo, whi, 2, t0) << 2;
@@ -379,5 +395,99 @@ KERNEL_INLINE unsigned bvh4_hit(const Bvh4Node *n, const Bvh4Ray *w, double tmin
 #endif
     return m;
 }
+
+#if KERNEL_AVX
+/* Does this CPU run AVX?  A load and a test (libgcc's cpu model, set before main). */
+static inline bool kernel_avx(void) { return __builtin_cpu_supports("avx"); }
+
+/* AVX_INLINE: compiled for AVX and so inlined only into functions compiled for AVX.  Not
+ * always_inline (GCC and clang refuse that into the generic walk bodies below, which are
+ * instantiated for AVX by their callers); static and small, so inlined all the same. */
+#define AVX_INLINE static inline __attribute__((target("avx")))
+
+/* (face - o) * inv for the four children's faces at f. */
+AVX_INLINE __m256d slab4(const double *f, __m256d o, __m256d inv)
+{
+    return _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(f), o), inv);
+}
+
+/* A Bvh4Ray's origin and inverse direction in four lanes, for the AVX box tests. */
+typedef struct Bvh4Ray4 { __m256d o[3], inv[3]; } Bvh4Ray4;
+
+AVX_INLINE void bvh4_ray4(const KRay *r, Bvh4Ray4 *v)
+{
+    for (int i = 0; i < 3; i++) {
+        v->o[i] = _mm256_set1_pd(r->r.o[i]);
+        v->inv[i] = _mm256_set1_pd(r->inv[i]);
+    }
+}
+
+/* bvh4_hit with the four children in one AVX instruction each: per lane the same IEEE
+ * operations in the same order as the SSE2 form (maxpd, minpd and cmplepd keep their
+ * meaning at 256 bits), so the same boxes are crossed with the same entries. */
+AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray *w, const Bvh4Ray4 *v,
+                                 double tmin, double tmax, double t0[4])
+{
+    if (w->r->axial)
+        return bvh4_hit_axial(n, w, tmin, tmax, t0);
+    __m256d nx = slab4(n->bb[w->near[0]], v->o[0], v->inv[0]);
+    __m256d fx = slab4(n->bb[w->far[0]], v->o[0], v->inv[0]);
+    __m256d ny = slab4(n->bb[w->near[1]], v->o[1], v->inv[1]);
+    __m256d fy = slab4(n->bb[w->far[1]], v->o[1], v->inv[1]);
+    __m256d nz = slab4(n->bb[w->near[2]], v->o[2], v->inv[2]);
+    __m256d fz = slab4(n->bb[w->far[2]], v->o[2], v->inv[2]);
+    __m256d lo = _mm256_max_pd(_mm256_max_pd(nx, ny), nz);
+    __m256d hi = _mm256_min_pd(_mm256_min_pd(fx, fy), fz);
+    _mm256_storeu_pd(t0, lo);
+    __m256d ok = _mm256_cmp_pd(_mm256_max_pd(lo, _mm256_set1_pd(tmin)),
+                               _mm256_min_pd(hi, _mm256_set1_pd(tmax)), _CMP_LE_OS);
+    return (unsigned)_mm256_movemask_pd(ok);
+}
+#endif
+
+/* The boxes of wide node b that a shadow ray crosses within [tmin, tmax] (wlo, whi), as
+ * bits 0..3: bvh4_hit without the entries, for rays of octant oct (Bvh4Ray.oct), a constant
+ * where this is inlined, so the faces are fixed offsets and the walk keeps its registers.
+ * The same arithmetic as bvh4_hit, so the same boxes are crossed. */
+#ifdef __SSE2__
+KERNEL_INLINE unsigned shadow_hit4(const Bvh4Node *b, const Bvh4Ray *w, __m128d wlo,
+                                   __m128d whi, unsigned oct)
+{
+    unsigned m = 0;
+    for (int h = 0; h < 4; h += 2) {
+        __m128d nx = slab2(&b->bb[oct & 1 ? 3 : 0][h], w->o[0], w->inv[0]);
+        __m128d fx = slab2(&b->bb[oct & 1 ? 0 : 3][h], w->o[0], w->inv[0]);
+        __m128d ny = slab2(&b->bb[oct & 2 ? 4 : 1][h], w->o[1], w->inv[1]);
+        __m128d fy = slab2(&b->bb[oct & 2 ? 1 : 4][h], w->o[1], w->inv[1]);
+        __m128d nz = slab2(&b->bb[oct & 4 ? 5 : 2][h], w->o[2], w->inv[2]);
+        __m128d fz = slab2(&b->bb[oct & 4 ? 2 : 5][h], w->o[2], w->inv[2]);
+        __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
+        __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
+        __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
+        m |= (unsigned)_mm_movemask_pd(ok) << h;
+    }
+    return m;
+}
+#endif
+
+#if KERNEL_AVX
+/* shadow_hit4 with the four children in one AVX instruction each (bvh4_hit_avx's
+ * arithmetic, so again the same boxes). */
+AVX_INLINE unsigned shadow_hit4_avx(const Bvh4Node *b, const Bvh4Ray4 *v, double tmin,
+                                    double tmax, unsigned oct)
+{
+    __m256d nx = slab4(b->bb[oct & 1 ? 3 : 0], v->o[0], v->inv[0]);
+    __m256d fx = slab4(b->bb[oct & 1 ? 0 : 3], v->o[0], v->inv[0]);
+    __m256d ny = slab4(b->bb[oct & 2 ? 4 : 1], v->o[1], v->inv[1]);
+    __m256d fy = slab4(b->bb[oct & 2 ? 1 : 4], v->o[1], v->inv[1]);
+    __m256d nz = slab4(b->bb[oct & 4 ? 5 : 2], v->o[2], v->inv[2]);
+    __m256d fz = slab4(b->bb[oct & 4 ? 2 : 5], v->o[2], v->inv[2]);
+    __m256d lo = _mm256_max_pd(_mm256_max_pd(nx, ny), nz);
+    __m256d hi = _mm256_min_pd(_mm256_min_pd(fx, fy), fz);
+    __m256d ok = _mm256_cmp_pd(_mm256_max_pd(lo, _mm256_set1_pd(tmin)),
+                               _mm256_min_pd(hi, _mm256_set1_pd(tmax)), _CMP_LE_OS);
+    return (unsigned)_mm256_movemask_pd(ok);
+}
+#endif
 
 #endif

@@ -765,6 +765,15 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
+/* The wide box test of a walk instantiated with and without AVX (avx a constant there, v
+ * the ray in four lanes); without KERNEL_AVX always bvh4_hit. */
+#if KERNEL_AVX
+#define BVH4_HIT(avx, b, w, v, tmin, tmax, t0) \
+    ((avx) ? bvh4_hit_avx(b, w, v, tmin, tmax, t0) : bvh4_hit(b, w, tmin, tmax, t0))
+#else
+#define BVH4_HIT(avx, b, w, v, tmin, tmax, t0) bvh4_hit(b, w, tmin, tmax, t0)
+#endif
+
 /* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
  * its box. */
 typedef struct Pending { uint64_t ref; double t0; } Pending;
@@ -780,7 +789,7 @@ static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigne
 
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
  * cut to the best visible end so far; -1 when out of memory. */
-static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const KRay *r,
+KERNEL_INLINE int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const KRay *r,
                           double tmin, CsgScratch *s, CsgStats *st, List *acc, double *cut)
 {
     const Bvh *bvh = n->bvh;
@@ -830,9 +839,10 @@ static int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const 
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
  * wholly behind tmin cannot either, so both are skipped.  A wide node's crossed children
  * are pushed farthest first, so the nearest is taken next; a child popped after the cut
- * has moved in front of its entry is dropped. */
-static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
-                          CsgStats *st, CsgEnd *hit)
+ * has moved in front of its entry is dropped.  avx: the box test in AVX, where the caller
+ * is compiled for it (first_hit_bvh). */
+KERNEL_INLINE int first_hit_walk(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
+                                 CsgStats *st, CsgEnd *hit, bool avx)
 {
     const Bvh *bvh = n->bvh;
     List acc = {0, 0}, k;
@@ -846,6 +856,13 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
     Pending stack[BVH_STACK];
     int top = 0;
     Bvh4Ray w = bvh4_ray(r);
+#if KERNEL_AVX
+    Bvh4Ray4 v;
+    if (avx)
+        bvh4_ray4(r, &v);
+#else
+    (void)avx;
+#endif
     uint64_t ref = 0;  /* the root */
     if (!bvh->nwide)
         goto done;
@@ -857,7 +874,7 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
             const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
             double t0[4];
             st->box_tests += b->n;
-            unsigned m = bvh4_hit(b, &w, tmin, cut, t0), ord = b->ord[w.oct];
+            unsigned m = BVH4_HIT(avx, b, &w, &v, tmin, cut, t0), ord = b->ord[w.oct];
             /* the crossed children pushed far first, in the binary tree's near-first order
              * for the ray's octant (written out: GCC keeps the loop) */
             top = push_child(stack, top, b, m, t0, ord >> 6);
@@ -886,6 +903,32 @@ done:
     if (best)
         *hit = *best;
     return best != NULL;
+}
+
+static int first_hit_sse(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
+{
+    return first_hit_walk(n, r, tmin, s, st, hit, false);
+}
+
+#if KERNEL_AVX
+__attribute__((target("avx")))
+static int first_hit_avx(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
+{
+    return first_hit_walk(n, r, tmin, s, st, hit, true);
+}
+#endif
+
+/* first_hit_walk, with the AVX box test where the CPU has it (the same answer). */
+static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
+{
+#if KERNEL_AVX
+    if (kernel_avx())
+        return first_hit_avx(n, r, tmin, s, st, hit);
+#endif
+    return first_hit_sse(n, r, tmin, s, st, hit);
 }
 
 static bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
@@ -989,43 +1032,25 @@ static int occluded_leaf(const WNode *n, uint32_t first, uint32_t count, const K
     return 0;
 }
 
-/* The boxes of wide node b that a shadow ray crosses within [tmin, tmax] (wlo, whi), as
- * bits 0..3: bvh4_hit without the entries, for rays of octant oct (Bvh4Ray.oct), a constant
- * where this is inlined, so the faces are fixed offsets and the walk keeps its registers.
- * The same arithmetic as bvh4_hit, so the same boxes are crossed. */
-#ifdef __SSE2__
-KERNEL_INLINE unsigned shadow_hit4(const Bvh4Node *b, const Bvh4Ray *w, __m128d wlo,
-                                   __m128d whi, unsigned oct)
-{
-    unsigned m = 0;
-    for (int h = 0; h < 4; h += 2) {
-        __m128d nx = slab2(&b->bb[oct & 1 ? 3 : 0][h], w->o[0], w->inv[0]);
-        __m128d fx = slab2(&b->bb[oct & 1 ? 0 : 3][h], w->o[0], w->inv[0]);
-        __m128d ny = slab2(&b->bb[oct & 2 ? 4 : 1][h], w->o[1], w->inv[1]);
-        __m128d fy = slab2(&b->bb[oct & 2 ? 1 : 4][h], w->o[1], w->inv[1]);
-        __m128d nz = slab2(&b->bb[oct & 4 ? 5 : 2][h], w->o[2], w->inv[2]);
-        __m128d fz = slab2(&b->bb[oct & 4 ? 2 : 5][h], w->o[2], w->inv[2]);
-        __m128d lo = _mm_max_pd(_mm_max_pd(nx, ny), nz);
-        __m128d hi = _mm_min_pd(_mm_min_pd(fx, fy), fz);
-        __m128d ok = _mm_cmple_pd(_mm_max_pd(lo, wlo), _mm_min_pd(hi, whi));
-        m |= (unsigned)_mm_movemask_pd(ok) << h;
-    }
-    return m;
-}
-#endif
-
 /* The tree of BVH union n for a shadow ray: 1 with the blocking kid's index + 1 in *hit, 0,
  * or -1 when out of memory.  oct is 8 for the general box test (bvh4_hit), else the ray's
  * octant, a constant where this is inlined (shadow_hit4). */
 KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, double tmax,
                                 uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit,
-                                unsigned oct)
+                                unsigned oct, bool avx)
 {
     const Bvh *bvh = n->bvh;
     uint32_t stack[BVH_STACK];
     int top = 0;
     stack[top++] = 0;
     Bvh4Ray w = bvh4_ray(r);
+#if KERNEL_AVX
+    Bvh4Ray4 v;
+    if (avx)
+        bvh4_ray4(r, &v);
+#else
+    (void)avx;
+#endif
 #ifdef __SSE2__
     const __m128d wlo = _mm_set1_pd(tmin), whi = _mm_set1_pd(tmax);
 #endif
@@ -1034,13 +1059,18 @@ KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, doub
         st->box_tests += b->n;
         unsigned m;
 #ifdef __SSE2__
+#if KERNEL_AVX
+        if (oct < 8 && avx) {
+            m = shadow_hit4_avx(b, &v, tmin, tmax, oct);
+        } else
+#endif
         if (oct < 8) {
             m = shadow_hit4(b, &w, wlo, whi, oct);
         } else
 #endif
         {
             double t0[4];
-            m = bvh4_hit(b, &w, tmin, tmax, t0);
+            m = BVH4_HIT(avx, b, &w, &v, tmin, tmax, t0);
         }
         for (; m; m &= m - 1) {
             int k = __builtin_ctz(m);
@@ -1060,9 +1090,10 @@ KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, doub
 /* A shadow ray through a BVH union: the unbounded kids, then the tree, stopping at the first
  * kid that blocks (1, its index + 1 in *hit; -1 when out of memory).  Kid skip - 1 is passed
  * over (0: none), as it has been tested.  The tree walk is compiled once per ray octant
- * (with SSE2, for rays without a zero direction component). */
-static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax, uint32_t skip,
-                        CsgScratch *s, CsgStats *st, uint32_t *hit)
+ * (with SSE2, for rays without a zero direction component); avx as in first_hit_walk. */
+KERNEL_INLINE int occluded_walk(const WNode *n, const KRay *r, double tmin, double tmax,
+                                uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit,
+                                bool avx)
 {
     const Bvh *bvh = n->bvh;
     for (uint32_t i = 0; i < bvh->nloose; i++) {
@@ -1078,18 +1109,44 @@ static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax,
 #ifdef __SSE2__
     if (!r->axial) {
         switch ((unsigned)r->neg[0] | (unsigned)r->neg[1] << 1 | (unsigned)r->neg[2] << 2) {
-        case 0: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 0);
-        case 1: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 1);
-        case 2: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 2);
-        case 3: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 3);
-        case 4: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 4);
-        case 5: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 5);
-        case 6: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 6);
-        default: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 7);
+        case 0: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 0, avx);
+        case 1: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 1, avx);
+        case 2: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 2, avx);
+        case 3: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 3, avx);
+        case 4: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 4, avx);
+        case 5: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 5, avx);
+        case 6: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 6, avx);
+        default: return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 7, avx);
         }
     }
 #endif
-    return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 8);
+    return occluded_tree(n, r, tmin, tmax, skip, s, st, hit, 8, avx);
+}
+
+static int occluded_sse(const WNode *n, const KRay *r, double tmin, double tmax,
+                        uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit)
+{
+    return occluded_walk(n, r, tmin, tmax, skip, s, st, hit, false);
+}
+
+#if KERNEL_AVX
+__attribute__((target("avx")))
+static int occluded_avx(const WNode *n, const KRay *r, double tmin, double tmax,
+                        uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit)
+{
+    return occluded_walk(n, r, tmin, tmax, skip, s, st, hit, true);
+}
+#endif
+
+/* occluded_walk, with the AVX box tests where the CPU has them (the same answer). */
+static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax, uint32_t skip,
+                        CsgScratch *s, CsgStats *st, uint32_t *hit)
+{
+#if KERNEL_AVX
+    if (kernel_avx())
+        return occluded_avx(n, r, tmin, tmax, skip, s, st, hit);
+#endif
+    return occluded_sse(n, r, tmin, tmax, skip, s, st, hit);
 }
 
 /* The hinted kid first.  Its test is the one the walk would make, behind its own box for a
