@@ -422,14 +422,14 @@ AVX_INLINE void bvh4_ray4(const KRay *r, Bvh4Ray4 *v)
     }
 }
 
-/* bvh4_hit with the four children in one AVX instruction each: per lane the same IEEE
- * operations in the same order as the SSE2 form (maxpd, minpd and cmplepd keep their
- * meaning at 256 bits), so the same boxes are crossed with the same entries. */
+/* bvh4_hit for a ray without a zero direction component (not w->r->axial), with the four
+ * children in one AVX instruction each: per lane the same IEEE operations in the same
+ * order as the SSE2 form (maxpd, minpd and cmplepd keep their meaning at 256 bits), so the
+ * same boxes are crossed with the same entries.  Axial rays stay with bvh4_hit (clang
+ * inlines this only without that path). */
 AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray *w, const Bvh4Ray4 *v,
                                  double tmin, double tmax, double t0[4])
 {
-    if (w->r->axial)
-        return bvh4_hit_axial(n, w, tmin, tmax, t0);
     __m256d nx = slab4(n->bb[w->near[0]], v->o[0], v->inv[0]);
     __m256d fx = slab4(n->bb[w->far[0]], v->o[0], v->inv[0]);
     __m256d ny = slab4(n->bb[w->near[1]], v->o[1], v->inv[1]);

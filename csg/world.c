@@ -768,8 +768,9 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
 /* The wide box test of a walk instantiated with and without AVX (avx a constant there, v
  * the ray in four lanes); without KERNEL_AVX always bvh4_hit. */
 #if KERNEL_AVX
-#define BVH4_HIT(avx, b, w, v, tmin, tmax, t0) \
-    ((avx) ? bvh4_hit_avx(b, w, v, tmin, tmax, t0) : bvh4_hit(b, w, tmin, tmax, t0))
+#define BVH4_HIT(avx, b, w, v, tmin, tmax, t0)                                             \
+    ((avx) && !(w)->r->axial ? bvh4_hit_avx(b, w, v, tmin, tmax, t0)                        \
+                             : bvh4_hit(b, w, tmin, tmax, t0))
 #else
 #define BVH4_HIT(avx, b, w, v, tmin, tmax, t0) bvh4_hit(b, w, tmin, tmax, t0)
 #endif

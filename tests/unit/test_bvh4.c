@@ -130,17 +130,14 @@ static void check_one(const Bvh4Node *n, const CsgRay *r, double tmin, double tm
     }
 #endif
 #if KERNEL_AVX
-    if (kernel_avx()) {
+    if (kernel_avx() && !kr.axial) {
         double a0[4];
         unsigned a = hit_avx(n, &w, &kr, tmin, tmax, a0);
         cr_assert_eq(a, want, "bvh4_hit_avx %x, binary test %x", a, want);
         for (int k = 0; k < 4; k++)
-            if (want >> k & 1)
-                cr_assert(same(a0[k], t0[k]), "avx entry %d: %a, bvh4_hit %a", k, a0[k], t0[k]);
-        if (!kr.axial) {
-            unsigned s = shadow_avx(n, &kr, tmin, tmax, w.oct);
-            cr_assert_eq(s, want, "shadow_hit4_avx %x, binary test %x", s, want);
-        }
+            cr_assert(same(a0[k], t0[k]), "avx entry %d: %a, bvh4_hit %a", k, a0[k], t0[k]);
+        unsigned s = shadow_avx(n, &kr, tmin, tmax, w.oct);
+        cr_assert_eq(s, want, "shadow_hit4_avx %x, binary test %x", s, want);
     }
 #endif
 }
