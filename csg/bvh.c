@@ -410,9 +410,11 @@ static int bvh_widen(CsgArena *a, Bvh *bvh)
     if (!bvh->nnodes)
         return 0;
     /* every wide node but a leaf root stands for a distinct inner binary node */
-    Bvh4Node *out = csg_arena_alloc(a, (bvh->nnodes / 2 + 1) * sizeof *out);
-    if (!out)
+    size_t align = _Alignof(Bvh4Node);
+    char *raw = csg_arena_alloc(a, (bvh->nnodes / 2 + 1) * sizeof(Bvh4Node) + align - 1);
+    if (!raw)
         return -1;
+    Bvh4Node *out = (Bvh4Node *)(raw + (align - (uintptr_t)raw % align) % align);
     Widen wd = {bvh->nodes, out, 1};
     widen(&wd, 0, 0);
     bvh->wide = out;

@@ -96,7 +96,8 @@ typedef struct BvhSphere { double c[3], r2; } BvhSphere;
  * when that count is 0.  Slots n..3 are unused; their boxes are empty (lo +inf, hi -inf),
  * which the SSE2 and plain slab tests miss, and the axial test skips them. */
 typedef struct Bvh4Node {
-    double bb[6][4];
+    _Alignas(64) double bb[6][4]; /* on a cache line boundary, so no row of four straddles
+                                     two lines (the AVX test loads each in one) */
     uint64_t ref[4];
     uint8_t ord[8];    /* per ray octant (Bvh4Ray.oct): the child slots near first, 2 bits
                           each from the lowest (the binary tree's near-first order) */
