@@ -423,23 +423,25 @@ AVX_INLINE void bvh4_ray4(const KRay *r, Bvh4Ray4 *v)
     }
 }
 
-/* bvh4_hit for a ray without a zero direction component (not w->r->axial), with the four
- * children in one AVX instruction each: per lane the same IEEE operations in the same
- * order as the SSE2 form (maxpd, minpd and cmplepd keep their meaning at 256 bits), so the
- * same boxes are crossed with the same entries.  Axial rays stay with bvh4_hit (clang
- * inlines this only without that path). */
-AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray *w, const Bvh4Ray4 *v,
-                                 double tmin, double tmax, double t0[4])
+/* bvh4_hit for a ray of octant oct (Bvh4Ray.oct) without a zero direction component, with
+ * the four children in one AVX instruction each, and the entries stored only if t0 is not
+ * NULL (shadow rays need none).  Per lane the same IEEE operations in the same order as the
+ * SSE2 form (maxpd, minpd and cmplepd keep their meaning at 256 bits), so the same boxes
+ * are crossed with the same entries.  Inlined where oct is a constant, the faces are fixed
+ * offsets.  Axial rays stay with bvh4_hit. */
+AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray4 *v, double tmin,
+                                 double tmax, unsigned oct, double *t0)
 {
-    __m256d nx = slab4(n->bb[w->near[0]], v->o[0], v->inv[0]);
-    __m256d fx = slab4(n->bb[w->far[0]], v->o[0], v->inv[0]);
-    __m256d ny = slab4(n->bb[w->near[1]], v->o[1], v->inv[1]);
-    __m256d fy = slab4(n->bb[w->far[1]], v->o[1], v->inv[1]);
-    __m256d nz = slab4(n->bb[w->near[2]], v->o[2], v->inv[2]);
-    __m256d fz = slab4(n->bb[w->far[2]], v->o[2], v->inv[2]);
+    __m256d nx = slab4(n->bb[oct & 1 ? 3 : 0], v->o[0], v->inv[0]);
+    __m256d fx = slab4(n->bb[oct & 1 ? 0 : 3], v->o[0], v->inv[0]);
+    __m256d ny = slab4(n->bb[oct & 2 ? 4 : 1], v->o[1], v->inv[1]);
+    __m256d fy = slab4(n->bb[oct & 2 ? 1 : 4], v->o[1], v->inv[1]);
+    __m256d nz = slab4(n->bb[oct & 4 ? 5 : 2], v->o[2], v->inv[2]);
+    __m256d fz = slab4(n->bb[oct & 4 ? 2 : 5], v->o[2], v->inv[2]);
     __m256d lo = _mm256_max_pd(_mm256_max_pd(nx, ny), nz);
     __m256d hi = _mm256_min_pd(_mm256_min_pd(fx, fy), fz);
-    _mm256_storeu_pd(t0, lo);
+    if (t0)
+        _mm256_storeu_pd(t0, lo);
     __m256d ok = _mm256_cmp_pd(_mm256_max_pd(lo, _mm256_set1_pd(tmin)),
                                _mm256_min_pd(hi, _mm256_set1_pd(tmax)), _CMP_LE_OS);
     return (unsigned)_mm256_movemask_pd(ok);
@@ -471,24 +473,5 @@ KERNEL_INLINE unsigned shadow_hit4(const Bvh4Node *b, const Bvh4Ray *w, __m128d 
 }
 #endif
 
-#if KERNEL_AVX
-/* shadow_hit4 with the four children in one AVX instruction each (bvh4_hit_avx's
- * arithmetic, so again the same boxes). */
-AVX_INLINE unsigned shadow_hit4_avx(const Bvh4Node *b, const Bvh4Ray4 *v, double tmin,
-                                    double tmax, unsigned oct)
-{
-    __m256d nx = slab4(b->bb[oct & 1 ? 3 : 0], v->o[0], v->inv[0]);
-    __m256d fx = slab4(b->bb[oct & 1 ? 0 : 3], v->o[0], v->inv[0]);
-    __m256d ny = slab4(b->bb[oct & 2 ? 4 : 1], v->o[1], v->inv[1]);
-    __m256d fy = slab4(b->bb[oct & 2 ? 1 : 4], v->o[1], v->inv[1]);
-    __m256d nz = slab4(b->bb[oct & 4 ? 5 : 2], v->o[2], v->inv[2]);
-    __m256d fz = slab4(b->bb[oct & 4 ? 2 : 5], v->o[2], v->inv[2]);
-    __m256d lo = _mm256_max_pd(_mm256_max_pd(nx, ny), nz);
-    __m256d hi = _mm256_min_pd(_mm256_min_pd(fx, fy), fz);
-    __m256d ok = _mm256_cmp_pd(_mm256_max_pd(lo, _mm256_set1_pd(tmin)),
-                               _mm256_min_pd(hi, _mm256_set1_pd(tmax)), _CMP_LE_OS);
-    return (unsigned)_mm256_movemask_pd(ok);
-}
-#endif
 
 #endif

@@ -765,16 +765,6 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
-/* The wide box test of a walk instantiated with and without AVX (avx a constant there, v
- * the ray in four lanes); without KERNEL_AVX always bvh4_hit. */
-#if KERNEL_AVX
-#define BVH4_HIT(avx, b, w, v, tmin, tmax, t0)                                             \
-    ((avx) && !(w)->r->axial ? bvh4_hit_avx(b, w, v, tmin, tmax, t0)                        \
-                             : bvh4_hit(b, w, tmin, tmax, t0))
-#else
-#define BVH4_HIT(avx, b, w, v, tmin, tmax, t0) bvh4_hit(b, w, tmin, tmax, t0)
-#endif
-
 /* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
  * its box. */
 typedef struct Pending { uint64_t ref; double t0; } Pending;
@@ -840,10 +830,11 @@ KERNEL_INLINE int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count,
  * enters after the best end so far cannot change that end (it cannot cover it), and a kid
  * wholly behind tmin cannot either, so both are skipped.  A wide node's crossed children
  * are pushed farthest first, so the nearest is taken next; a child popped after the cut
- * has moved in front of its entry is dropped.  avx: the box test in AVX, where the caller
- * is compiled for it (first_hit_bvh). */
+ * has moved in front of its entry is dropped.  oct is 8 for the SSE2 or plain box test
+ * (bvh4_hit), else the octant of a non-axial ray for the AVX test, a constant where this
+ * is inlined into a function compiled for AVX (first_hit_avx). */
 KERNEL_INLINE int first_hit_walk(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
-                                 CsgStats *st, CsgEnd *hit, bool avx)
+                                 CsgStats *st, CsgEnd *hit, unsigned oct)
 {
     const Bvh *bvh = n->bvh;
     List acc = {0, 0}, k;
@@ -859,11 +850,11 @@ KERNEL_INLINE int first_hit_walk(const WNode *n, const KRay *r, double tmin, Csg
     Bvh4Ray w = bvh4_ray(r);
 #if KERNEL_AVX
     Bvh4Ray4 v;
-    if (avx)
+    if (oct < 8)
         bvh4_ray4(r, &v);
-#else
-    (void)avx;
 #endif
+    if (oct < 8)
+        w.oct = oct;
     uint64_t ref = 0;  /* the root */
     if (!bvh->nwide)
         goto done;
@@ -875,7 +866,13 @@ KERNEL_INLINE int first_hit_walk(const WNode *n, const KRay *r, double tmin, Csg
             const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
             double t0[4];
             st->box_tests += b->n;
-            unsigned m = BVH4_HIT(avx, b, &w, &v, tmin, cut, t0), ord = b->ord[w.oct];
+#if KERNEL_AVX
+            unsigned m = oct < 8 ? bvh4_hit_avx(b, &v, tmin, cut, oct, t0)
+                                 : bvh4_hit(b, &w, tmin, cut, t0);
+#else
+            unsigned m = bvh4_hit(b, &w, tmin, cut, t0);
+#endif
+            unsigned ord = b->ord[w.oct];
             /* the crossed children pushed far first, in the binary tree's near-first order
              * for the ray's octant (written out: GCC keeps the loop) */
             top = push_child(stack, top, b, m, t0, ord >> 6);
@@ -909,7 +906,7 @@ done:
 static int first_hit_sse(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)
 {
-    return first_hit_walk(n, r, tmin, s, st, hit, false);
+    return first_hit_walk(n, r, tmin, s, st, hit, 8);
 }
 
 #if KERNEL_AVX
@@ -917,16 +914,26 @@ __attribute__((target("avx")))
 static int first_hit_avx(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)
 {
-    return first_hit_walk(n, r, tmin, s, st, hit, true);
+    switch ((unsigned)r->neg[0] | (unsigned)r->neg[1] << 1 | (unsigned)r->neg[2] << 2) {
+    case 0: return first_hit_walk(n, r, tmin, s, st, hit, 0);
+    case 1: return first_hit_walk(n, r, tmin, s, st, hit, 1);
+    case 2: return first_hit_walk(n, r, tmin, s, st, hit, 2);
+    case 3: return first_hit_walk(n, r, tmin, s, st, hit, 3);
+    case 4: return first_hit_walk(n, r, tmin, s, st, hit, 4);
+    case 5: return first_hit_walk(n, r, tmin, s, st, hit, 5);
+    case 6: return first_hit_walk(n, r, tmin, s, st, hit, 6);
+    default: return first_hit_walk(n, r, tmin, s, st, hit, 7);
+    }
 }
 #endif
 
-/* first_hit_walk, with the AVX box test where the CPU has it (the same answer). */
+/* first_hit_walk, with the AVX box test, once per ray octant, for a non-axial ray where
+ * the CPU has AVX (the same answer). */
 static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)
 {
 #if KERNEL_AVX
-    if (kernel_avx())
+    if (!r->axial && kernel_avx())
         return first_hit_avx(n, r, tmin, s, st, hit);
 #endif
     return first_hit_sse(n, r, tmin, s, st, hit);
@@ -1062,7 +1069,7 @@ KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, doub
 #ifdef __SSE2__
 #if KERNEL_AVX
         if (oct < 8 && avx) {
-            m = shadow_hit4_avx(b, &v, tmin, tmax, oct);
+            m = bvh4_hit_avx(b, &v, tmin, tmax, oct, NULL);
         } else
 #endif
         if (oct < 8) {
@@ -1071,7 +1078,7 @@ KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, doub
 #endif
         {
             double t0[4];
-            m = BVH4_HIT(avx, b, &w, &v, tmin, tmax, t0);
+            m = bvh4_hit(b, &w, tmin, tmax, t0);
         }
         for (; m; m &= m - 1) {
             int k = __builtin_ctz(m);
@@ -1139,12 +1146,13 @@ static int occluded_avx(const WNode *n, const KRay *r, double tmin, double tmax,
 }
 #endif
 
-/* occluded_walk, with the AVX box tests where the CPU has them (the same answer). */
+/* occluded_walk, with the AVX box test for a non-axial ray where the CPU has AVX (the
+ * same answer). */
 static int occluded_bvh(const WNode *n, const KRay *r, double tmin, double tmax, uint32_t skip,
                         CsgScratch *s, CsgStats *st, uint32_t *hit)
 {
 #if KERNEL_AVX
-    if (kernel_avx())
+    if (!r->axial && kernel_avx())
         return occluded_avx(n, r, tmin, tmax, skip, s, st, hit);
 #endif
     return occluded_sse(n, r, tmin, tmax, skip, s, st, hit);

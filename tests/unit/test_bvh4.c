@@ -93,7 +93,7 @@ static unsigned hit_avx(const Bvh4Node *n, const Bvh4Ray *w, const KRay *kr, dou
 {
     Bvh4Ray4 v;
     bvh4_ray4(kr, &v);
-    return bvh4_hit_avx(n, w, &v, tmin, tmax, t0);
+    return bvh4_hit_avx(n, &v, tmin, tmax, w->oct, t0);
 }
 
 __attribute__((target("avx")))
@@ -102,7 +102,7 @@ static unsigned shadow_avx(const Bvh4Node *n, const KRay *kr, double tmin, doubl
 {
     Bvh4Ray4 v;
     bvh4_ray4(kr, &v);
-    return shadow_hit4_avx(n, &v, tmin, tmax, oct);
+    return bvh4_hit_avx(n, &v, tmin, tmax, oct, NULL);
 }
 #endif
 
@@ -137,7 +137,7 @@ static void check_one(const Bvh4Node *n, const CsgRay *r, double tmin, double tm
         for (int k = 0; k < 4; k++)
             cr_assert(same(a0[k], t0[k]), "avx entry %d: %a, bvh4_hit %a", k, a0[k], t0[k]);
         unsigned s = shadow_avx(n, &kr, tmin, tmax, w.oct);
-        cr_assert_eq(s, want, "shadow_hit4_avx %x, binary test %x", s, want);
+        cr_assert_eq(s, want, "bvh4_hit_avx without entries %x, binary test %x", s, want);
     }
 #endif
 }
