@@ -135,10 +135,18 @@ static void bench_spheres(void)
         n += NRAYS;
         t1 = now();
     } while (more(n, t0, t1));
+    /* which wide box test the walk took (kernel.h: chosen at run time) */
+#if KERNEL_AVX
+    const char *boxes = kernel_avx() ? "AVX" : "SSE2";
+#elif defined(__SSE2__)
+    const char *boxes = "SSE2";
+#else
+    const char *boxes = "plain C";
+#endif
     printf("| first hit through the BVH of 10,000 spheres, 1 core | %.0f ns/ray | %.0f%% hit, "
-           "%.1f box and %.1f sphere tests per ray; BVH built in %.0f ms |\n",
+           "%.1f box and %.1f sphere tests per ray, %s box tests; BVH built in %.0f ms |\n",
            (t1 - t0) / (double)n * 1e9, 100.0 * (double)hits / (double)n,
-           (double)st.box_tests / (double)n, (double)st.prim_tests / (double)n, tb * 1e3);
+           (double)st.box_tests / (double)n, (double)st.prim_tests / (double)n, boxes, tb * 1e3);
     free(rays);
     csg_scratch_fini(&sc);
     csg_world_free(w);
