@@ -779,9 +779,11 @@ static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigne
 }
 
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
- * cut to the best visible end so far; -1 when out of memory. */
-KERNEL_INLINE int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count, const KRay *r,
-                          double tmin, CsgScratch *s, CsgStats *st, List *acc, double *cut)
+ * cut to the best visible end so far; -1 when out of memory.  Inlined into each copy of the
+ * walk (as it was into the one walk before there were two). */
+KERNEL_INLINE int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count,
+                                 const KRay *r, double tmin, CsgScratch *s, CsgStats *st,
+                                 List *acc, double *cut)
 {
     const Bvh *bvh = n->bvh;
     for (uint32_t j = first; j < first + count; j++) {
@@ -1042,7 +1044,8 @@ static int occluded_leaf(const WNode *n, uint32_t first, uint32_t count, const K
 
 /* The tree of BVH union n for a shadow ray: 1 with the blocking kid's index + 1 in *hit, 0,
  * or -1 when out of memory.  oct is 8 for the general box test (bvh4_hit), else the ray's
- * octant, a constant where this is inlined (shadow_hit4). */
+ * octant, a constant where this is inlined (shadow_hit4, or bvh4_hit_avx with avx, which
+ * only a function compiled for AVX passes: occluded_avx). */
 KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, double tmax,
                                 uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit,
                                 unsigned oct, bool avx)
@@ -1098,7 +1101,7 @@ KERNEL_INLINE int occluded_tree(const WNode *n, const KRay *r, double tmin, doub
 /* A shadow ray through a BVH union: the unbounded kids, then the tree, stopping at the first
  * kid that blocks (1, its index + 1 in *hit; -1 when out of memory).  Kid skip - 1 is passed
  * over (0: none), as it has been tested.  The tree walk is compiled once per ray octant
- * (with SSE2, for rays without a zero direction component); avx as in first_hit_walk. */
+ * (with SSE2, for rays without a zero direction component); avx as in occluded_tree. */
 KERNEL_INLINE int occluded_walk(const WNode *n, const KRay *r, double tmin, double tmax,
                                 uint32_t skip, CsgScratch *s, CsgStats *st, uint32_t *hit,
                                 bool avx)
