@@ -94,7 +94,7 @@ typedef struct BvhSphere { double c[3], r2; } BvhSphere;
  * bb[KRay.near[i]] holds the four near faces on axis i.  Child k is ref[k]: its low 32 bits
  * are the first item of a leaf of ref >> 32 items (bvh4_count), or the wide node's index
  * when that count is 0.  Slots n..3 are unused; their boxes are empty (lo +inf, hi -inf),
- * which the SSE2 and plain slab tests miss, and the axial test skips them. */
+ * which the AVX, SSE2 and plain slab tests miss, and the axial test skips them. */
 typedef struct Bvh4Node {
     _Alignas(64) double bb[6][4]; /* on a cache line boundary, so no row of four straddles
                                      two lines (the AVX test loads each in one) */
