@@ -287,15 +287,12 @@ static inline bool box_hit(const CsgBox *b, const KRay *r, double *t0, double *t
     return lo <= hi;
 }
 
-/* box_hit for a BVH node, whose faces are indexed by the ray's near and far tables: the
- * inner loop of every traversal, so it is written out for the three axes. */
-static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, double *t1)
+/* The slab test of a box laid out as lo x, y, z, hi x, y, z, its faces indexed by the ray's
+ * near and far tables (no branch on the signs), for a ray with no zero direction component:
+ * the inner loop of the binary traversals and the axis primitives' box test, so it is
+ * written out for the three axes.  The same faces and arithmetic as box_hit. */
+static inline bool bb_hit(const double bb[6], const KRay *r, double *t0, double *t1)
 {
-    const double *bb = n->bb;
-    if (r->axial) {
-        CsgBox b = {{bb[0], bb[1], bb[2]}, {bb[3], bb[4], bb[5]}};
-        return box_hit_axial(&b, r, t0, t1);
-    }
     const double *o = r->r.o, *inv = r->inv;
     double n0 = (bb[r->near[0]] - o[0]) * inv[0], f0 = (bb[r->far[0]] - o[0]) * inv[0];
     double n1 = (bb[r->near[1]] - o[1]) * inv[1], f1 = (bb[r->far[1]] - o[1]) * inv[1];
@@ -306,6 +303,17 @@ static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, dou
     *t0 = lo;
     *t1 = hi;
     return lo <= hi;
+}
+
+/* box_hit for a binary BVH node. */
+static inline bool bvh_node_hit(const BvhNode *n, const KRay *r, double *t0, double *t1)
+{
+    const double *bb = n->bb;
+    if (r->axial) {
+        CsgBox b = {{bb[0], bb[1], bb[2]}, {bb[3], bb[4], bb[5]}};
+        return box_hit_axial(&b, r, t0, t1);
+    }
+    return bb_hit(bb, r, t0, t1);
 }
 
 /* A ray as the wide traversal wants it, set up once per walk (bvh4_ray): the origin and

@@ -802,22 +802,10 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
     return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
 }
 
-/* box_hit on p->bb, the faces picked by the ray's near and far indices instead of a
- * branch on each sign (the same faces, so the same crossing bit for bit). */
+/* box_hit on p->bb (bb_hit: the faces picked by the ray's near and far indices). */
 static inline bool axis_box_hit(const CsgPrim *p, const KRay *r, double *t0, double *t1)
 {
-    if (r->axial)
-        return box_hit_axial(&p->box, r, t0, t1);
-    const double *bb = p->bb, *o = r->r.o, *inv = r->inv;
-    double n0 = (bb[r->near[0]] - o[0]) * inv[0], f0 = (bb[r->far[0]] - o[0]) * inv[0];
-    double n1 = (bb[r->near[1]] - o[1]) * inv[1], f1 = (bb[r->far[1]] - o[1]) * inv[1];
-    double n2 = (bb[r->near[2]] - o[2]) * inv[2], f2 = (bb[r->far[2]] - o[2]) * inv[2];
-    double lo = n0 > n1 ? n0 : n1, hi = f0 < f1 ? f0 : f1;
-    lo = n2 > lo ? n2 : lo;
-    hi = f2 < hi ? f2 : hi;
-    *t0 = lo;
-    *t1 = hi;
-    return lo <= hi;
+    return r->axial ? box_hit_axial(&p->box, r, t0, t1) : bb_hit(p->bb, r, t0, t1);
 }
 
 int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
