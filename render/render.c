@@ -31,7 +31,7 @@ struct Job {
     RenderImage *img;
     int pass;                   /* 0: every pixel; 1: adaptive refinement */
     float *first;               /* pass 1 reads the pass-0 colours from here */
-    int tiles_x, ntiles;
+    int tiles_x, tiles_y, ntiles;
     atomic_uint next;           /* the next tile to hand out */
     atomic_uint_fast64_t done;  /* pixels finished, over all passes */
     uint64_t total;
@@ -227,7 +227,10 @@ static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
 static void do_tile(Worker *w, int k)
 {
     Job *jb = w->job;
-    int x0 = (k % jb->tiles_x) * RENDER_TILE, y0 = (k / jb->tiles_x) * RENDER_TILE;
+    /* tiles column by column: the tiles threads draw at the same time lie one above the
+     * other and share no cache line of the image, where side by side each row's boundary
+     * line went back and forth between the cores (the rows are not 64-byte aligned) */
+    int x0 = (k / jb->tiles_y) * RENDER_TILE, y0 = (k % jb->tiles_y) * RENDER_TILE;
     int x1 = x0 + RENDER_TILE < jb->s->width ? x0 + RENDER_TILE : jb->s->width;
     int y1 = y0 + RENDER_TILE < jb->s->height ? y0 + RENDER_TILE : jb->s->height;
     if (jb->pass == 0 && jb->o->aa != RENDER_AA_GRID && !jb->s->want_aux)
@@ -436,7 +439,8 @@ static int job_init(Job *jb, const Setup *su, const RenderOptions *o, RenderImag
     jb->o = o;
     jb->img = img;
     jb->tiles_x = (o->width + RENDER_TILE - 1) / RENDER_TILE;
-    jb->ntiles = jb->tiles_x * ((o->height + RENDER_TILE - 1) / RENDER_TILE);
+    jb->tiles_y = (o->height + RENDER_TILE - 1) / RENDER_TILE;
+    jb->ntiles = jb->tiles_x * jb->tiles_y;
     jb->nw = thread_count(o, jb->ntiles);
     size_t n = (size_t)o->width * (size_t)o->height;
     jb->total = (uint64_t)n * (o->aa == RENDER_AA_ADAPTIVE ? 2u : 1u);
