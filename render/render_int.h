@@ -127,7 +127,6 @@ typedef struct Sample {
 
 /* ---- functions shared inside render/ ------------------------------------------------------- */
 
-/* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
 /* render_camera_ray, inline for the tile loop (camera.c's definition calls it). */
 static inline void camera_ray(const RenderCamera *c, double x0, double y0, CsgRay *out)
 {
@@ -160,6 +159,7 @@ static inline void camera_ray_col(const RenderCamera *c, const double col[3], do
         v[i] = col[i] + y0 * c->up[i];
     v3_norm(v, out->d);
 }
+/* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
 void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
 
 /* scheme.c: the setup of scene s for rendering: lights (the scene's or the default set),
