@@ -160,6 +160,10 @@ Test(bvh4, wide_box_tests_match_the_binary_test)
     /* both paths were taken */
     cr_assert(axial > total / 10 && axial < total - total / 10, "%ld axial of %ld", axial,
               total);
+#if KERNEL_AVX
+    if (!kernel_avx())  /* said, not silent: the AVX forms were not exercised (nor are they used) */
+        cr_log_warn("this CPU has no AVX: only the SSE2 and plain box tests were checked");
+#endif
 }
 
 /* A ray along a face plane, and through an edge and a corner, for every octant and each of
