@@ -458,7 +458,7 @@ static inline void put_end(CsgEnd *e, double t, const CsgPrim *p)
 static inline int quadric_ends(const CsgPrim *p, double a, double b, double c, const KRay *kr,
                                double q[4])
 {
-    if (fabs(a) <= CSG_EPS_LINEAR * p->qnorm * kr->dd)
+    if (fabs(a) <= p->lin_eps * kr->dd)  /* lin_eps = CSG_EPS_LINEAR * qnorm */
         a = 0.0;
     double t[2];
     int n = solve_quadratic(a, b, c, t);
@@ -521,7 +521,7 @@ static const double signed_inf[2] = {-CSG_INF, CSG_INF};
 static inline int quadric_intervals(const CsgPrim *p, double a, double b, double c,
                                     const KRay *kr, CsgInterval out[2])
 {
-    if (!(fabs(a) > p->lin_eps * kr->dd))  /* the same product as rare_intervals' test */
+    if (!(fabs(a) > p->lin_eps * kr->dd))  /* the same product as quadric_ends' test */
         return rare_intervals(p, a, b, c, kr, out);
     double disc = b * b - a * c;
     double q = -(b + copysign(sqrt(disc), b));
