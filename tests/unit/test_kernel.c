@@ -3,27 +3,13 @@
 #include <criterion/criterion.h>
 
 #include "csg.h"
+#include "scene_fixture.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static CsgScene *scene;
-static CsgMem mem;
-
-static void setup(void)
-{
-    memset(&mem, 0, sizeof mem);
-    scene = csg_scene_new(&mem);
-}
-
-static void teardown(void)
-{
-    csg_scene_free(scene);
-    cr_assert_eq(mem.used, 0, "scene memory all returned");
-}
-
-TestSuite(kernel, .init = setup, .fini = teardown);
+TestSuite(kernel, .init = scene_setup, .fini = scene_teardown);
 
 static CsgNode *node(CsgKind k, size_t nkids, CsgNode **kids)
 {

@@ -6,27 +6,13 @@
 
 #include "csg.h"
 #include "mesh.h"
+#include "scene_fixture.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static CsgScene *scene;
-static CsgMem mem;
-
-static void setup(void)
-{
-    memset(&mem, 0, sizeof mem);
-    scene = csg_scene_new(&mem);
-}
-
-static void teardown(void)
-{
-    csg_scene_free(scene);
-    cr_assert_eq(mem.used, 0, "scene memory all returned");
-}
-
-TestSuite(mesh, .init = setup, .fini = teardown);
+TestSuite(mesh, .init = scene_setup, .fini = scene_teardown);
 
 /* ---- building scenes ---------------------------------------------------------------------- */
 

@@ -6,28 +6,14 @@
 
 #include "csg.h"
 #include "render.h"
+#include "scene_fixture.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
-static CsgScene *scene;
-static CsgMem mem;
-
-static void setup(void)
-{
-    memset(&mem, 0, sizeof mem);
-    scene = csg_scene_new(&mem);
-}
-
-static void teardown(void)
-{
-    csg_scene_free(scene);
-    cr_assert_eq(mem.used, 0, "memory all returned (%zu bytes left)", mem.used);
-}
-
-TestSuite(render, .init = setup, .fini = teardown);
+TestSuite(render, .init = scene_setup, .fini = scene_teardown);
 
 /* ---- scene building ---------------------------------------------------------------------- */
 
