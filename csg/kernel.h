@@ -220,6 +220,11 @@ bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char *
  * the ray's crossing of p->box, which the caller has already found (any values if the box is
  * unbounded). */
 int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterval out[2]);
+/* A bare quadric's intervals on the line o + t d (d from kr) by one form of the test, for
+ * the tests and the benchmark: 0 plain C, 1 AVX (-1 where this build or CPU lacks it).
+ * prim_spans takes the fastest form the CPU has; both give the same bits. */
+int prim_quadric_form(int form, const CsgPrim *p, const double o[3], const KRay *kr,
+                      CsgInterval out[2]);
 /* As prim_spans, testing p's box first where that is cheaper than the primitive (counted in
  * st->box_tests). */
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]);

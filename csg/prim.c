@@ -507,35 +507,37 @@ static int rare_intervals(const CsgPrim *p, double a, double b, double c, const 
     return n;
 }
 
-/* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
-static const double signed_inf[2] = {-CSG_INF, CSG_INF};
-
 /* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2; out[1]
  * is written whatever the count.  The roots are the stable quadratic's (solve_quadratic),
  * but a random ray's outcome -- the sign of a, hit or miss -- is no branch (0.9 mispredicted
  * branches per test cost more than all the arithmetic): a negative discriminant gives NaN
  * roots (sqrt without errno) that fail the comparison t0 < t1 like a miss, and the ends are
- * picked by minsd/maxsd against infinities chosen by the outcome.  The cases:
+ * picked by min and max against infinities chosen by the outcome.  The cases:
  *   a > 0: [t0, t1] on a hit, nothing on a miss (or a tangent touch: t0 = t1, no volume);
- *   a < 0: (-inf, t0] and [t1, +inf) on a hit, the whole line on a miss. */
-static inline int quadric_intervals(const CsgPrim *p, double a, double b, double c,
-                                    const KRay *kr, CsgInterval out[2])
+ *   a < 0: (-inf, t0] and [t1, +inf) on a hit, the whole line on a miss.
+ * Each min and max below is the x86 instruction's rule, x < y ? x : y (x > y ? x : y), which
+ * differs from ordering by one comparison only where the two are equal or one is NaN, a
+ * miss either way; q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double
+ * root at 0. */
+static inline double min_x86(double x, double y) { return x < y ? x : y; }
+/* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
+static const double signed_inf[2] = {-CSG_INF, CSG_INF};
+static inline double max_x86(double x, double y) { return x > y ? x : y; }
+
+KERNEL_INLINE int quadric_intervals_c(const CsgPrim *p, double a, double b, double c,
+                                      const KRay *kr, CsgInterval out[2])
 {
     if (!(fabs(a) > p->lin_eps * kr->dd))  /* the same product as quadric_ends' test */
         return rare_intervals(p, a, b, c, kr, out);
     double disc = b * b - a * c;
     double q = -(b + copysign(sqrt(disc), b));
     double r0 = q / a, r1 = c / q;
-    /* minsd and maxsd (one comparison for both makes GCC branch); they differ from ordering
-     * by one comparison only where r0 = r1 or one is NaN, a miss either way */
-    double t0 = r0 < r1 ? r0 : r1, t1 = r0 > r1 ? r0 : r1;
-    /* q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double root at 0 */
+    double t0 = min_x86(r0, r1), t1 = max_x86(r0, r1);
     int pos = a > 0, hit = (fabs(q) > 0) & (t0 < t1);
-    double kp = signed_inf[pos], kh = signed_inf[1 - hit];
-    double lo = t0 < kp ? t0 : kp;   /* a > 0: t0; a < 0: -inf */
-    double m = t1 < kp ? t1 : kp;    /* a > 0: t1; a < 0: -inf */
-    double hi = t0 > m ? t0 : m;     /* on a hit, a > 0: t1; a < 0: t0 */
-    hi = hi > kh ? hi : kh;          /* on a miss: +inf (a NaN compares false) */
+    double kp = signed_inf[pos], kh = signed_inf[1 - hit];  /* a load: a ?: here branches */
+    double lo = min_x86(t0, kp);               /* a > 0: t0; a < 0: -inf */
+    double hi = max_x86(t0, min_x86(t1, kp));  /* on a hit, a > 0: t1; a < 0: t0 */
+    hi = max_x86(hi, kh);                      /* on a miss: +inf (a NaN compares false) */
     put_end(&out[0].in, lo, p);
     put_end(&out[0].out, hi, p);
     put_end(&out[1].in, t1, p);
@@ -543,12 +545,13 @@ static inline int quadric_intervals(const CsgPrim *p, double a, double b, double
     return hit + 1 - pos;
 }
 
-/* The quadric's intervals on the whole line o + t d (d from kr), at most 2. */
-static int quadric_spans(const CsgPrim *p, const double o[3], const KRay *kr,
-                         CsgInterval out[2])
+/* a, b and c of the quadric along o + t d (d from kr): with u = Q3 d and v = Q3 o + g (Q3
+ * the 3x3 part, g = Q[k][3]), a = u.d, b = v.d and c = v.o + w, w = g.o + J, each sum taken
+ * left to right.  Straight-line code over the ten distinct entries (the loop form compiled
+ * to twice the instructions). */
+KERNEL_INLINE void quadric_abc_c(const CsgPrim *p, const double o[3], const KRay *kr,
+                                 double *a, double *b, double *c)
 {
-    /* straight-line code over the ten distinct entries (the loop form compiled to twice
-     * the instructions): u = Q3 d, v = Q3 o + g, a = d.u, b = o.u + g.d, c = o.v + g.o + J */
     const double *d = kr->r.d;
     const double (*Q)[4] = p->Q;
     double A = Q[0][0], B = Q[1][1], C = Q[2][2], D = Q[0][1], E = Q[0][2], F = Q[1][2];
@@ -559,10 +562,76 @@ static int quadric_spans(const CsgPrim *p, const double o[3], const KRay *kr,
     double v0 = A * o[0] + D * o[1] + E * o[2] + G;
     double v1 = D * o[0] + B * o[1] + F * o[2] + H;
     double v2 = E * o[0] + F * o[1] + C * o[2] + I;
-    double a = u0 * d[0] + u1 * d[1] + u2 * d[2];
-    double b = v0 * d[0] + v1 * d[1] + v2 * d[2];
-    double c = v0 * o[0] + v1 * o[1] + v2 * o[2] + (G * o[0] + H * o[1] + I * o[2] + Q[3][3]);
-    return quadric_intervals(p, a, b, c, kr, out);
+    *a = u0 * d[0] + u1 * d[1] + u2 * d[2];
+    *b = v0 * d[0] + v1 * d[1] + v2 * d[2];
+    *c = v0 * o[0] + v1 * o[1] + v2 * o[2] + (G * o[0] + H * o[1] + I * o[2] + Q[3][3]);
+}
+
+static int quadric_spans_c(const CsgPrim *p, const double o[3], const KRay *kr,
+                           CsgInterval out[2])
+{
+    double a, b, c;
+    quadric_abc_c(p, o, kr, &a, &b, &c);
+    return quadric_intervals_c(p, a, b, c, kr, out);
+}
+
+#if KERNEL_AVX
+/* a, b and c with AVX, a whole row of Q at a time: lane j of U = sum_k Q[k][j] d_k is u0, u1,
+ * u2 (and g.d), lane j of V = sum_k Q[k][j] o_k + Q[3][j] is v0, v1, v2 and w, so every lane
+ * adds exactly the plain form's terms in its order and the roots are the same bits
+ * (tests/unit/test_quadric.c checks both forms).  The test is bound by the number of
+ * instructions in flight against its long chain (sums, sqrt, division): this form has a
+ * third fewer (half the products, and three-operand instructions with no copies), and the
+ * ends below compile to the same.  No FMA, which would round differently.  One ray per
+ * call: the lanes hold one test's own sums. */
+__attribute__((target("avx"))) static int quadric_spans_avx(const CsgPrim *p, const double o[3],
+                                                            const KRay *kr, CsgInterval out[2])
+{
+    const double *d = kr->r.d;
+    const double(*Q)[4] = p->Q;
+    __m256d q0 = _mm256_loadu_pd(Q[0]), q1 = _mm256_loadu_pd(Q[1]);
+    __m256d q2 = _mm256_loadu_pd(Q[2]), q3 = _mm256_loadu_pd(Q[3]);
+    __m256d d0 = _mm256_broadcast_sd(&d[0]), d1 = _mm256_broadcast_sd(&d[1]);
+    __m256d d2 = _mm256_broadcast_sd(&d[2]);
+    __m256d U = q0 * d0 + q1 * d1 + q2 * d2;                     /* u0 u1 u2 g.d */
+    __m256d V = q0 * _mm256_broadcast_sd(&o[0]) + q1 * _mm256_broadcast_sd(&o[1]) +
+                q2 * _mm256_broadcast_sd(&o[2]) + q3;             /* v0 v1 v2 w */
+    __m256d X = _mm256_unpacklo_pd(U, V), Y = _mm256_unpackhi_pd(U, V); /* u0 v0 u2 v2; u1 v1 . w */
+    __m128d x2 = _mm256_extractf128_pd(X, 1), y2 = _mm256_extractf128_pd(Y, 1);
+    __m128d ab = _mm256_castpd256_pd128(X) * _mm256_castpd256_pd128(d0) +
+                 _mm256_castpd256_pd128(Y) * _mm256_castpd256_pd128(d1) +
+                 x2 * _mm256_castpd256_pd128(d2);                 /* a, b */
+    __m128d vo = _mm256_castpd256_pd128(V) * _mm_loadu_pd(o);     /* v0 o0, v1 o1 */
+    double a = _mm_cvtsd_f64(ab), b = _mm_cvtsd_f64(_mm_unpackhi_pd(ab, ab));
+    double c = _mm_cvtsd_f64(vo) + _mm_cvtsd_f64(_mm_unpackhi_pd(vo, vo)) +
+               _mm_cvtsd_f64(_mm_unpackhi_pd(x2, x2)) * o[2] +
+               _mm_cvtsd_f64(_mm_unpackhi_pd(y2, y2));
+    return quadric_intervals_c(p, a, b, c, kr, out);
+}
+#endif
+
+/* The quadric's intervals on the whole line o + t d (d from kr), at most 2: the fastest
+ * form this machine has. */
+static inline int quadric_spans(const CsgPrim *p, const double o[3], const KRay *kr,
+                                CsgInterval out[2])
+{
+#if KERNEL_AVX
+    if (kernel_avx())
+        return quadric_spans_avx(p, o, kr, out);
+#endif
+    return quadric_spans_c(p, o, kr, out);
+}
+
+int prim_quadric_form(int form, const CsgPrim *p, const double o[3], const KRay *kr,
+                      CsgInterval out[2])
+{
+    switch (form) {
+#if KERNEL_AVX
+    case 1: return kernel_avx() ? quadric_spans_avx(p, o, kr, out) : -1;
+#endif
+    case 0: return quadric_spans_c(p, o, kr, out);
+    default: return -1;
+    }
 }
 
 /* The quadric's intervals inside the planes' window [lo, hi]. */

@@ -216,7 +216,24 @@ static bool same_end(const CsgEnd *a, const CsgEnd *b)
            a->surface == b->surface && a->flip == b->flip;
 }
 
-/* prim_spans and the reference agree on r; returns the interval count. */
+/* got (from form, or prim_spans for -1) and want agree; returns the interval count. */
+static void check_same(int form, int ng, const CsgInterval got[2], int nw,
+                       const CsgInterval want[2], const CsgRay *ray)
+{
+    cr_assert_eq(ng, nw, "form %d: count %d, want %d: o (%a %a %a) d (%a %a %a)", form, ng, nw,
+                 ray->o[0], ray->o[1], ray->o[2], ray->d[0], ray->d[1], ray->d[2]);
+    for (int i = 0; i < nw; i++)
+        cr_assert(same_end(&got[i].in, &want[i].in) && same_end(&got[i].out, &want[i].out),
+                  "form %d: interval %d: [%a %a] want [%a %a]: o (%a %a %a) d (%a %a %a)", form,
+                  i, got[i].in.t, got[i].out.t, want[i].in.t, want[i].out.t, ray->o[0],
+                  ray->o[1], ray->o[2], ray->d[0], ray->d[1], ray->d[2]);
+}
+
+/* Forms of the bare quadric's test this CPU ran (bit 0 plain, bit 1 AVX). */
+static unsigned forms_run;
+
+/* prim_spans and the reference agree on r, and for a bare quadric so does every form of its
+ * test (prim_quadric_form) the CPU has; returns the interval count. */
 static int check_ray(const CsgPrim *p, const CsgRay *ray, double t0, double t1)
 {
     KRay kr;
@@ -224,13 +241,16 @@ static int check_ray(const CsgPrim *p, const CsgRay *ray, double t0, double t1)
     CsgInterval got[2], want[2];
     int ng = prim_spans(p, &kr, t0, t1, got);
     int nw = ref_prim_spans(p, &kr, t0, t1, want);
-    cr_assert_eq(ng, nw, "count %d, want %d: o (%a %a %a) d (%a %a %a)", ng, nw, ray->o[0],
-                 ray->o[1], ray->o[2], ray->d[0], ray->d[1], ray->d[2]);
-    for (int i = 0; i < nw; i++)
-        cr_assert(same_end(&got[i].in, &want[i].in) && same_end(&got[i].out, &want[i].out),
-                  "interval %d: [%a %a] want [%a %a]: o (%a %a %a) d (%a %a %a)", i,
-                  got[i].in.t, got[i].out.t, want[i].in.t, want[i].out.t, ray->o[0],
-                  ray->o[1], ray->o[2], ray->d[0], ray->d[1], ray->d[2]);
+    if (p->kind == PK_GENERIC && p->nplanes == 0 && !p->bounded)
+        for (int form = 0; form < 2; form++) {
+            CsgInterval f[2];
+            int nf = prim_quadric_form(form, p, kr.r.o, &kr, f);
+            if (nf < 0)
+                continue;
+            forms_run |= 1u << form;
+            check_same(form, nf, f, nw, want, ray);
+        }
+    check_same(-1, ng, got, nw, want, ray);
     return nw;
 }
 
@@ -287,6 +307,13 @@ Test(quadric, random_quadrics_match_the_reference)
     }
     for (int i = 0; i < 3; i++)  /* misses, one interval and two all met */
         cr_assert_gt(counts[i], 1000, "%d intervals: %d rays", i, counts[i]);
+    cr_assert(forms_run & 1, "the plain form was not checked");
+#if KERNEL_AVX
+    if (kernel_avx())
+        cr_assert(forms_run & 2, "the AVX form was not checked");
+    else  /* said, not silent: the AVX form went unchecked (nor is it used) */
+        cr_log_warn("this CPU has no AVX: only the plain quadric test was checked");
+#endif
 }
 
 /* x^2 + y^2 + z^2 <= 1 and the hyperboloid x^2 + y^2 - z^2 <= 1 (a < 0 along z). */
