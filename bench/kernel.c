@@ -86,8 +86,10 @@ static void bench_quadric(void)
         tests += NRAYS;
         t1 = now();
     } while (more(tests, t0, t1));
-    printf("| ray vs general quadric, 1 core | %.0f M tests/s | (%ld intervals) |\n",
-           (double)tests / (t1 - t0) / 1e6, hits);
+    /* which form prim_spans took (prim.c: chosen at run time) */
+    const char *form = prim_quadric_form(1, &p, kr[0].r.o, &kr[0], out) >= 0 ? "AVX" : "plain C";
+    printf("| ray vs general quadric, 1 core | %.0f M tests/s | %s form (%ld intervals) |\n",
+           (double)tests / (t1 - t0) / 1e6, form, hits);
     free(rays);
     free(kr);
     csg_scene_free(s);
