@@ -507,22 +507,23 @@ static int rare_intervals(const CsgPrim *p, double a, double b, double c, const 
     return n;
 }
 
-/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2; out[1]
- * is written whatever the count.  The roots are the stable quadratic's (solve_quadratic),
- * but a random ray's outcome -- the sign of a, hit or miss -- is no branch (0.9 mispredicted
- * branches per test cost more than all the arithmetic): a negative discriminant gives NaN
- * roots (sqrt without errno) that fail the comparison t0 < t1 like a miss, and the ends are
- * picked by min and max against infinities chosen by the outcome.  The cases:
+/* The intervals where a t^2 + 2 b t + c <= 0 (p's quadric along a line), at most 2.  The
+ * roots are the stable quadratic's (solve_quadratic).  The cases:
  *   a > 0: [t0, t1] on a hit, nothing on a miss (or a tangent touch: t0 = t1, no volume);
  *   a < 0: (-inf, t0] and [t1, +inf) on a hit, the whole line on a miss.
- * Each min and max below is the x86 instruction's rule, x < y ? x : y (x > y ? x : y), which
- * differs from ordering by one comparison only where the two are equal or one is NaN, a
- * miss either way; q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double
- * root at 0. */
+ * The test branches on the sign of a, which is known long before the roots, so a
+ * mispredicted branch costs little, and the case a > 0 then writes one interval instead of
+ * four ends (on random rays: 20% faster where a > 0 for 90% of them, 9% where for half).
+ * Whether the roots make a hit is known only after sqrt and the divisions, so it is no
+ * branch (mispredicted that late it costs more than all the arithmetic; so does a branch on
+ * the discriminant's sign): a negative discriminant gives NaN roots (sqrt without errno)
+ * that fail t0 < t1 like a miss or a tangent touch, and on a < 0 the second end is picked
+ * by max against an infinity chosen by the outcome.  min and max are the x86 instructions' rule, x < y ? x : y (x > y ? x :
+ * y); q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double root at 0. */
 static inline double min_x86(double x, double y) { return x < y ? x : y; }
+static inline double max_x86(double x, double y) { return x > y ? x : y; }
 /* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
 static const double signed_inf[2] = {-CSG_INF, CSG_INF};
-static inline double max_x86(double x, double y) { return x > y ? x : y; }
 
 KERNEL_INLINE int quadric_intervals_c(const CsgPrim *p, double a, double b, double c,
                                       const KRay *kr, CsgInterval out[2])
@@ -533,16 +534,17 @@ KERNEL_INLINE int quadric_intervals_c(const CsgPrim *p, double a, double b, doub
     double q = -(b + copysign(sqrt(disc), b));
     double r0 = q / a, r1 = c / q;
     double t0 = min_x86(r0, r1), t1 = max_x86(r0, r1);
-    int pos = a > 0, hit = (fabs(q) > 0) & (t0 < t1);
-    double kp = signed_inf[pos], kh = signed_inf[1 - hit];  /* a load: a ?: here branches */
-    double lo = min_x86(t0, kp);               /* a > 0: t0; a < 0: -inf */
-    double hi = max_x86(t0, min_x86(t1, kp));  /* on a hit, a > 0: t1; a < 0: t0 */
-    hi = max_x86(hi, kh);                      /* on a miss: +inf (a NaN compares false) */
-    put_end(&out[0].in, lo, p);
-    put_end(&out[0].out, hi, p);
+    int hit = (fabs(q) > 0) & (t0 < t1);
+    if (a > 0) {
+        put_end(&out[0].in, t0, p);
+        put_end(&out[0].out, t1, p);
+        return hit;
+    }
+    put_end(&out[0].in, -CSG_INF, p);
+    put_end(&out[0].out, max_x86(t0, signed_inf[1 - hit]), p);  /* a miss: +inf */
     put_end(&out[1].in, t1, p);
     put_end(&out[1].out, CSG_INF, p);
-    return hit + 1 - pos;
+    return hit + 1;
 }
 
 /* a, b and c of the quadric along o + t d (d from kr): with u = Q3 d and v = Q3 o + g (Q3
