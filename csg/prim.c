@@ -518,8 +518,9 @@ static int rare_intervals(const CsgPrim *p, double a, double b, double c, const 
  * branch (mispredicted that late it costs more than all the arithmetic; so does a branch on
  * the discriminant's sign): a negative discriminant gives NaN roots (sqrt without errno)
  * that fail t0 < t1 like a miss or a tangent touch, and on a < 0 the second end is picked
- * by max against an infinity chosen by the outcome.  min and max are the x86 instructions' rule, x < y ? x : y (x > y ? x :
- * y); q = 0 (b = 0 and disc = 0, perhaps by underflow) is a miss, as a double root at 0. */
+ * by max against an infinity chosen by the outcome.  min and max are the x86 instructions'
+ * rule, x < y ? x : y (x > y ? x : y); q = 0 (b = 0 and disc = 0, perhaps by underflow) is
+ * a miss, as a double root at 0.  Only the first `count` intervals are written. */
 static inline double min_x86(double x, double y) { return x < y ? x : y; }
 static inline double max_x86(double x, double y) { return x > y ? x : y; }
 /* Either infinity by an index: 0 gives -inf, 1 gives +inf. */
@@ -581,11 +582,10 @@ static int quadric_spans_c(const CsgPrim *p, const double o[3], const KRay *kr,
 /* a, b and c with AVX, a whole row of Q at a time: lane j of U = sum_k Q[k][j] d_k is u0, u1,
  * u2 (and g.d), lane j of V = sum_k Q[k][j] o_k + Q[3][j] is v0, v1, v2 and w, so every lane
  * adds exactly the plain form's terms in its order and the roots are the same bits
- * (tests/unit/test_quadric.c checks both forms).  The test is bound by the number of
- * instructions in flight against its long chain (sums, sqrt, division): this form has a
- * third fewer (half the products, and three-operand instructions with no copies), and the
- * ends below compile to the same.  No FMA, which would round differently.  One ray per
- * call: the lanes hold one test's own sums. */
+ * (tests/unit/test_quadric.c checks both forms).  The test's speed follows its instruction
+ * count, and this form has a third fewer than the plain one (half the products, and
+ * three-operand instructions with no copies; the ends below compile to the same).  No FMA,
+ * which would round differently.  One ray per call: the lanes hold one test's own sums. */
 __attribute__((target("avx"))) static int quadric_spans_avx(const CsgPrim *p, const double o[3],
                                                             const KRay *kr, CsgInterval out[2])
 {

@@ -216,7 +216,7 @@ static bool same_end(const CsgEnd *a, const CsgEnd *b)
            a->surface == b->surface && a->flip == b->flip;
 }
 
-/* got (from form, or prim_spans for -1) and want agree; returns the interval count. */
+/* got (from a form of the quadric test, or prim_spans for -1) and want agree. */
 static void check_same(int form, int ng, const CsgInterval got[2], int nw,
                        const CsgInterval want[2], const CsgRay *ray)
 {
