@@ -87,9 +87,22 @@ static void bench_quadric(void)
         t1 = now();
     } while (more(tests, t0, t1));
     /* which form prim_spans took (prim.c: chosen at run time) */
-    const char *form = prim_quadric_form(1, &p, kr[0].r.o, &kr[0], out) >= 0 ? "AVX" : "plain C";
+    bool avx = prim_quadric_form(1, &p, kr[0].r.o, &kr[0], out) >= 0;
     printf("| ray vs general quadric, 1 core | %.0f M tests/s | %s form (%ld intervals) |\n",
-           (double)tests / (t1 - t0) / 1e6, form, hits);
+           (double)tests / (t1 - t0) / 1e6, avx ? "AVX" : "plain C", hits);
+    if (avx) {  /* and the plain form, which CPUs without AVX take */
+        long plain = 0;
+        tests = 0;
+        t0 = now();
+        do {
+            for (int i = 0; i < NRAYS; i++)
+                plain += prim_quadric_form(0, &p, kr[i].r.o, &kr[i], out);
+            tests += NRAYS;
+            t1 = now();
+        } while (more(tests, t0, t1));
+        printf("| ray vs general quadric, plain C form, 1 core | %.0f M tests/s | "
+               "(%ld intervals) |\n", (double)tests / (t1 - t0) / 1e6, plain);
+    }
     free(rays);
     free(kr);
     csg_scene_free(s);
