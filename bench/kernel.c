@@ -55,6 +55,24 @@ static bool more(long done, double t0, double t1)
     return rounds ? done < rounds * NRAYS : t1 - t0 < 1.0;
 }
 
+/* M tests/s of the quadric test on the rays kr[0..NRAYS): prim_spans for form -1, else
+ * prim_quadric_form's form; *hits counts the intervals. */
+static double quadric_rate(const CsgPrim *p, const KRay *kr, int form, long *hits)
+{
+    CsgInterval out[2];
+    long n = 0, tests = 0;
+    double t0 = now(), t1;
+    do {
+        for (int i = 0; i < NRAYS; i++)
+            n += form < 0 ? prim_spans(p, &kr[i], 0, 0, out)
+                          : prim_quadric_form(form, p, kr[i].r.o, &kr[i], out);
+        tests += NRAYS;
+        t1 = now();
+    } while (more(tests, t0, t1));
+    *hits = n;
+    return (double)tests / (t1 - t0) / 1e6;
+}
+
 static void bench_quadric(void)
 {
     CsgMem mem = {0};
@@ -77,31 +95,17 @@ static void bench_quadric(void)
     KRay *kr = malloc(NRAYS * sizeof *kr);
     for (int i = 0; i < NRAYS; i++)
         kray_init(&kr[i], &rays[i]);
-    CsgInterval out[2];
-    long hits = 0, tests = 0;
-    double t0 = now(), t1;
-    do {
-        for (int i = 0; i < NRAYS; i++)
-            hits += prim_spans(&p, &kr[i], 0, 0, out);
-        tests += NRAYS;
-        t1 = now();
-    } while (more(tests, t0, t1));
+    long hits;
+    double rate = quadric_rate(&p, kr, -1, &hits);
     /* which form prim_spans took (prim.c: chosen at run time) */
+    CsgInterval out[2];
     bool avx = prim_quadric_form(1, &p, kr[0].r.o, &kr[0], out) >= 0;
     printf("| ray vs general quadric, 1 core | %.0f M tests/s | %s form (%ld intervals) |\n",
-           (double)tests / (t1 - t0) / 1e6, avx ? "AVX" : "plain C", hits);
+           rate, avx ? "AVX" : "plain C", hits);
     if (avx) {  /* and the plain form, which CPUs without AVX take */
-        long plain = 0;
-        tests = 0;
-        t0 = now();
-        do {
-            for (int i = 0; i < NRAYS; i++)
-                plain += prim_quadric_form(0, &p, kr[i].r.o, &kr[i], out);
-            tests += NRAYS;
-            t1 = now();
-        } while (more(tests, t0, t1));
+        rate = quadric_rate(&p, kr, 0, &hits);
         printf("| ray vs general quadric, plain C form, 1 core | %.0f M tests/s | "
-               "(%ld intervals) |\n", (double)tests / (t1 - t0) / 1e6, plain);
+               "(%ld intervals) |\n", rate, hits);
     }
     free(rays);
     free(kr);

@@ -493,7 +493,7 @@ static inline int quadric_ends(const CsgPrim *p, double a, double b, double c, c
     return 2;
 }
 
-/* quadric_intervals where a is not clearly away from 0: the linear case, and a or the
+/* quadric_intervals_c where a is not clearly away from 0: the linear case, and a or the
  * threshold NaN (a ray with an infinite or NaN component).  Rare, so out of line. */
 static int rare_intervals(const CsgPrim *p, double a, double b, double c, const KRay *kr,
                           CsgInterval out[2])
@@ -688,7 +688,7 @@ static bool axis_window(const CsgPrim *p, const double o[3], const KRay *kr, dou
  * planes cut by the ray's inverse direction instead of a division each.  The camera's
  * hottest test, so ends are kept as (t, surface) pairs and made CsgEnds only on output
  * (prim NULL at an infinite end, as end_at): the same intervals as clipping
- * quadric_intervals to the planes' window, with no CsgEnd copied on the way.
+ * quadric_intervals_c to the planes' window, with no CsgEnd copied on the way.
  *
  * o is the ray's origin, moved by shift along d when `shifted` (rebased_spans): every end
  * is found from o and written out as t + shift, its primitive still chosen by the unshifted
