@@ -280,6 +280,31 @@ void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 
+/* A convex region that a batch of rays stays in from their tmin on (a tile's camera rays):
+ * the points x with n.x >= w for each plane k, n = plane[k][0..2] (any length but 0) and
+ * w = plane[k][3], in world units.  At most CSG_FRUSTUM_PLANES planes. */
+enum { CSG_FRUSTUM_PLANES = 6 };
+typedef struct CsgFrustum {
+    int n;
+    double plane[CSG_FRUSTUM_PLANES][4];
+} CsgFrustum;
+
+/* The world as the rays inside one frustum see it: the parts of the top-level union's BVH
+ * that no such ray can cross are left out, and a node left with one child that is a node
+ * is passed over, so those rays' first hits take fewer box tests.  One per thread, aimed
+ * anew for each batch; the world must outlive it.  NULL when out of memory. */
+typedef struct CsgView CsgView;
+CsgView *csg_view_new(const CsgWorld *w, CsgMem *mem);
+void csg_view_free(CsgView *v);
+/* Aims v at the rays inside f; f NULL aims it at every ray (the world itself).  Where the
+ * cut-down tree would be too large or memory runs out, v falls back to the world. */
+void csg_view_aim(CsgView *v, const CsgFrustum *f);
+/* csg_world_first_hit for a ray that stays inside v's frustum from tmin on: the same
+ * answer, bit for bit (the walk visits the same leaves in the same order; only box tests
+ * that every such ray fails are gone).  A ray outside the frustum may miss solids. */
+bool csg_view_first_hit(const CsgView *v, const CsgRay *r, double tmin, CsgScratch *s,
+                        CsgStats *st, CsgEnd *hit);
+
 /* True if a visible surface crosses r strictly between tmin and tmax (a shadow ray).  Out of
  * memory it returns false and sets s->failed.  st may be NULL. */
 bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,

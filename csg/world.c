@@ -942,23 +942,22 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
 }
 
 /* inlined into its one caller: a call and a second prologue fewer per camera ray */
-KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin,
+KERNEL_INLINE bool solids_first_hit(const WNode *n, const CsgRay *r, double tmin,
                                     CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
     st->rays++;
     s->top = 0;
-    if (!w->root)
+    if (!n)
         return false;
     KRay kr;
     kray_init(&kr, r);
     kr.wlo = tmin;
-    if (w->root->bvh) {
-        int rc = first_hit_bvh(w->root, &kr, tmin, s, st, hit);
+    if (n->bvh) {
+        int rc = first_hit_bvh(n, &kr, tmin, s, st, hit);
         if (rc < 0)
             s->failed = true;
         return rc > 0;
     }
-    const WNode *n = w->root;
     if (n->flat) {
         /* a root of a few solids (mark_flat): eval's box test and eval_in's flat path, the
          * list in a local buffer rather than the scratch (the same intervals and counts) */
@@ -985,18 +984,31 @@ KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double t
     return e != NULL;
 }
 
-/* The solids' first hit, then a nearer one on a surface (an open mesh, a polygon). */
-bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
-                         CsgStats *st, CsgEnd *hit)
+/* The solids' first hit under root (the world's, or a view's copy of it), then a nearer one
+ * on a surface (an open mesh, a polygon). */
+KERNEL_INLINE bool first_hit_from(const CsgWorld *w, const CsgView *v, const CsgRay *r,
+                                  double tmin, CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
-    if (!st) {
-        CsgStats dummy;
-        return csg_world_first_hit(w, r, tmin, s, &dummy, hit);
-    }
-    bool got = solids_first_hit(w, r, tmin, s, st, hit);
+    CsgStats dummy = {0};
+    if (!st)
+        st = &dummy;
+    bool got = solids_first_hit(v ? &v->root : w->root, r, tmin, s, st, hit);
     if (!w->surfaces)
         return got;
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
+}
+
+bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
+{
+    return first_hit_from(w, NULL, r, tmin, s, st, hit);
+}
+
+/* view.c says why the answer is the world's. */
+bool csg_view_first_hit(const CsgView *v, const CsgRay *r, double tmin, CsgScratch *s,
+                        CsgStats *st, CsgEnd *hit)
+{
+    return first_hit_from(v->w, v->culled ? v : NULL, r, tmin, s, st, hit);
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the

@@ -152,3 +152,47 @@ void camera_frame(const RenderCamera *c, double right[3], double up[3], double b
     v3_norm(c->direction, back);
     v3_scale(back, -1.0, back);
 }
+
+/* A plane through point p with normal n, turned so that point in lies on its inside. */
+static void plane_at(const double n[3], const double p[3], const double in[3], double out[4])
+{
+    double s = v3_dot(n, in) < v3_dot(n, p) ? -1.0 : 1.0;
+    for (int i = 0; i < 3; i++)
+        out[i] = s * n[i];
+    out[3] = v3_dot(out, p);
+}
+
+void camera_frustum(const RenderCamera *c, double xa, double xb, double ya, double yb,
+                    CsgFrustum *f)
+{
+    double xs[4] = {xa, xb, xb, xa}, ys[4] = {ya, ya, yb, yb};
+    double xm = (xa + xb) / 2, ym = (ya + yb) / 2;
+    f->n = 4;
+    if (c->orthographic) {
+        /* the rays' origins sweep a rectangle of the screen plane, all going along the
+         * direction: each edge's plane holds the edge and the direction */
+        double mid[3], n[3], at[3];
+        for (int i = 0; i < 3; i++)
+            mid[i] = c->location[i] + xm * c->right[i] + ym * c->up[i];
+        for (int k = 0; k < 4; k++) {
+            const double *along = k % 2 ? c->up : c->right;  /* the edge's own direction */
+            v3_cross(along, c->direction, n);
+            for (int i = 0; i < 3; i++)
+                at[i] = c->location[i] + xs[k] * c->right[i] + ys[k] * c->up[i];
+            plane_at(n, at, mid, f->plane[k]);
+        }
+        return;
+    }
+    /* every ray leaves the location: each edge's plane holds it and the edge's two corner
+     * directions */
+    double v[4][3], mid[3], n[3];
+    for (int k = 0; k < 4; k++)
+        for (int i = 0; i < 3; i++)
+            v[k][i] = c->direction[i] + xs[k] * c->right[i] + ys[k] * c->up[i];
+    for (int i = 0; i < 3; i++)
+        mid[i] = c->location[i] + c->direction[i] + xm * c->right[i] + ym * c->up[i];
+    for (int k = 0; k < 4; k++) {
+        v3_cross(v[k], v[(k + 1) % 4], n);
+        plane_at(n, c->location, mid, f->plane[k]);
+    }
+}

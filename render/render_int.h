@@ -112,6 +112,7 @@ typedef struct Tracer {
     const Setup *s;
     CsgScratch scratch;
     CsgStats kst;
+    const CsgView *view;  /* the world as the current tile's camera rays see it, or NULL */
     uint32_t shadow_hint[RENDER_SHADOW_HINTS]; /* per light: the solid that blocked its last
                                                   blocked shadow ray (0 at the start: none) */
     uint64_t camera_rays, reflected_rays, shadow_rays, shadow_blocked;
@@ -159,6 +160,12 @@ static inline void camera_ray_col(const RenderCamera *c, const double col[3], do
         v[i] = col[i] + y0 * c->up[i];
     v3_norm(v, out->d);
 }
+/* camera.c: the frustum that holds every ray through screen positions x0 in [xa, xb], y0 in
+ * [ya, yb] (camera_ray's units: -0.5 .. 0.5 across the image, y up): four planes through the
+ * location for a perspective camera, four planes along the direction for an orthographic
+ * one. */
+void camera_frustum(const RenderCamera *c, double xa, double xb, double ya, double yb,
+                    CsgFrustum *f);
 /* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
 void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
 

@@ -228,7 +228,10 @@ static void trace(Tracer *t, const CsgRay *r, int level, double weight, float ou
         return;
     }
     CsgEnd e;
-    if (!csg_world_first_hit(s->world, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e) ||
+    bool got = level == 0 && t->view
+                   ? csg_view_first_hit(t->view, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e)
+                   : csg_world_first_hit(s->world, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e);
+    if (!got ||
         !(e.t < RENDER_MAX_DIST)) {
         for (int i = 0; i < 3; i++)
             out[i] = (float)s->background[i];

@@ -3,6 +3,7 @@
 #include <criterion/criterion.h>
 
 #include "csg.h"
+#include "kernel.h"  /* CsgView's insides: whether a view fell back to the world */
 #include "scene_fixture.h"
 
 #include <math.h>
@@ -642,6 +643,231 @@ Test(kernel, wide_bvh_matches_brute_force_on_mixed_unions)
     }
     cr_assert_gt(hits, SCENES * RAYS / 5, "only %d hits", hits);
     cr_assert_gt(blocked, SCENES * RAYS / 10, "only %d shadow rays blocked", blocked);
+    csg_scratch_fini(&s);
+}
+
+/* A frustum of rays for the view test: from eye (perspective) or from a rectangle of
+ * origins around eye (parallel), about the unit direction c with the unit axes u, v across
+ * it, half-widths a and b (directions for perspective, world units for parallel). */
+typedef struct Beam {
+    bool parallel;
+    double eye[3], c[3], u[3], v[3], a, b;
+} Beam;
+
+static void cross3(const double x[3], const double y[3], double out[3])
+{
+    out[0] = x[1] * y[2] - x[2] * y[1];
+    out[1] = x[2] * y[0] - x[0] * y[2];
+    out[2] = x[0] * y[1] - x[1] * y[0];
+}
+
+static double dot3(const double x[3], const double y[3])
+{
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+}
+
+/* The beam's ray through (s, t) in [-1, 1]^2. */
+static void beam_ray(const Beam *b, double s, double t, CsgRay *r)
+{
+    for (int i = 0; i < 3; i++) {
+        if (b->parallel) {
+            r->o[i] = b->eye[i] + s * b->a * b->u[i] + t * b->b * b->v[i];
+            r->d[i] = b->c[i];
+        } else {
+            r->o[i] = b->eye[i];
+            r->d[i] = b->c[i] + s * b->a * b->u[i] + t * b->b * b->v[i];
+        }
+    }
+}
+
+/* Its four side planes, each through two neighbouring corner rays, facing in. */
+static void beam_frustum(const Beam *b, CsgFrustum *f)
+{
+    static const double cs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    CsgRay corner[4], mid;
+    for (int k = 0; k < 4; k++)
+        beam_ray(b, cs[k][0], cs[k][1], &corner[k]);
+    beam_ray(b, 0, 0, &mid);
+    f->n = 4;
+    for (int k = 0; k < 4; k++) {
+        const CsgRay *p = &corner[k], *q = &corner[(k + 1) % 4];
+        double n[3], e[3];
+        if (b->parallel) {
+            for (int i = 0; i < 3; i++)
+                e[i] = q->o[i] - p->o[i];
+            cross3(e, b->c, n);
+        } else {
+            cross3(p->d, q->d, n);
+        }
+        double w = dot3(n, p->o), in = dot3(n, mid.o) + dot3(n, mid.d);
+        double sg = in < w ? -1.0 : 1.0;
+        for (int i = 0; i < 3; i++)
+            f->plane[k][i] = sg * n[i];
+        f->plane[k][3] = sg * w;
+    }
+}
+
+static void random_beam(unsigned *seed, bool parallel, double width, Beam *b)
+{
+    b->parallel = parallel;
+    for (int i = 0; i < 3; i++)
+        b->eye[i] = 40 * rnd(seed) - 20;  /* outside the cloud and inside it */
+    double t[3], len;
+    do {  /* towards a point of the cloud */
+        for (int i = 0; i < 3; i++) {
+            double x = 16 * rnd(seed) - 8;
+            b->c[i] = x - b->eye[i];
+        }
+        len = sqrt(dot3(b->c, b->c));
+    } while (len < 1);
+    for (int i = 0; i < 3; i++)
+        b->c[i] /= len;
+    t[0] = 0.3, t[1] = 0.5, t[2] = 0.8;
+    cross3(b->c, t, b->u);
+    len = sqrt(dot3(b->u, b->u));
+    for (int i = 0; i < 3; i++)
+        b->u[i] /= len;
+    cross3(b->c, b->u, b->v);
+    double a = width * (0.2 + rnd(seed)), bb = width * (0.2 + rnd(seed));
+    b->a = a;
+    b->b = bb;
+}
+
+/* Two ends are the same to the bit: the same primitive, surface and side. */
+static void assert_same_end(const CsgEnd *x, const CsgEnd *y, int scene_no, int k)
+{
+    cr_assert(!memcmp(&x->t, &y->t, sizeof x->t), "scene %d ray %d: %.17g vs %.17g", scene_no,
+              k, x->t, y->t);
+    cr_assert_eq(x->prim, y->prim, "scene %d ray %d: primitive", scene_no, k);
+    cr_assert_eq(x->surface, y->surface, "scene %d ray %d: surface", scene_no, k);
+    cr_assert_eq(x->flip, y->flip, "scene %d ray %d: side", scene_no, k);
+}
+
+/* A view aimed at a frustum answers every ray inside it as the world does, to the bit and
+ * with the same primitive, on mixed unions with duplicated solids (ties that only the walk's
+ * order settles) and unbounded kids, for perspective and parallel beams, rays along the
+ * beam's edges and corners among them; it tests fewer boxes.  A view that cannot grow (out
+ * of memory) or whose frustum takes in too much of the tree falls back to the world. */
+Test(kernel, view_matches_the_world_inside_its_frustum)
+{
+    unsigned seed = 4242;
+    enum { N = 600, SCENES = 3, BEAMS = 40, RAYS = 60 };
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    int hits = 0;
+    uint64_t box_view = 0, box_world = 0;
+    for (int sc = 0; sc < SCENES; sc++) {
+        CsgNode *flat[N];
+        for (int i = 0; i < N; i++) {
+            if (i >= 2 && i % 7 == 0) {  /* a copy of the one before: the same surfaces */
+                flat[i] = flat[i - 1];
+                continue;
+            }
+            double x = 24 * rnd(&seed) - 12, y = 24 * rnd(&seed) - 12;
+            double z = 24 * rnd(&seed) - 12;
+            CsgNode *k = rand_r(&seed) % 2 ? sphere(0.2 + 0.6 * rnd(&seed))
+                                           : bounded_tree(&seed, 2);
+            flat[i] = translate(x, y, z, k);
+        }
+        flat[0] = half_space(0.1 * sc, 0, 1, -13);
+        flat[1] = op2(CSG_DIFFERENCE, half_space(1, 0.2, 0, -13 + sc),
+                      translate(-13 + sc, 0, 0, sphere(3)));
+        set_root(node(CSG_UNION, N, flat));
+        CsgWorld *w = world();
+        CsgView *v = csg_view_new(w, &mem);
+        cr_assert_not_null(v);
+        for (int bi = 0; bi < BEAMS; bi++) {
+            Beam b;
+            random_beam(&seed, bi % 4 == 3, bi % 4 == 3 ? 0.5 : 0.02, &b);
+            CsgFrustum f;
+            beam_frustum(&b, &f);
+            csg_view_aim(v, &f);
+            for (int k = 0; k < RAYS; k++) {
+                double u = 2 * rnd(&seed) - 1, t = 2 * rnd(&seed) - 1;
+                if (k < 4) {  /* the corners */
+                    u = k % 2 ? 1 : -1;
+                    t = k / 2 ? 1 : -1;
+                } else if (k < 8) {  /* the edges */
+                    if (k % 2)
+                        u = k < 6 ? -1 : 1;
+                    else
+                        t = k < 6 ? -1 : 1;
+                }
+                CsgRay r;
+                beam_ray(&b, u, t, &r);
+                double tmin = k % 5 ? 1e-6 : 0.5 * rnd(&seed);
+                CsgStats sv = {0}, sw = {0};
+                CsgEnd hv, hw;
+                bool gv = csg_view_first_hit(v, &r, tmin, &s, &sv, &hv);
+                bool gw = csg_world_first_hit(w, &r, tmin, &s, &sw, &hw);
+                cr_assert_eq(gv, gw, "scene %d beam %d ray %d: hit or miss", sc, bi, k);
+                if (gv) {
+                    assert_same_end(&hv, &hw, sc, k);
+                    hits++;
+                }
+                cr_assert_eq(sv.prim_tests, sw.prim_tests, "the same leaves are tested");
+                cr_assert_leq(sv.box_tests, sw.box_tests);
+                box_view += sv.box_tests;
+                box_world += sw.box_tests;
+            }
+        }
+        /* every ray, no frustum: the world itself */
+        csg_view_aim(v, NULL);
+        CsgRay r = {{-20, 0.1, 0.2}, {1, 0.01, 0.02}};
+        CsgStats sv = {0}, sw = {0};
+        CsgEnd hv, hw;
+        cr_assert_eq(csg_view_first_hit(v, &r, 0, &s, &sv, &hv),
+                     csg_world_first_hit(w, &r, 0, &s, &sw, &hw));
+        cr_assert_eq(sv.box_tests, sw.box_tests);
+        csg_view_free(v);
+        csg_world_free(w);
+    }
+    cr_assert_gt(hits, SCENES * BEAMS * RAYS / 5, "only %d hits", hits);
+    cr_assert_lt(box_view, box_world / 2, "the view tests %llu boxes, the world %llu",
+                 (unsigned long long)box_view, (unsigned long long)box_world);
+
+    /* out of memory while aiming, and a frustum over a tree too large to copy: the world */
+    CsgNode *many[20000];
+    for (int i = 0; i < 20000; i++) {
+        double x = 24 * rnd(&seed) - 12, y = 24 * rnd(&seed) - 12, z = 24 * rnd(&seed) - 12;
+        many[i] = translate(x, y, z, sphere(0.1));
+    }
+    set_root(node(CSG_UNION, 20000, many));
+    CsgWorld *w = world();
+    for (int pass = 0; pass < 2; pass++) {
+        CsgView *v = csg_view_new(w, &mem);
+        cr_assert_not_null(v);
+        Beam b = {false, {0, 0, -40}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.02, 0.02};
+        CsgFrustum f;
+        beam_frustum(&b, &f);
+        size_t limit = mem.limit;
+        mem.limit = mem.used;  /* a fresh view, and no memory to copy the beam in */
+        csg_view_aim(v, &f);
+        mem.limit = limit;
+        cr_assert(!v->culled, "out of memory: the view falls back to the world");
+        csg_view_aim(v, &f);
+        cr_assert(v->culled, "a narrow beam is copied");
+        if (pass == 1) {
+            b.a = b.b = 0.4;  /* a wide one: too much of the tree */
+            beam_frustum(&b, &f);
+            csg_view_aim(v, &f);
+            cr_assert(!v->culled, "too large a copy: the view falls back to the world");
+        }
+        for (int k = 0; k < 50; k++) {
+            CsgRay r;
+            beam_ray(&b, 2 * rnd(&seed) - 1, 2 * rnd(&seed) - 1, &r);
+            CsgStats sv = {0}, sw = {0};
+            CsgEnd hv, hw;
+            bool gv = csg_view_first_hit(v, &r, 0, &s, &sv, &hv);
+            cr_assert_eq(gv, csg_world_first_hit(w, &r, 0, &s, &sw, &hw));
+            if (gv)
+                assert_same_end(&hv, &hw, 9, k);
+            if (pass == 1)
+                cr_assert_eq(sv.box_tests, sw.box_tests, "the world's own walk");
+        }
+        csg_view_free(v);
+    }
+    csg_world_free(w);
     csg_scratch_fini(&s);
 }
 
