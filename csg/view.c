@@ -32,6 +32,8 @@ static const uint64_t DEAD = UINT64_MAX;  /* no child survives */
 
 CsgView *csg_view_new(const CsgWorld *w, CsgMem *mem)
 {
+    if (!w->root || !w->root->bvh || !w->root->bvh->nwide)
+        return NULL;  /* nothing a view could leave out */
     CsgView *v = csg_mem_realloc(mem, NULL, 0, sizeof *v);
     if (!v)
         return NULL;
@@ -75,28 +77,50 @@ static bool grow(CsgView *v, uint32_t need, uint32_t made)
     return true;
 }
 
-/* Does child k of b lie wholly outside a plane of f?  An infinite or NaN coordinate keeps
- * the box (the comparison fails). */
-static bool outside(const CsgFrustum *f, const Bvh4Node *b, int k)
+/* Four doubles, one per child of a wide node: GCC and clang's vector extension, which
+ * x86-64's baseline compiles to pairs of SSE2 instructions. */
+typedef double V4 __attribute__((vector_size(32), may_alias));
+typedef long long L4 __attribute__((vector_size(32)));
+
+/* A plane of the frustum as the cull tests it: the face rows holding each axis's farthest
+ * corner along the normal (hi where the normal's component is positive), and the bound below
+ * which a box is outside: w less CSG_EPS_VIEW of |w| + |n| R, where R bounds every
+ * coordinate of the tree (its root's boxes), so the margin covers the rounding of n . x. */
+typedef struct Plane { double n[3], thr; int row[3]; } Plane;
+
+static void plane_of(const double h[4], double r, Plane *p)
 {
-    for (int p = 0; p < f->n; p++) {
-        const double *h = f->plane[p];
-        double s = 0, m = fabs(h[3]);
-        for (int i = 0; i < 3; i++) {
-            double x = h[i] > 0 ? b->bb[3 + i][k] : b->bb[i][k];  /* the farthest corner */
-            s += h[i] * x;
-            m += fabs(h[i] * x);
-        }
-        if (s < h[3] - CSG_EPS_VIEW * m)
-            return true;
+    double m = fabs(h[3]);
+    for (int i = 0; i < 3; i++) {
+        p->n[i] = h[i];
+        p->row[i] = h[i] > 0 ? 3 + i : i;
+        m += fabs(h[i]) * r;
     }
-    return false;
+    p->thr = h[3] - CSG_EPS_VIEW * m;
+}
+
+/* Face row r of b: the four children's values, 32-byte aligned (Bvh4Node). */
+#define ROW(b, r) (*(const V4 *)(b)->bb[r])
+
+/* The children of b that lie wholly outside some plane, as bits 0..3: n . x < thr at their
+ * farthest corners.  A NaN keeps the box (the comparison fails). */
+static unsigned outside(const Plane *pl, int np, const Bvh4Node *b)
+{
+    L4 out = {0, 0, 0, 0};
+    for (int p = 0; p < np; p++) {
+        const Plane *q = &pl[p];
+        V4 s = q->n[0] * ROW(b, q->row[0]) + q->n[1] * ROW(b, q->row[1]) +
+               q->n[2] * ROW(b, q->row[2]);
+        out |= s < q->thr;
+    }
+    return (out[0] ? 1u : 0) | (out[1] ? 2u : 0) | (out[2] ? 4u : 0) | (out[3] ? 8u : 0);
 }
 
 typedef struct Cull {
     CsgView *v;
     const Bvh4Node *src;
-    const CsgFrustum *f;
+    Plane pl[CSG_FRUSTUM_PLANES];
+    int np;
     uint32_t n;   /* nodes made */
     bool full;    /* over budget or out of memory: the view is given up */
 } Cull;
@@ -108,9 +132,9 @@ static uint64_t cull(Cull *c, uint32_t idx, bool root)
 {
     const Bvh4Node *b = &c->src[idx];
     uint64_t ref[4];
-    unsigned alive = 0, count = 0, last = 0;
+    unsigned alive = 0, count = 0, last = 0, out = outside(c->pl, c->np, b);
     for (int k = 0; k < b->n && !c->full; k++) {
-        if (outside(c->f, b, k))
+        if (out >> k & 1)
             continue;
         ref[k] = b->ref[k];
         if (!bvh4_count(ref[k]) && (ref[k] = cull(c, bvh4_index(ref[k]), false)) == DEAD)
@@ -168,7 +192,15 @@ void csg_view_aim(CsgView *v, const CsgFrustum *f)
     const WNode *root = v->w->root;
     if (!f || !root || !root->bvh || !root->bvh->nwide || !grow(v, 1, 0))
         return;
-    Cull c = {v, root->bvh->wide, f, 1, false};
+    Cull c = {.v = v, .src = root->bvh->wide, .n = 1};
+    const Bvh4Node *top = &c.src[0];
+    double r = 0;  /* the largest coordinate of the tree: its root's boxes hold it all */
+    for (int k = 0; k < top->n; k++)
+        for (int i = 0; i < 6; i++)
+            r = fmax(r, fabs(top->bb[i][k]));
+    c.np = f->n < CSG_FRUSTUM_PLANES ? f->n : CSG_FRUSTUM_PLANES;
+    for (int p = 0; p < c.np; p++)
+        plane_of(f->plane[p], r, &c.pl[p]);
     cull(&c, 0, true);
     if (c.full)
         return;
