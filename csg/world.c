@@ -941,6 +941,146 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
     return first_hit_sse(n, r, tmin, s, st, hit);
 }
 
+#if KERNEL_AVX
+/* A node waiting on first_hit_walk4's stack: its ref, the rays that crossed its box (bits)
+ * and where each entered it (lane i: ray i). */
+typedef struct Pending4 {
+    __m256d t0;
+    uint64_t ref;
+    unsigned mask;
+} Pending4;
+
+/* first_hit_walk for four rays of octant oct at once, through the same tree: a node is
+ * opened once for every ray that reaches it, its four boxes tested against the four rays,
+ * lane i holding ray i and the same IEEE operations as bvh4_hit_avx's lane for that box, so
+ * each ray crosses exactly the boxes its own walk crosses.  The walk's order is the nodes'
+ * per-octant order, the same for every ray of the octant, so each ray meets its own crossed
+ * children in its own order: a child that is the nearest for some rays is taken at once for
+ * them (as their own walks take it), the rest wait on the stack with their rays' entries
+ * and are dropped for a ray whose cut has moved in front of its entry (as a pop drops it).
+ * So each ray tests the same leaves in the same order with the same cut: the same answer,
+ * and the same counters.  A ray whose scratch runs out is marked failed and dropped. */
+AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
+                               CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4],
+                               bool got[4], unsigned oct)
+{
+    const Bvh *bvh = n->bvh;
+    List acc[4];
+    double cut[4];
+    unsigned dead = 0;
+    for (int i = 0; i < 4; i++) {
+        List k;
+        acc[i] = (List){0, 0};
+        cut[i] = CSG_INF;
+        for (uint32_t j = 0; j < bvh->nloose && !(dead >> i & 1); j++)
+            if (eval(n->kids[bvh->loose[j]], &kr[i], s[i], st, &k) ||
+                combine(s[i], WN_UNION, 0, &acc[i], k))
+                dead |= 1u << i;
+        const CsgEnd *best = first_visible(view(s[i], acc[i]), tmin, CSG_INF);
+        if (best)
+            cut[i] = best->t;
+    }
+    __m256d o[3], inv[3], lomin = _mm256_set1_pd(tmin);
+    for (int a = 0; a < 3; a++) {
+        o[a] = _mm256_setr_pd(kr[0].r.o[a], kr[1].r.o[a], kr[2].r.o[a], kr[3].r.o[a]);
+        inv[a] = _mm256_setr_pd(kr[0].inv[a], kr[1].inv[a], kr[2].inv[a], kr[3].inv[a]);
+    }
+    /* the near and far faces of each axis, as bvh4_hit_avx picks them for the octant */
+    const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
+    const int ff[3] = {oct & 1 ? 0 : 3, oct & 2 ? 1 : 4, oct & 4 ? 2 : 5};
+    Pending4 stack[BVH_STACK];
+    int top = 0;
+    uint64_t ref = 0;  /* the root, which every ray enters */
+    unsigned mask = 0xfu & ~dead;
+    if (!bvh->nwide)
+        goto done;
+    for (;;) {
+        if (bvh4_count(ref)) {
+            for (int i = 0; i < 4; i++)
+                if ((mask >> i & 1) && first_hit_leaf(n, bvh4_index(ref), bvh4_count(ref),
+                                                      &kr[i], tmin, s[i], st, &acc[i], &cut[i]))
+                    dead |= 1u << i;
+        } else {
+            const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
+            st->box_tests += (uint64_t)b->n * (uint64_t)__builtin_popcount(mask);
+            __m256d hicut = _mm256_loadu_pd(cut);
+            __m256d lo[4];
+            unsigned m[4];
+            for (int k = 0; k < 4; k++) {
+                __m256d l = _mm256_max_pd(
+                    _mm256_max_pd(
+                        (_mm256_set1_pd(b->bb[nf[0]][k]) - o[0]) * inv[0],
+                        (_mm256_set1_pd(b->bb[nf[1]][k]) - o[1]) * inv[1]),
+                    (_mm256_set1_pd(b->bb[nf[2]][k]) - o[2]) * inv[2]);
+                __m256d h = _mm256_min_pd(
+                    _mm256_min_pd(
+                        (_mm256_set1_pd(b->bb[ff[0]][k]) - o[0]) * inv[0],
+                        (_mm256_set1_pd(b->bb[ff[1]][k]) - o[1]) * inv[1]),
+                    (_mm256_set1_pd(b->bb[ff[2]][k]) - o[2]) * inv[2]);
+                lo[k] = l;
+                m[k] = (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(
+                           _mm256_max_pd(l, lomin), _mm256_min_pd(h, hicut), _CMP_LE_OS)) &
+                       mask;  /* only the rays that reached b */
+            }
+            unsigned ord = b->ord[oct], first = 4;
+            for (int e = 3; e >= 0; e--) {  /* far first; the nearest crossed is taken */
+                unsigned k = ord >> (2 * e) & 3;
+                if (!m[k])
+                    continue;
+                if (first < 4)
+                    stack[top++] = (Pending4){lo[first], b->ref[first], m[first]};
+                first = k;
+            }
+            if (first < 4) {
+                ref = b->ref[first];
+                mask = m[first] & ~dead;
+                if (mask)
+                    continue;
+            }
+        }
+        for (;;) {  /* the next waiting node with a ray whose cut has not passed its entry */
+            if (top == 0)
+                goto done;
+            const Pending4 *p = &stack[--top];
+            unsigned keep = (unsigned)_mm256_movemask_pd(
+                _mm256_cmp_pd(p->t0, _mm256_loadu_pd(cut), _CMP_NGT_UQ));
+            mask = p->mask & keep & ~dead;
+            if (mask) {
+                ref = p->ref;
+                break;
+            }
+        }
+    }
+done:
+    for (int i = 0; i < 4; i++) {
+        const CsgEnd *best = dead >> i & 1 ? NULL : first_visible(view(s[i], acc[i]), tmin,
+                                                                    CSG_INF);
+        got[i] = best != NULL;
+        if (best)
+            hit[i] = *best;
+        if (dead >> i & 1)
+            s[i]->failed = true;
+    }
+    return 0;
+}
+
+__attribute__((target("avx")))
+static void first_hit4_avx(const WNode *n, const KRay kr[4], double tmin, CsgScratch *const s[4],
+                           CsgStats *st, CsgEnd hit[4], bool got[4], unsigned oct)
+{
+    switch (oct) {
+    case 0: first_hit_walk4(n, kr, tmin, s, st, hit, got, 0); break;
+    case 1: first_hit_walk4(n, kr, tmin, s, st, hit, got, 1); break;
+    case 2: first_hit_walk4(n, kr, tmin, s, st, hit, got, 2); break;
+    case 3: first_hit_walk4(n, kr, tmin, s, st, hit, got, 3); break;
+    case 4: first_hit_walk4(n, kr, tmin, s, st, hit, got, 4); break;
+    case 5: first_hit_walk4(n, kr, tmin, s, st, hit, got, 5); break;
+    case 6: first_hit_walk4(n, kr, tmin, s, st, hit, got, 6); break;
+    default: first_hit_walk4(n, kr, tmin, s, st, hit, got, 7); break;
+    }
+}
+#endif
+
 /* inlined into its one caller: a call and a second prologue fewer per camera ray */
 KERNEL_INLINE bool solids_first_hit(const WNode *n, const CsgRay *r, double tmin,
                                     CsgScratch *s, CsgStats *st, CsgEnd *hit)
@@ -1009,6 +1149,36 @@ bool csg_view_first_hit(const CsgView *v, const CsgRay *r, double tmin, CsgScrat
                         CsgStats *st, CsgEnd *hit)
 {
     return first_hit_from(v->w, v->culled ? v : NULL, r, tmin, s, st, hit);
+}
+
+void csg_view_first_hit4(const CsgView *v, const CsgRay r[4], double tmin,
+                         CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4])
+{
+#if KERNEL_AVX
+    if (v->culled && !v->w->surfaces && st && kernel_avx()) {
+        KRay kr[4];
+        unsigned oct = 0;
+        bool together = true;
+        for (int i = 0; i < 4; i++) {
+            kray_init(&kr[i], &r[i]);
+            kr[i].wlo = tmin;
+            unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
+                         (unsigned)kr[i].neg[2] << 2;
+            if (i == 0)
+                oct = o;
+            together &= !kr[i].axial && o == oct;
+        }
+        if (together) {
+            for (int i = 0; i < 4; i++)
+                s[i]->top = 0;
+            st->rays += 4;
+            first_hit4_avx(&v->root, kr, tmin, s, st, hit, got, oct);
+            return;
+        }
+    }
+#endif
+    for (int i = 0; i < 4; i++)
+        got[i] = csg_view_first_hit(v, &r[i], tmin, s[i], st, &hit[i]);
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the

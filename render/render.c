@@ -214,13 +214,27 @@ static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
     }
     for (int j = y0; j < y1; j++) {
         double ys = 0.5 - (j + 0.5) / s->height;
-        for (int i = x0; i < x1; i++) {
+        float *row = rgb + 3 * (size_t)j * (size_t)s->width;
+        int i = x0;
+        for (; w->t.view && i + 4 <= x1; i += 4) {  /* four neighbours at a time */
+            CsgRay r[4];
+            float *out[4];
+            for (int k = 0; k < 4; k++) {
+                if (cam->orthographic)
+                    camera_ray(cam, xs[i + k - x0], ys, &r[k]);
+                else
+                    camera_ray_col(cam, col[i + k - x0], ys, &r[k]);
+                out[k] = row + 3 * (size_t)(i + k);
+            }
+            trace_camera_rgb4(&w->t, r, out);
+        }
+        for (; i < x1; i++) {
             CsgRay r;
             if (cam->orthographic)
                 camera_ray(cam, xs[i - x0], ys, &r);
             else
                 camera_ray_col(cam, col[i - x0], ys, &r);
-            trace_camera_rgb(&w->t, &r, rgb + 3 * ((size_t)j * (size_t)s->width + (size_t)i));
+            trace_camera_rgb(&w->t, &r, row + 3 * (size_t)i);
         }
     }
 }
@@ -469,6 +483,8 @@ static int job_init(Job *jb, const Setup *su, const RenderOptions *o, RenderImag
         jb->w[i].job = jb;
         jb->w[i].t.s = su;
         csg_scratch_init(&jb->w[i].t.scratch, &jb->w[i].mem);
+        for (int k = 0; k < 3; k++)
+            csg_scratch_init(&jb->w[i].t.more[k], &jb->w[i].mem);
         jb->w[i].view = csg_view_new(su->world, &jb->w[i].mem);
         atomic_init(&jb->w[i].rays, 0);
     }
@@ -486,6 +502,8 @@ static void job_fini(Job *jb)
     pthread_mutex_destroy(&jb->lock);
     for (int i = 0; i < jb->nw; i++) {
         csg_scratch_fini(&jb->w[i].t.scratch);
+        for (int k = 0; k < 3; k++)
+            csg_scratch_fini(&jb->w[i].t.more[k]);
         csg_view_free(jb->w[i].view);
     }
     csg_mem_free(jb->o->mem, jb->w_block, jb->w_bytes);
@@ -524,7 +542,8 @@ int render_image(const CsgScene *s, const CsgWorld *w, const RenderCamera *c,
         *stats = st;
     bool failed = false;  /* a kernel query ran out of scratch: its pixel is wrong */
     for (int i = 0; i < jb.nw; i++)
-        failed |= jb.w[i].t.scratch.failed;
+        failed |= jb.w[i].t.scratch.failed || jb.w[i].t.more[0].failed ||
+                  jb.w[i].t.more[1].failed || jb.w[i].t.more[2].failed;
     job_fini(&jb);
     csg_mem_free(o->mem, lights, nl * sizeof *lights);
     if (failed) {

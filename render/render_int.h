@@ -111,6 +111,7 @@ enum { RENDER_SHADOW_HINTS = 16 };
 typedef struct Tracer {
     const Setup *s;
     CsgScratch scratch;
+    CsgScratch more[3];   /* with scratch, one per ray of a camera ray packet */
     CsgStats kst;
     const CsgView *view;  /* the world as the current tile's camera rays see it, or NULL */
     uint32_t shadow_hint[RENDER_SHADOW_HINTS]; /* per light: the solid that blocked its last
@@ -182,5 +183,9 @@ void finish_of(const Setup *s, const CsgMaterial *m, Finish *out);
 void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out);
 /* trace_camera_ray's colour alone, for a setup that wants no aux fields. */
 void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3]);
+/* trace_camera_rgb for four rays of the current tile, into out[0..3]: their first hits
+ * found together (csg_view_first_hit4), then each shaded in turn, so the colours, the
+ * counters and the shadow cache's sequence are trace_camera_rgb's. */
+void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4]);
 
 #endif

@@ -257,3 +257,26 @@ void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3])
     t->camera_rays++;
     trace(t, r, 0, 1.0, out, NULL);
 }
+
+void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4])
+{
+    const Setup *s = t->s;
+    if (!t->view || 0 >= s->max_level || 1.0 < s->adc) {  /* trace's cut-off, at level 0 */
+        for (int i = 0; i < 4; i++)
+            trace_camera_rgb(t, &r[i], out[i]);
+        return;
+    }
+    CsgScratch *const sc[4] = {&t->scratch, &t->more[0], &t->more[1], &t->more[2]};
+    CsgEnd e[4];
+    bool got[4];
+    csg_view_first_hit4(t->view, r, RENDER_HIT_MIN, sc, &t->kst, e, got);
+    for (int i = 0; i < 4; i++) {
+        t->camera_rays++;
+        if (got[i] && e[i].t < RENDER_MAX_DIST) {
+            shade(t, &r[i], &e[i], 1, 1.0, out[i], NULL);
+        } else {
+            for (int k = 0; k < 3; k++)
+                out[i][k] = (float)s->background[k];
+        }
+    }
+}

@@ -810,6 +810,42 @@ Test(kernel, view_matches_the_world_inside_its_frustum)
                 box_view += sv.box_tests;
                 box_world += sw.box_tests;
             }
+            /* four rays at once: each answer and the counters as one at a time; neighbours
+             * of one octant walk together, a ray along an axis plane or into another octant
+             * sends the four one by one */
+            for (int k = 0; k < RAYS / 4; k++) {
+                CsgRay r4[4];
+                double u0 = 2 * rnd(&seed) - 1, t0 = 2 * rnd(&seed) - 1;
+                for (int i = 0; i < 4; i++)
+                    beam_ray(&b, fmax(-1, fmin(1, u0 + 0.01 * i)), t0, &r4[i]);
+                if (k % 5 == 4)
+                    r4[2].d[k % 3] = 0;  /* an axial ray */
+                if (k % 7 == 6)
+                    for (int i = 0; i < 3; i++)
+                        r4[1].d[i] = -r4[1].d[i];  /* another octant */
+                CsgScratch more[3];
+                CsgScratch *s4p[4] = {&s, &more[0], &more[1], &more[2]};
+                for (int i = 0; i < 3; i++)
+                    csg_scratch_init(&more[i], &mem);
+                CsgStats s4 = {0}, s1 = {0};
+                CsgEnd h4[4], h1;
+                bool g4[4];
+                csg_view_first_hit4(v, r4, 1e-6, s4p, &s4, h4, g4);
+                for (int i = 0; i < 4; i++) {
+                    bool g1 = csg_view_first_hit(v, &r4[i], 1e-6, &s, &s1, &h1);
+                    cr_assert_eq(g4[i], g1, "scene %d beam %d packet %d ray %d", sc, bi, k, i);
+                    if (g1)
+                        assert_same_end(&h4[i], &h1, sc, k);
+                }
+                cr_assert_eq(s4.rays, s1.rays);
+                cr_assert_eq(s4.box_tests, s1.box_tests, "packet %d: box tests", k);
+                cr_assert_eq(s4.prim_tests, s1.prim_tests, "packet %d: primitive tests", k);
+                cr_assert_eq(s4.csg_evals, s1.csg_evals, "packet %d: CSG evaluations", k);
+                for (int i = 0; i < 3; i++) {
+                    cr_assert(!more[i].failed);
+                    csg_scratch_fini(&more[i]);
+                }
+            }
         }
         /* every ray, no frustum: the world itself */
         csg_view_aim(v, NULL);
