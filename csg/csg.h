@@ -280,39 +280,15 @@ void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 
-/* A convex region that a batch of rays stays in from their tmin on (a tile's camera rays):
- * the points x with n.x >= w for each plane k, n = plane[k][0..2] (any length but 0) and
- * w = plane[k][3], in world units.  At most CSG_FRUSTUM_PLANES planes. */
-enum { CSG_FRUSTUM_PLANES = 6 };
-typedef struct CsgFrustum {
-    int n;
-    double plane[CSG_FRUSTUM_PLANES][4];
-} CsgFrustum;
-
-/* The world as the rays inside one frustum see it: the parts of the top-level union's BVH
- * that no such ray can cross are left out, and a node left with one child that is a node
- * is passed over, so those rays' first hits take fewer box tests.  One per thread, aimed
- * anew for each batch; the world must outlive it.  NULL when out of memory, or when the
- * world has nothing a view could leave out (no BVH at its top). */
-typedef struct CsgView CsgView;
-CsgView *csg_view_new(const CsgWorld *w, CsgMem *mem);
-void csg_view_free(CsgView *v);
-/* Aims v at the rays inside f; f NULL aims it at every ray (the world itself).  Where the
- * cut-down tree would be too large or memory runs out, v falls back to the world. */
-void csg_view_aim(CsgView *v, const CsgFrustum *f);
-/* csg_world_first_hit for a ray that stays inside v's frustum from tmin on: the same
- * answer, bit for bit (the walk visits the same leaves in the same order; only box tests
- * that every such ray fails are gone).  A ray outside the frustum may miss solids. */
-bool csg_view_first_hit(const CsgView *v, const CsgRay *r, double tmin, CsgScratch *s,
-                        CsgStats *st, CsgEnd *hit);
-/* csg_view_first_hit for four rays, ray i with its own scratch s[i]: got[i] and hit[i] are
- * what csg_view_first_hit gives for it, bit for bit, and the counters add up the same.
- * Rays of one octant with no zero direction component walk the view's tree together (on a
- * CPU with AVX): a node is opened once for every ray that reaches it and its boxes are
- * tested against the four rays in one go; each ray still meets its own leaves in its own
- * order.  Other rays are traced one after another. */
-void csg_view_first_hit4(const CsgView *v, const CsgRay r[4], double tmin,
-                         CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4]);
+/* csg_world_first_hit for four rays, ray i with its own scratch s[i]: got[i] and hit[i] are
+ * what csg_world_first_hit gives for it, bit for bit, and the counters add up the same.
+ * Rays of one octant with no zero direction component, through a world whose top level has
+ * a BVH, walk it together on a CPU with AVX: a node is opened once for every ray that
+ * reaches it and its boxes are tested against the four rays at once, while each ray still
+ * meets its own leaves in its own order.  Other rays are traced one after another.  Meant
+ * for neighbouring camera rays, which mostly cross the same nodes. */
+void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
+                          CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4]);
 
 /* True if a visible surface crosses r strictly between tmin and tmax (a shadow ray).  Out of
  * memory it returns false and sets s->failed.  st may be NULL. */

@@ -211,23 +211,6 @@ struct CsgWorld {
     size_t nwarnings;
 };
 
-/* ---- view.c ------------------------------------------------------------------------------ */
-
-/* A world seen from one frustum (csg.h): root is the world's root with its BVH's wide form
- * replaced by nodes[0 .. bvh.nwide), the culled copy; culled false when the world's own
- * root stands (no BVH at the root, no frustum, or the copy outgrew its budget). */
-struct CsgView {
-    const CsgWorld *w;
-    CsgMem *mem;
-    void *raw;          /* the allocation nodes sits in, 64-byte aligned inside it */
-    size_t rawsize;
-    Bvh4Node *nodes;
-    uint32_t cap;       /* nodes' room */
-    Bvh bvh;
-    WNode root;
-    bool culled;
-};
-
 /* ---- prim.c ------------------------------------------------------------------------------ */
 
 /* Fills p from a solid scene node under the world matrix m.  Returns false when the solid is

@@ -41,12 +41,6 @@
  * box tests. */
 #define CSG_EPS_BOX_PAD 1e-9
 
-/* A BVH box is left out of a view (csg_view_aim) only when it lies outside one of the
- * frustum's planes by more than this fraction of the sizes in the plane's equation
- * (unitless).  The rays of a tile deviate from its frustum by rounding, about 1e-16 of those
- * sizes, and the slab test errs by as little; a larger value only keeps more boxes. */
-#define CSG_EPS_VIEW 1e-9
-
 /* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
 #define CSG_INF ((double)INFINITY)
 

@@ -1082,22 +1082,23 @@ static void first_hit4_avx(const WNode *n, const KRay kr[4], double tmin, CsgScr
 #endif
 
 /* inlined into its one caller: a call and a second prologue fewer per camera ray */
-KERNEL_INLINE bool solids_first_hit(const WNode *n, const CsgRay *r, double tmin,
+KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin,
                                     CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
     st->rays++;
     s->top = 0;
-    if (!n)
+    if (!w->root)
         return false;
     KRay kr;
     kray_init(&kr, r);
     kr.wlo = tmin;
-    if (n->bvh) {
-        int rc = first_hit_bvh(n, &kr, tmin, s, st, hit);
+    if (w->root->bvh) {
+        int rc = first_hit_bvh(w->root, &kr, tmin, s, st, hit);
         if (rc < 0)
             s->failed = true;
         return rc > 0;
     }
+    const WNode *n = w->root;
     if (n->flat) {
         /* a root of a few solids (mark_flat): eval's box test and eval_in's flat path, the
          * list in a local buffer rather than the scratch (the same intervals and counts) */
@@ -1124,38 +1125,25 @@ KERNEL_INLINE bool solids_first_hit(const WNode *n, const CsgRay *r, double tmin
     return e != NULL;
 }
 
-/* The solids' first hit under root (the world's, or a view's copy of it), then a nearer one
- * on a surface (an open mesh, a polygon). */
-KERNEL_INLINE bool first_hit_from(const CsgWorld *w, const CsgView *v, const CsgRay *r,
-                                  double tmin, CsgScratch *s, CsgStats *st, CsgEnd *hit)
+/* The solids' first hit, then a nearer one on a surface (an open mesh, a polygon). */
+bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
+                         CsgStats *st, CsgEnd *hit)
 {
-    CsgStats dummy = {0};
-    if (!st)
-        st = &dummy;
-    bool got = solids_first_hit(v ? &v->root : w->root, r, tmin, s, st, hit);
+    if (!st) {
+        CsgStats dummy;
+        return csg_world_first_hit(w, r, tmin, s, &dummy, hit);
+    }
+    bool got = solids_first_hit(w, r, tmin, s, st, hit);
     if (!w->surfaces)
         return got;
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
-bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
-                         CsgStats *st, CsgEnd *hit)
-{
-    return first_hit_from(w, NULL, r, tmin, s, st, hit);
-}
-
-/* view.c says why the answer is the world's. */
-bool csg_view_first_hit(const CsgView *v, const CsgRay *r, double tmin, CsgScratch *s,
-                        CsgStats *st, CsgEnd *hit)
-{
-    return first_hit_from(v->w, v->culled ? v : NULL, r, tmin, s, st, hit);
-}
-
-void csg_view_first_hit4(const CsgView *v, const CsgRay r[4], double tmin,
-                         CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4])
+void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
+                          CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4])
 {
 #if KERNEL_AVX
-    if (v->culled && !v->w->surfaces && st && kernel_avx()) {
+    if (w->root && w->root->bvh && !w->surfaces && st && kernel_avx()) {
         KRay kr[4];
         unsigned oct = 0;
         bool together = true;
@@ -1172,13 +1160,13 @@ void csg_view_first_hit4(const CsgView *v, const CsgRay r[4], double tmin,
             for (int i = 0; i < 4; i++)
                 s[i]->top = 0;
             st->rays += 4;
-            first_hit4_avx(&v->root, kr, tmin, s, st, hit, got, oct);
+            first_hit4_avx(w->root, kr, tmin, s, st, hit, got, oct);
             return;
         }
     }
 #endif
     for (int i = 0; i < 4; i++)
-        got[i] = csg_view_first_hit(v, &r[i], tmin, s[i], st, &hit[i]);
+        got[i] = csg_world_first_hit(w, &r[i], tmin, s[i], st, &hit[i]);
 }
 
 /* A shadow ray stops at the first solid of a top-level union with a visible surface in the

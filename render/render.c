@@ -20,7 +20,6 @@ typedef struct Job Job;
 typedef struct Worker {
     _Alignas(64) Job *job;
     Tracer t;
-    CsgView *view;              /* aimed at each tile in turn (NULL: out of memory) */
     CsgMem mem;                 /* this thread's own counter: CsgMem is not thread-safe */
     atomic_uint_fast64_t rays;  /* published after each tile, for the progress line */
     pthread_t th;
@@ -216,7 +215,7 @@ static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
         double ys = 0.5 - (j + 0.5) / s->height;
         float *row = rgb + 3 * (size_t)j * (size_t)s->width;
         int i = x0;
-        for (; w->t.view && i + 4 <= x1; i += 4) {  /* four neighbours at a time */
+        for (; i + 4 <= x1; i += 4) {  /* four neighbours at a time */
             CsgRay r[4];
             float *out[4];
             for (int k = 0; k < 4; k++) {
@@ -248,15 +247,6 @@ static void do_tile(Worker *w, int k)
     int x0 = (k / jb->tiles_y) * RENDER_TILE, y0 = (k % jb->tiles_y) * RENDER_TILE;
     int x1 = x0 + RENDER_TILE < jb->s->width ? x0 + RENDER_TILE : jb->s->width;
     int y1 = y0 + RENDER_TILE < jb->s->height ? y0 + RENDER_TILE : jb->s->height;
-    if (w->view) {
-        /* every sample of the tile's pixels, in either pass, lies in their square */
-        const Setup *s = jb->s;
-        CsgFrustum f;
-        camera_frustum(s->cam, (double)x0 / s->width - 0.5, (double)x1 / s->width - 0.5,
-                       0.5 - (double)y1 / s->height, 0.5 - (double)y0 / s->height, &f);
-        csg_view_aim(w->view, &f);
-        w->t.view = w->view;
-    }
     if (jb->pass == 0 && jb->o->aa != RENDER_AA_GRID && !jb->s->want_aux)
         tile_plain(w, x0, y0, x1, y1);
     else
@@ -485,7 +475,6 @@ static int job_init(Job *jb, const Setup *su, const RenderOptions *o, RenderImag
         csg_scratch_init(&jb->w[i].t.scratch, &jb->w[i].mem);
         for (int k = 0; k < 3; k++)
             csg_scratch_init(&jb->w[i].t.more[k], &jb->w[i].mem);
-        jb->w[i].view = csg_view_new(su->world, &jb->w[i].mem);
         atomic_init(&jb->w[i].rays, 0);
     }
     atomic_init(&jb->next, 0u);
@@ -504,7 +493,6 @@ static void job_fini(Job *jb)
         csg_scratch_fini(&jb->w[i].t.scratch);
         for (int k = 0; k < 3; k++)
             csg_scratch_fini(&jb->w[i].t.more[k]);
-        csg_view_free(jb->w[i].view);
     }
     csg_mem_free(jb->o->mem, jb->w_block, jb->w_bytes);
     csg_mem_free(jb->o->mem, jb->first, 3 * n * sizeof *jb->first);

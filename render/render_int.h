@@ -113,7 +113,6 @@ typedef struct Tracer {
     CsgScratch scratch;
     CsgScratch more[3];   /* with scratch, one per ray of a camera ray packet */
     CsgStats kst;
-    const CsgView *view;  /* the world as the current tile's camera rays see it, or NULL */
     uint32_t shadow_hint[RENDER_SHADOW_HINTS]; /* per light: the solid that blocked its last
                                                   blocked shadow ray (0 at the start: none) */
     uint64_t camera_rays, reflected_rays, shadow_rays, shadow_blocked;
@@ -161,12 +160,6 @@ static inline void camera_ray_col(const RenderCamera *c, const double col[3], do
         v[i] = col[i] + y0 * c->up[i];
     v3_norm(v, out->d);
 }
-/* camera.c: the frustum that holds every ray through screen positions x0 in [xa, xb], y0 in
- * [ya, yb] (camera_ray's units: -0.5 .. 0.5 across the image, y up): four planes through the
- * location for a perspective camera, four planes along the direction for an orthographic
- * one. */
-void camera_frustum(const RenderCamera *c, double xa, double xb, double ya, double yb,
-                    CsgFrustum *f);
 /* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
 void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
 
@@ -183,8 +176,8 @@ void finish_of(const Setup *s, const CsgMaterial *m, Finish *out);
 void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out);
 /* trace_camera_ray's colour alone, for a setup that wants no aux fields. */
 void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3]);
-/* trace_camera_rgb for four rays of the current tile, into out[0..3]: their first hits
- * found together (csg_view_first_hit4), then each shaded in turn, so the colours, the
+/* trace_camera_rgb for four neighbouring camera rays, into out[0..3]: their first hits
+ * found together (csg_world_first_hit4), then each shaded in turn, so the colours, the
  * counters and the shadow cache's sequence are trace_camera_rgb's. */
 void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4]);
 

@@ -228,10 +228,7 @@ static void trace(Tracer *t, const CsgRay *r, int level, double weight, float ou
         return;
     }
     CsgEnd e;
-    bool got = level == 0 && t->view
-                   ? csg_view_first_hit(t->view, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e)
-                   : csg_world_first_hit(s->world, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e);
-    if (!got ||
+    if (!csg_world_first_hit(s->world, r, RENDER_HIT_MIN, &t->scratch, &t->kst, &e) ||
         !(e.t < RENDER_MAX_DIST)) {
         for (int i = 0; i < 3; i++)
             out[i] = (float)s->background[i];
@@ -261,7 +258,7 @@ void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3])
 void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4])
 {
     const Setup *s = t->s;
-    if (!t->view || 0 >= s->max_level || 1.0 < s->adc) {  /* trace's cut-off, at level 0 */
+    if (0 >= s->max_level || 1.0 < s->adc) {  /* trace's cut-off, at level 0 */
         for (int i = 0; i < 4; i++)
             trace_camera_rgb(t, &r[i], out[i]);
         return;
@@ -269,7 +266,7 @@ void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4])
     CsgScratch *const sc[4] = {&t->scratch, &t->more[0], &t->more[1], &t->more[2]};
     CsgEnd e[4];
     bool got[4];
-    csg_view_first_hit4(t->view, r, RENDER_HIT_MIN, sc, &t->kst, e, got);
+    csg_world_first_hit4(s->world, r, RENDER_HIT_MIN, sc, &t->kst, e, got);
     for (int i = 0; i < 4; i++) {
         t->camera_rays++;
         if (got[i] && e[i].t < RENDER_MAX_DIST) {

@@ -3,7 +3,6 @@
 #include <criterion/criterion.h>
 
 #include "csg.h"
-#include "kernel.h"  /* CsgView's insides: whether a view fell back to the world */
 #include "scene_fixture.h"
 
 #include <math.h>
@@ -646,9 +645,10 @@ Test(kernel, wide_bvh_matches_brute_force_on_mixed_unions)
     csg_scratch_fini(&s);
 }
 
-/* A frustum of rays for the view test: from eye (perspective) or from a rectangle of
- * origins around eye (parallel), about the unit direction c with the unit axes u, v across
- * it, half-widths a and b (directions for perspective, world units for parallel). */
+/* A beam of neighbouring rays, as a tile's camera rays are: from eye (perspective) or from a
+ * rectangle of origins around eye (parallel), about the unit direction c with the unit axes
+ * u, v across it, half-widths a and b (directions for perspective, world units for
+ * parallel). */
 typedef struct Beam {
     bool parallel;
     double eye[3], c[3], u[3], v[3], a, b;
@@ -680,39 +680,12 @@ static void beam_ray(const Beam *b, double s, double t, CsgRay *r)
     }
 }
 
-/* Its four side planes, each through two neighbouring corner rays, facing in. */
-static void beam_frustum(const Beam *b, CsgFrustum *f)
-{
-    static const double cs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    CsgRay corner[4], mid;
-    for (int k = 0; k < 4; k++)
-        beam_ray(b, cs[k][0], cs[k][1], &corner[k]);
-    beam_ray(b, 0, 0, &mid);
-    f->n = 4;
-    for (int k = 0; k < 4; k++) {
-        const CsgRay *p = &corner[k], *q = &corner[(k + 1) % 4];
-        double n[3], e[3];
-        if (b->parallel) {
-            for (int i = 0; i < 3; i++)
-                e[i] = q->o[i] - p->o[i];
-            cross3(e, b->c, n);
-        } else {
-            cross3(p->d, q->d, n);
-        }
-        double w = dot3(n, p->o), in = dot3(n, mid.o) + dot3(n, mid.d);
-        double sg = in < w ? -1.0 : 1.0;
-        for (int i = 0; i < 3; i++)
-            f->plane[k][i] = sg * n[i];
-        f->plane[k][3] = sg * w;
-    }
-}
-
 static void random_beam(unsigned *seed, bool parallel, double width, Beam *b)
 {
     b->parallel = parallel;
     for (int i = 0; i < 3; i++)
         b->eye[i] = 40 * rnd(seed) - 20;  /* outside the cloud and inside it */
-    double t[3], len;
+    double t[3] = {0.3, 0.5, 0.8}, len;
     do {  /* towards a point of the cloud */
         for (int i = 0; i < 3; i++) {
             double x = 16 * rnd(seed) - 8;
@@ -722,15 +695,14 @@ static void random_beam(unsigned *seed, bool parallel, double width, Beam *b)
     } while (len < 1);
     for (int i = 0; i < 3; i++)
         b->c[i] /= len;
-    t[0] = 0.3, t[1] = 0.5, t[2] = 0.8;
     cross3(b->c, t, b->u);
     len = sqrt(dot3(b->u, b->u));
     for (int i = 0; i < 3; i++)
         b->u[i] /= len;
     cross3(b->c, b->u, b->v);
-    double a = width * (0.2 + rnd(seed)), bb = width * (0.2 + rnd(seed));
+    double a = width * (0.2 + rnd(seed));
     b->a = a;
-    b->b = bb;
+    b->b = width * (0.2 + rnd(seed));
 }
 
 /* Two ends are the same to the bit: the same primitive, surface and side. */
@@ -743,19 +715,22 @@ static void assert_same_end(const CsgEnd *x, const CsgEnd *y, int scene_no, int 
     cr_assert_eq(x->flip, y->flip, "scene %d ray %d: side", scene_no, k);
 }
 
-/* A view aimed at a frustum answers every ray inside it as the world does, to the bit and
- * with the same primitive, on mixed unions with duplicated solids (ties that only the walk's
- * order settles) and unbounded kids, for perspective and parallel beams, rays along the
- * beam's edges and corners among them; it tests fewer boxes.  A view that cannot grow (out
- * of memory) or whose frustum takes in too much of the tree falls back to the world. */
-Test(kernel, view_matches_the_world_inside_its_frustum)
+/* Four rays at once answer as one at a time, to the bit and with the same primitive, and add
+ * up the same counters: on mixed unions with duplicated solids (ties that only the walk's
+ * order settles) and unbounded kids, for neighbouring rays of perspective and parallel
+ * beams (which walk together), and for packets with a ray along an axis plane or into
+ * another octant (traced one by one).  Out of memory, a ray's own scratch is marked failed
+ * and its answer is a miss, and the other rays are still right. */
+Test(kernel, four_rays_at_once_match_one_at_a_time)
 {
     unsigned seed = 4242;
-    enum { N = 600, SCENES = 3, BEAMS = 40, RAYS = 60 };
-    CsgScratch s;
+    enum { N = 600, SCENES = 3, BEAMS = 40, PACKETS = 20 };
+    CsgScratch s, more[3];
+    CsgScratch *s4[4] = {&s, &more[0], &more[1], &more[2]};
     csg_scratch_init(&s, &mem);
-    int hits = 0;
-    uint64_t box_view = 0, box_world = 0;
+    for (int i = 0; i < 3; i++)
+        csg_scratch_init(&more[i], &mem);
+    int hits = 0, together = 0;
     for (int sc = 0; sc < SCENES; sc++) {
         CsgNode *flat[N];
         for (int i = 0; i < N; i++) {
@@ -774,137 +749,87 @@ Test(kernel, view_matches_the_world_inside_its_frustum)
                       translate(-13 + sc, 0, 0, sphere(3)));
         set_root(node(CSG_UNION, N, flat));
         CsgWorld *w = world();
-        CsgView *v = csg_view_new(w, &mem);
-        cr_assert_not_null(v);
         for (int bi = 0; bi < BEAMS; bi++) {
             Beam b;
             random_beam(&seed, bi % 4 == 3, bi % 4 == 3 ? 0.5 : 0.02, &b);
-            CsgFrustum f;
-            beam_frustum(&b, &f);
-            csg_view_aim(v, &f);
-            for (int k = 0; k < RAYS; k++) {
-                double u = 2 * rnd(&seed) - 1, t = 2 * rnd(&seed) - 1;
-                if (k < 4) {  /* the corners */
-                    u = k % 2 ? 1 : -1;
-                    t = k / 2 ? 1 : -1;
-                } else if (k < 8) {  /* the edges */
-                    if (k % 2)
-                        u = k < 6 ? -1 : 1;
-                    else
-                        t = k < 6 ? -1 : 1;
-                }
-                CsgRay r;
-                beam_ray(&b, u, t, &r);
-                double tmin = k % 5 ? 1e-6 : 0.5 * rnd(&seed);
-                CsgStats sv = {0}, sw = {0};
-                CsgEnd hv, hw;
-                bool gv = csg_view_first_hit(v, &r, tmin, &s, &sv, &hv);
-                bool gw = csg_world_first_hit(w, &r, tmin, &s, &sw, &hw);
-                cr_assert_eq(gv, gw, "scene %d beam %d ray %d: hit or miss", sc, bi, k);
-                if (gv) {
-                    assert_same_end(&hv, &hw, sc, k);
-                    hits++;
-                }
-                cr_assert_eq(sv.prim_tests, sw.prim_tests, "the same leaves are tested");
-                cr_assert_leq(sv.box_tests, sw.box_tests);
-                box_view += sv.box_tests;
-                box_world += sw.box_tests;
-            }
-            /* four rays at once: each answer and the counters as one at a time; neighbours
-             * of one octant walk together, a ray along an axis plane or into another octant
-             * sends the four one by one */
-            for (int k = 0; k < RAYS / 4; k++) {
+            for (int k = 0; k < PACKETS; k++) {
                 CsgRay r4[4];
                 double u0 = 2 * rnd(&seed) - 1, t0 = 2 * rnd(&seed) - 1;
                 for (int i = 0; i < 4; i++)
                     beam_ray(&b, fmax(-1, fmin(1, u0 + 0.01 * i)), t0, &r4[i]);
                 if (k % 5 == 4)
                     r4[2].d[k % 3] = 0;  /* an axial ray */
-                if (k % 7 == 6)
+                else if (k % 7 == 6)
                     for (int i = 0; i < 3; i++)
                         r4[1].d[i] = -r4[1].d[i];  /* another octant */
-                CsgScratch more[3];
-                CsgScratch *s4p[4] = {&s, &more[0], &more[1], &more[2]};
-                for (int i = 0; i < 3; i++)
-                    csg_scratch_init(&more[i], &mem);
-                CsgStats s4 = {0}, s1 = {0};
+                else
+                    together++;
+                double tmin = k % 3 ? 1e-6 : 0.5 * rnd(&seed);
+                CsgStats st4 = {0}, st1 = {0};
                 CsgEnd h4[4], h1;
                 bool g4[4];
-                csg_view_first_hit4(v, r4, 1e-6, s4p, &s4, h4, g4);
+                csg_world_first_hit4(w, r4, tmin, s4, &st4, h4, g4);
                 for (int i = 0; i < 4; i++) {
-                    bool g1 = csg_view_first_hit(v, &r4[i], 1e-6, &s, &s1, &h1);
+                    bool g1 = csg_world_first_hit(w, &r4[i], tmin, &s, &st1, &h1);
                     cr_assert_eq(g4[i], g1, "scene %d beam %d packet %d ray %d", sc, bi, k, i);
-                    if (g1)
+                    if (g1) {
                         assert_same_end(&h4[i], &h1, sc, k);
+                        hits++;
+                    }
                 }
-                cr_assert_eq(s4.rays, s1.rays);
-                cr_assert_eq(s4.box_tests, s1.box_tests, "packet %d: box tests", k);
-                cr_assert_eq(s4.prim_tests, s1.prim_tests, "packet %d: primitive tests", k);
-                cr_assert_eq(s4.csg_evals, s1.csg_evals, "packet %d: CSG evaluations", k);
-                for (int i = 0; i < 3; i++) {
-                    cr_assert(!more[i].failed);
-                    csg_scratch_fini(&more[i]);
-                }
+                cr_assert_eq(st4.rays, st1.rays);
+                cr_assert_eq(st4.box_tests, st1.box_tests, "packet %d: box tests", k);
+                cr_assert_eq(st4.prim_tests, st1.prim_tests, "packet %d: primitive tests", k);
+                cr_assert_eq(st4.csg_evals, st1.csg_evals, "packet %d: CSG evaluations", k);
             }
         }
-        /* every ray, no frustum: the world itself */
-        csg_view_aim(v, NULL);
-        CsgRay r = {{-20, 0.1, 0.2}, {1, 0.01, 0.02}};
-        CsgStats sv = {0}, sw = {0};
-        CsgEnd hv, hw;
-        cr_assert_eq(csg_view_first_hit(v, &r, 0, &s, &sv, &hv),
-                     csg_world_first_hit(w, &r, 0, &s, &sw, &hw));
-        cr_assert_eq(sv.box_tests, sw.box_tests);
-        csg_view_free(v);
         csg_world_free(w);
     }
-    cr_assert_gt(hits, SCENES * BEAMS * RAYS / 5, "only %d hits", hits);
-    cr_assert_lt(box_view, box_world / 2, "the view tests %llu boxes, the world %llu",
-                 (unsigned long long)box_view, (unsigned long long)box_world);
+    cr_assert_gt(hits, SCENES * BEAMS * PACKETS, "only %d hits", hits);
+    cr_assert_gt(together, SCENES * BEAMS * PACKETS / 2);
+    for (int i = 0; i < 4; i++)
+        cr_assert(!s4[i]->failed);
 
-    /* out of memory while aiming, and a frustum over a tree too large to copy: the world */
-    CsgNode *many[20000];
-    for (int i = 0; i < 20000; i++) {
-        double x = 24 * rnd(&seed) - 12, y = 24 * rnd(&seed) - 12, z = 24 * rnd(&seed) - 12;
-        many[i] = translate(x, y, z, sphere(0.1));
+    /* out of memory: fresh scratches that cannot grow */
+    CsgNode *many[200];
+    for (int i = 0; i < 200; i++) {
+        double x = 4 * rnd(&seed) - 2, y = 4 * rnd(&seed) - 2, z = 4 * rnd(&seed) - 2;
+        many[i] = translate(x, y, z, sphere(0.5));
     }
-    set_root(node(CSG_UNION, 20000, many));
+    set_root(node(CSG_UNION, 200, many));
     CsgWorld *w = world();
-    for (int pass = 0; pass < 2; pass++) {
-        CsgView *v = csg_view_new(w, &mem);
-        cr_assert_not_null(v);
-        Beam b = {false, {0, 0, -40}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.02, 0.02};
-        CsgFrustum f;
-        beam_frustum(&b, &f);
-        size_t limit = mem.limit;
-        mem.limit = mem.used;  /* a fresh view, and no memory to copy the beam in */
-        csg_view_aim(v, &f);
-        mem.limit = limit;
-        cr_assert(!v->culled, "out of memory: the view falls back to the world");
-        csg_view_aim(v, &f);
-        cr_assert(v->culled, "a narrow beam is copied");
-        if (pass == 1) {
-            b.a = b.b = 0.4;  /* a wide one: too much of the tree */
-            beam_frustum(&b, &f);
-            csg_view_aim(v, &f);
-            cr_assert(!v->culled, "too large a copy: the view falls back to the world");
-        }
-        for (int k = 0; k < 50; k++) {
-            CsgRay r;
-            beam_ray(&b, 2 * rnd(&seed) - 1, 2 * rnd(&seed) - 1, &r);
-            CsgStats sv = {0}, sw = {0};
-            CsgEnd hv, hw;
-            bool gv = csg_view_first_hit(v, &r, 0, &s, &sv, &hv);
-            cr_assert_eq(gv, csg_world_first_hit(w, &r, 0, &s, &sw, &hw));
-            if (gv)
-                assert_same_end(&hv, &hw, 9, k);
-            if (pass == 1)
-                cr_assert_eq(sv.box_tests, sw.box_tests, "the world's own walk");
-        }
-        csg_view_free(v);
+    for (int i = 0; i < 3; i++) {
+        csg_scratch_fini(&more[i]);
+        csg_scratch_init(&more[i], &mem);
     }
+    Beam b = {false, {0, 0, -40}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.01, 0.01};
+    CsgRay r4[4];
+    for (int i = 0; i < 4; i++)
+        beam_ray(&b, -1 + 0.5 * i, 0, &r4[i]);
+    CsgEnd h4[4], h1;
+    bool g4[4];
+    CsgStats st = {0};
+    size_t limit = mem.limit;
+    mem.limit = mem.used;
+    csg_world_first_hit4(w, r4, 0, s4, &st, h4, g4);
+    mem.limit = limit;
+    int failed = 0;
+    for (int i = 0; i < 4; i++) {
+        bool g1 = csg_world_first_hit(w, &r4[i], 0, &s, &st, &h1);
+        cr_assert(g1, "ray %d hits the cloud", i);
+        if (s4[i]->failed) {
+            cr_assert(!g4[i], "a failed ray answers a miss");
+            failed++;
+        } else {
+            cr_assert(g4[i]);
+            assert_same_end(&h4[i], &h1, 9, i);
+        }
+    }
+    cr_assert_eq(failed, 3, "the three rays with fresh scratches ran out of memory");
     csg_world_free(w);
     csg_scratch_fini(&s);
+    for (int i = 0; i < 3; i++)
+        csg_scratch_fini(&more[i]);
 }
 
 Test(kernel, reshot_ray_does_not_hit_the_same_surface)
