@@ -213,28 +213,16 @@ static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
     }
     for (int j = y0; j < y1; j++) {
         double ys = 0.5 - (j + 0.5) / s->height;
-        float *row = rgb + 3 * (size_t)j * (size_t)s->width;
-        int i = x0;
-        for (; i + 4 <= x1; i += 4) {  /* four neighbours at a time */
-            CsgRay r[4];
-            float *out[4];
-            for (int k = 0; k < 4; k++) {
-                if (cam->orthographic)
-                    camera_ray(cam, xs[i + k - x0], ys, &r[k]);
-                else
-                    camera_ray_col(cam, col[i + k - x0], ys, &r[k]);
-                out[k] = row + 3 * (size_t)(i + k);
-            }
-            trace_camera_rgb4(&w->t, r, out);
-        }
-        for (; i < x1; i++) {
-            CsgRay r;
+        CsgRay r[RENDER_TILE];
+        float *out[RENDER_TILE];
+        for (int i = x0; i < x1; i++) {
             if (cam->orthographic)
-                camera_ray(cam, xs[i - x0], ys, &r);
+                camera_ray(cam, xs[i - x0], ys, &r[i - x0]);
             else
-                camera_ray_col(cam, col[i - x0], ys, &r);
-            trace_camera_rgb(&w->t, &r, row + 3 * (size_t)i);
+                camera_ray_col(cam, col[i - x0], ys, &r[i - x0]);
+            out[i - x0] = rgb + 3 * ((size_t)j * (size_t)s->width + (size_t)i);
         }
+        trace_camera_row(&w->t, r, x1 - x0, out);
     }
 }
 

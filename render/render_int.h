@@ -176,9 +176,10 @@ void finish_of(const Setup *s, const CsgMaterial *m, Finish *out);
 void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out);
 /* trace_camera_ray's colour alone, for a setup that wants no aux fields. */
 void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3]);
-/* trace_camera_rgb for four neighbouring camera rays, into out[0..3]: their first hits
- * found together (csg_world_first_hit4), then each shaded in turn, so the colours, the
- * counters and the shadow cache's sequence are trace_camera_rgb's. */
-void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4]);
+/* trace_camera_rgb for n <= RENDER_TILE neighbouring camera rays (a row of a tile), into
+ * out[0 .. n): their first hits first, four at a time (csg_world_first_hit4), then each
+ * shaded in turn, so the colours, the counters and the shadow cache's sequence are
+ * trace_camera_rgb's. */
+void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out);
 
 #endif

@@ -255,19 +255,24 @@ void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3])
     trace(t, r, 0, 1.0, out, NULL);
 }
 
-void trace_camera_rgb4(Tracer *t, const CsgRay r[4], float *const out[4])
+void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out)
 {
     const Setup *s = t->s;
-    if (0 >= s->max_level || 1.0 < s->adc) {  /* trace's cut-off, at level 0 */
-        for (int i = 0; i < 4; i++)
+    if (n > RENDER_TILE || 0 >= s->max_level || 1.0 < s->adc) {  /* trace's cut-off */
+        for (int i = 0; i < n; i++)
             trace_camera_rgb(t, &r[i], out[i]);
         return;
     }
     CsgScratch *const sc[4] = {&t->scratch, &t->more[0], &t->more[1], &t->more[2]};
-    CsgEnd e[4];
-    bool got[4];
-    csg_world_first_hit4(s->world, r, RENDER_HIT_MIN, sc, &t->kst, e, got);
-    for (int i = 0; i < 4; i++) {
+    CsgEnd e[RENDER_TILE];
+    bool got[RENDER_TILE];
+    int i = 0;
+    for (; i + 4 <= n; i += 4)
+        csg_world_first_hit4(s->world, &r[i], RENDER_HIT_MIN, sc, &t->kst, &e[i], &got[i]);
+    for (; i < n; i++)
+        got[i] = csg_world_first_hit(s->world, &r[i], RENDER_HIT_MIN, &t->scratch, &t->kst,
+                                     &e[i]);
+    for (i = 0; i < n; i++) {
         t->camera_rays++;
         if (got[i] && e[i].t < RENDER_MAX_DIST) {
             shade(t, &r[i], &e[i], 1, 1.0, out[i], NULL);
