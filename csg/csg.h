@@ -303,6 +303,17 @@ bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double 
  * time of one test.  hint may be NULL (no cache). */
 bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
                              CsgScratch *s, CsgStats *st, uint32_t *hint);
+/* csg_world_occluded_hint for the rays r[i] with bit i of `rays` set, ray i with its own
+ * window tmin to tmax[i] and scratch s[i]: blocked[i] is its answer (false for the other
+ * slots).  The answers are csg_world_occluded's; the hint is shared, read at the start and
+ * left at the last ray's blocker, so the counters can differ from four calls.  Rays of one
+ * octant with no zero direction component, through a top-level union with a BVH, walk it
+ * together on a CPU with AVX (a node is opened once for the rays that reach it; a ray
+ * leaves when blocked); others go one by one.  For the shadow rays of neighbouring pixels
+ * towards one light. */
+void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned rays, double tmin,
+                              const double tmax[4], CsgScratch *const s[4], CsgStats *st,
+                              uint32_t *hint, bool blocked[4]);
 /* The material of the primitive at an interval end (the innermost material around it in the
  * scene), or NULL for the default. */
 const CsgMaterial *csg_end_material(const CsgEnd *e);

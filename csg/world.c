@@ -1422,6 +1422,167 @@ bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *ray, double tmin, 
     return rc > 0;
 }
 
+#if KERNEL_AVX
+/* A node waiting on occluded_tree4's stack, with the rays that crossed its box (bits). */
+typedef struct Waiting4 { uint32_t node; unsigned mask; } Waiting4;
+
+/* occluded_tree for the rays `live` of kr (bits; one octant oct, no zero direction
+ * component) at once: a node is opened once for the rays that reach it, its boxes tested
+ * against them in four lanes (bvh4_hit_avx's operations per lane, each ray's own window
+ * tmin to tmax[i]), and a ray leaves the walk when a leaf blocks it.  Each ray's answer is
+ * a boolean its own walk would give, as it meets every box it crosses; the kid that blocked
+ * goes to hit[i].  Returns the rays blocked, or sets *oom for a ray out of memory (then
+ * dropped). */
+AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin,
+                                   const double tmax[4], const uint32_t skip[4],
+                                   CsgScratch *const s[4], CsgStats *st, unsigned live,
+                                   uint32_t hit[4], unsigned *oom, unsigned oct)
+{
+    const Bvh *bvh = n->bvh;
+    __m256d o[3], inv[3], lomin = _mm256_set1_pd(tmin), himax = _mm256_loadu_pd(tmax);
+    for (int a = 0; a < 3; a++) {
+        o[a] = _mm256_setr_pd(kr[0].r.o[a], kr[1].r.o[a], kr[2].r.o[a], kr[3].r.o[a]);
+        inv[a] = _mm256_setr_pd(kr[0].inv[a], kr[1].inv[a], kr[2].inv[a], kr[3].inv[a]);
+    }
+    const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
+    const int ff[3] = {oct & 1 ? 0 : 3, oct & 2 ? 1 : 4, oct & 4 ? 2 : 5};
+    unsigned done = 0;
+    Waiting4 stack[BVH_STACK];
+    int top = 0;
+    stack[top++] = (Waiting4){0, live};
+    while (top > 0 && (live & ~done)) {
+        Waiting4 wt = stack[--top];
+        unsigned mask = wt.mask & ~done;
+        if (!mask)
+            continue;
+        const Bvh4Node *b = &bvh->wide[wt.node];
+        st->box_tests += (uint64_t)b->n * (uint64_t)__builtin_popcount(mask);
+        for (int k = 0; k < b->n; k++) {
+            __m256d l = _mm256_max_pd(
+                _mm256_max_pd((_mm256_set1_pd(b->bb[nf[0]][k]) - o[0]) * inv[0],
+                              (_mm256_set1_pd(b->bb[nf[1]][k]) - o[1]) * inv[1]),
+                (_mm256_set1_pd(b->bb[nf[2]][k]) - o[2]) * inv[2]);
+            __m256d h = _mm256_min_pd(
+                _mm256_min_pd((_mm256_set1_pd(b->bb[ff[0]][k]) - o[0]) * inv[0],
+                              (_mm256_set1_pd(b->bb[ff[1]][k]) - o[1]) * inv[1]),
+                (_mm256_set1_pd(b->bb[ff[2]][k]) - o[2]) * inv[2]);
+            unsigned m = (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(
+                             _mm256_max_pd(l, lomin), _mm256_min_pd(h, himax), _CMP_LE_OS)) &
+                         mask & ~done;
+            if (!m)
+                continue;
+            uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
+            if (!cnt) {
+                stack[top++] = (Waiting4){first, m};
+                continue;
+            }
+            for (int i = 0; i < 4; i++) {
+                if (!(m >> i & 1))
+                    continue;
+                int rc = occluded_leaf(n, first, cnt, &kr[i], tmin, tmax[i], skip[i], s[i],
+                                       st, &hit[i]);
+                if (rc < 0)
+                    *oom |= 1u << i;
+                if (rc)
+                    done |= 1u << i;
+            }
+        }
+    }
+    return done & ~*oom;
+}
+
+__attribute__((target("avx")))
+static unsigned occluded4_avx(const WNode *n, const KRay kr[4], double tmin,
+                              const double tmax[4], const uint32_t skip[4],
+                              CsgScratch *const s[4], CsgStats *st, unsigned live,
+                              uint32_t hit[4], unsigned *oom, unsigned oct)
+{
+    switch (oct) {
+    case 0: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 0);
+    case 1: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 1);
+    case 2: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 2);
+    case 3: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 3);
+    case 4: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 4);
+    case 5: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 5);
+    case 6: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 6);
+    default: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 7);
+    }
+}
+#endif
+
+void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned rays, double tmin,
+                              const double tmax[4], CsgScratch *const s[4], CsgStats *st,
+                              uint32_t *hint, bool blocked[4])
+{
+    for (int i = 0; i < 4; i++)
+        blocked[i] = false;
+#if KERNEL_AVX
+    const WNode *n = w->root;
+    if (n && n->kind == WN_UNION && n->bvh && n->bvh->nwide && !w->surfaces && st && hint &&
+        kernel_avx()) {
+        KRay kr[4];
+        unsigned oct = 8;
+        bool together = true;
+        for (int i = 0; i < 4; i++) {
+            if (!(rays >> i & 1))
+                continue;
+            kray_init(&kr[i], &r[i]);
+            kr[i].wlo = tmin;
+            kr[i].whi = tmax[i];
+            unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
+                         (unsigned)kr[i].neg[2] << 2;
+            if (oct == 8)
+                oct = o;
+            together &= !kr[i].axial && o == oct;
+        }
+        if (together && oct < 8) {
+            /* each ray as solids_occluded takes it: the hinted kid, the unbounded kids, then
+             * the tree (for the rays still open, together) */
+            uint32_t skip[4] = {0, 0, 0, 0}, hit[4] = {0, 0, 0, 0}, h = *hint;
+            unsigned open = 0, oom = 0;
+            const Bvh *bvh = n->bvh;
+            for (int i = 0; i < 4; i++) {
+                if (!(rays >> i & 1))
+                    continue;
+                st->rays++;
+                s[i]->top = 0;
+                double t0 = tmin, t1 = tmax[i];
+                int rc = 0;
+                if (h >= 1 && h <= n->count)
+                    rc = occluded_hinted(n, h, &kr[i], t0, t1, s[i], st, &skip[i]);
+                for (uint32_t j = 0; !rc && j < bvh->nloose; j++) {
+                    uint32_t k = bvh->loose[j];
+                    if (k + 1 != skip[i] &&
+                        (rc = occluded_kid(n->kids[k], &kr[i], t0, t1, s[i], st)) > 0)
+                        hit[i] = k + 1;
+                }
+                if (rc < 0)
+                    oom |= 1u << i;
+                else if (rc)
+                    blocked[i] = true;
+                else
+                    open |= 1u << i;
+            }
+            unsigned got = open ? occluded4_avx(n, kr, tmin, tmax, skip, s, st, open, hit,
+                                                &oom, oct)
+                                : 0;
+            for (int i = 0; i < 4; i++) {
+                if (got >> i & 1)
+                    blocked[i] = true;
+                if (oom >> i & 1)
+                    s[i]->failed = true;
+                if (blocked[i] && hit[i])
+                    *hint = hit[i];  /* the last blocker in ray order, as one by one */
+            }
+            return;
+        }
+    }
+#endif
+    for (int i = 0; i < 4; i++)
+        if (rays >> i & 1)
+            blocked[i] = csg_world_occluded_hint(w, &r[i], tmin, tmax[i], s[i], st, hint);
+}
+
 bool csg_world_occluded(const CsgWorld *w, const CsgRay *r, double tmin, double tmax,
                         CsgScratch *s, CsgStats *st)
 {

@@ -117,52 +117,84 @@ static bool toward(const Light *L, const Hit *h, double l[3], double *dist)
     return true;
 }
 
+/* What light L does at h up to its shadow ray (§7): the unit vector to it, its distance,
+ * its colour attenuated by fade, and N.L; false when it adds nothing (a light at the point
+ * itself, a colour below the light skip, a surface facing away). */
+typedef struct Lit {
+    double l[3], dist, nl;
+    float lc[3];
+} Lit;
+
+static bool light_pre(const Light *L, const Hit *h, Lit *o)
+{
+    if (!toward(L, h, o->l, &o->dist))
+        return false;
+    for (int i = 0; i < 3; i++)
+        o->lc[i] = (float)L->color[i];
+    if (!L->parallel && L->fade_power > 0 && fabs(L->fade_distance) > RENDER_FADE_EPS) {
+        double a = 2.0 / (1.0 + pow(o->dist / L->fade_distance, L->fade_power));
+        for (int i = 0; i < 3; i++)
+            o->lc[i] = cmul(o->lc[i], a);
+    }
+    if (fabs((double)o->lc[0]) < RENDER_LIGHT_EPS && fabs((double)o->lc[1]) < RENDER_LIGHT_EPS &&
+        fabs((double)o->lc[2]) < RENDER_LIGHT_EPS)
+        return false;
+    o->nl = v3_dot(h->n, o->l);
+    return !(o->nl < RENDER_LIGHT_EPS);
+}
+
+/* The shadow ray from h towards the light, and its window's end. */
+static double shadow_ray(const Hit *h, const Lit *o, CsgRay *sr)
+{
+    memcpy(sr->o, h->p, sizeof sr->o);
+    memcpy(sr->d, o->l, sizeof sr->d);
+    return o->dist - RENDER_SHADOW_EPS;
+}
+
+/* The light's diffuse and (unless shadowless) highlights at an unshadowed h, summed into c;
+ * d is the ray direction. */
+static void light_post(const Light *L, const Hit *h, const double d[3], const Lit *o, float c[3])
+{
+    float acc[3] = {0, 0, 0};
+    if (h->f.diffuse > 0) {
+        double in = h->f.brilliance != 1.0 ? pow(fabs(o->nl), h->f.brilliance) : fabs(o->nl);
+        in *= h->f.diffuse;
+        for (int i = 0; i < 3; i++)
+            acc[i] += cmul(h->pig[i], in) * o->lc[i];
+    }
+    if (!L->shadowless)
+        highlights(h, d, o->l, o->nl, o->lc, acc);
+    for (int i = 0; i < 3; i++)
+        c[i] += acc[i];
+}
+
+/* The shadow cache of light L (NULL past RENDER_SHADOW_HINTS lights): the solid that
+ * blocked it last is tried first, as neighbouring pixels are mostly shadowed by the same
+ * one (the answer does not depend on it). */
+static uint32_t *hint_of(Tracer *t, const Light *L)
+{
+    size_t k = (size_t)(L - t->s->lights);
+    return k < RENDER_SHADOW_HINTS ? &t->shadow_hint[k] : NULL;
+}
+
 /* One light's contribution (§7): attenuated colour, the light skip, the shadow ray, then
  * diffuse and (unless shadowless) highlights, summed into c. */
 static void light_one(Tracer *t, const Light *L, const Hit *h, const double d[3], float c[3])
 {
-    double l[3], dist;
-    if (!toward(L, h, l, &dist))
-        return;
-    float lc[3] = {(float)L->color[0], (float)L->color[1], (float)L->color[2]};
-    if (!L->parallel && L->fade_power > 0 && fabs(L->fade_distance) > RENDER_FADE_EPS) {
-        double a = 2.0 / (1.0 + pow(dist / L->fade_distance, L->fade_power));
-        for (int i = 0; i < 3; i++)
-            lc[i] = cmul(lc[i], a);
-    }
-    if (fabs((double)lc[0]) < RENDER_LIGHT_EPS && fabs((double)lc[1]) < RENDER_LIGHT_EPS &&
-        fabs((double)lc[2]) < RENDER_LIGHT_EPS)
-        return;
-    double nl = v3_dot(h->n, l);
-    if (nl < RENDER_LIGHT_EPS)
+    Lit o;
+    if (!light_pre(L, h, &o))
         return;
     if (!L->shadowless) {
         CsgRay sr;
-        memcpy(sr.o, h->p, sizeof sr.o);
-        memcpy(sr.d, l, sizeof sr.d);
+        double tmax = shadow_ray(h, &o, &sr);
         t->shadow_rays++;
-        /* the shadow cache: the solid that blocked this light last is tried first, as
-         * neighbouring pixels are mostly shadowed by the same one (the answer does not
-         * depend on it) */
-        size_t k = (size_t)(L - t->s->lights);
-        uint32_t *hint = k < RENDER_SHADOW_HINTS ? &t->shadow_hint[k] : NULL;
-        if (csg_world_occluded_hint(t->s->world, &sr, RENDER_SHADOW_EPS,
-                                    dist - RENDER_SHADOW_EPS, &t->scratch, &t->kst, hint)) {
+        if (csg_world_occluded_hint(t->s->world, &sr, RENDER_SHADOW_EPS, tmax, &t->scratch,
+                                    &t->kst, hint_of(t, L))) {
             t->shadow_blocked++;
             return;
         }
     }
-    float acc[3] = {0, 0, 0};
-    if (h->f.diffuse > 0) {
-        double in = h->f.brilliance != 1.0 ? pow(fabs(nl), h->f.brilliance) : fabs(nl);
-        in *= h->f.diffuse;
-        for (int i = 0; i < 3; i++)
-            acc[i] += cmul(h->pig[i], in) * lc[i];
-    }
-    if (!L->shadowless)
-        highlights(h, d, l, nl, lc, acc);
-    for (int i = 0; i < 3; i++)
-        c[i] += acc[i];
+    light_post(L, h, d, &o, c);
 }
 
 /* Mirror reflection (§6.1) of a constant reflection k: POV-Ray blends its minimum and
@@ -189,32 +221,92 @@ static void reflect(Tracer *t, const CsgRay *r, const Hit *h, int level, double 
         c[i] += kr * rc[i];
 }
 
+/* The hit of ray r at end e, and its ambient term into c; true when lights shine on it
+ * (a finish with diffuse, specular or phong). */
+static bool shade_at(const Setup *s, const CsgRay *r, const CsgEnd *e, Hit *h, float c[3],
+                     Sample *aux)
+{
+    for (int i = 0; i < 3; i++)
+        h->p[i] = r->o[i] + e->t * r->d[i];
+    csg_end_normal(e, h->p, h->n);
+    if (v3_dot(h->n, r->d) > 0)
+        v3_scale(h->n, -1.0, h->n);
+    const CsgMaterial *m = csg_end_material(e);
+    pigment(s, e, m, h->pig);
+    finish_of(s, m, &h->f);
+    if (aux) {
+        aux->depth = e->t;
+        memcpy(aux->normal, h->n, sizeof h->n);
+        aux->id = csg_end_object(e);
+    }
+    float ka = (float)h->f.ambient;
+    for (int i = 0; i < 3; i++)
+        c[i] = h->pig[i] * ka * (float)s->ambient_light[i];
+    return h->f.diffuse != 0 || h->f.specular != 0 || h->f.phong != 0;
+}
+
 static void shade(Tracer *t, const CsgRay *r, const CsgEnd *e, int level, double weight,
                   float c[3], Sample *aux)
 {
     const Setup *s = t->s;
     Hit h;
-    for (int i = 0; i < 3; i++)
-        h.p[i] = r->o[i] + e->t * r->d[i];
-    csg_end_normal(e, h.p, h.n);
-    if (v3_dot(h.n, r->d) > 0)
-        v3_scale(h.n, -1.0, h.n);
-    const CsgMaterial *m = csg_end_material(e);
-    pigment(s, e, m, h.pig);
-    finish_of(s, m, &h.f);
-    if (aux) {
-        aux->depth = e->t;
-        memcpy(aux->normal, h.n, sizeof h.n);
-        aux->id = csg_end_object(e);
-    }
-    float ka = (float)h.f.ambient;
-    for (int i = 0; i < 3; i++)
-        c[i] = h.pig[i] * ka * (float)s->ambient_light[i];
-    if (h.f.diffuse != 0 || h.f.specular != 0 || h.f.phong != 0)
+    if (shade_at(s, r, e, &h, c, aux))
         for (size_t k = 0; k < s->nlights; k++)
             light_one(t, &s->lights[k], &h, r->d, c);
     if (h.f.reflection > 0)
         reflect(t, r, &h, level, weight, c);
+}
+
+/* shade for the n camera hits of a tile row (code 2 of trace's first step; the others are
+ * left alone), light by light: each light's shadow rays from neighbouring hits go to the
+ * kernel four at a time (csg_world_occluded_hint4).  Each pixel adds its terms in shade's
+ * order (ambient, the lights in turn, then the reflection), so the colours are shade's;
+ * the shadow cache sees each light's rays in pixel order, but the rays of reflections
+ * come after the row's, not between its pixels (which only moves its counters). */
+static void shade_row(Tracer *t, const CsgRay *r, const CsgEnd *e, const int *code, int n,
+                      float (*c)[3])
+{
+    const Setup *s = t->s;
+    Hit h[RENDER_TILE];
+    bool lit[RENDER_TILE];
+    for (int i = 0; i < n; i++)
+        lit[i] = code[i] == 2 && shade_at(s, &r[i], &e[i], &h[i], c[i], NULL);
+    CsgScratch *const sc[4] = {&t->scratch, &t->more[0], &t->more[1], &t->more[2]};
+    for (size_t k = 0; k < s->nlights; k++) {
+        const Light *L = &s->lights[k];
+        Lit o[RENDER_TILE];
+        bool on[RENDER_TILE];
+        int need[RENDER_TILE], nn = 0;  /* the pixels whose shadow ray decides */
+        for (int i = 0; i < n; i++) {
+            on[i] = lit[i] && light_pre(L, &h[i], &o[i]);
+            if (on[i] && !L->shadowless)
+                need[nn++] = i;
+        }
+        for (int g = 0; g < nn; g += 4) {
+            CsgRay sr[4];
+            double tmax[4];
+            bool blocked[4];
+            unsigned rays = 0;
+            for (int q = 0; q < 4 && g + q < nn; q++) {
+                tmax[q] = shadow_ray(&h[need[g + q]], &o[need[g + q]], &sr[q]);
+                rays |= 1u << q;
+                t->shadow_rays++;
+            }
+            csg_world_occluded_hint4(s->world, sr, rays, RENDER_SHADOW_EPS, tmax, sc, &t->kst,
+                                     hint_of(t, L), blocked);
+            for (int q = 0; q < 4 && g + q < nn; q++)
+                if (blocked[q]) {
+                    on[need[g + q]] = false;
+                    t->shadow_blocked++;
+                }
+        }
+        for (int i = 0; i < n; i++)
+            if (on[i])
+                light_post(L, &h[i], r[i].d, &o[i], c[i]);
+    }
+    for (int i = 0; i < n; i++)
+        if (code[i] == 2 && h[i].f.reflection > 0)
+            reflect(t, &r[i], &h[i], 1, 1.0, c[i]);
 }
 
 /* The colour seen along r (unit direction) entering at trace level `level` (§9): cut off as
@@ -266,7 +358,7 @@ void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out)
     CsgScratch *const sc[4] = {&t->scratch, &t->more[0], &t->more[1], &t->more[2]};
     CsgEnd e[RENDER_TILE];
     bool got[RENDER_TILE];
-    int i = 0;
+    int code[RENDER_TILE], i = 0;
     for (; i + 4 <= n; i += 4)
         csg_world_first_hit4(s->world, &r[i], RENDER_HIT_MIN, sc, &t->kst, &e[i], &got[i]);
     for (; i < n; i++)
@@ -274,11 +366,11 @@ void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out)
                                      &e[i]);
     for (i = 0; i < n; i++) {
         t->camera_rays++;
-        if (got[i] && e[i].t < RENDER_MAX_DIST) {
-            shade(t, &r[i], &e[i], 1, 1.0, out[i], NULL);
-        } else {
-            for (int k = 0; k < 3; k++)
-                out[i][k] = (float)s->background[k];
-        }
+        code[i] = got[i] && e[i].t < RENDER_MAX_DIST ? 2 : 1;
     }
+    float c[RENDER_TILE][3];
+    shade_row(t, r, e, code, n, c);
+    for (i = 0; i < n; i++)
+        for (int k = 0; k < 3; k++)
+            out[i][k] = code[i] == 2 ? c[i][k] : (float)s->background[k];
 }

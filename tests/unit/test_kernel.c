@@ -715,6 +715,47 @@ static void assert_same_end(const CsgEnd *x, const CsgEnd *y, int scene_no, int 
     cr_assert_eq(x->flip, y->flip, "scene %d ray %d: side", scene_no, k);
 }
 
+/* The scene's root: a union of n solids in [-12, 12]^3, spheres and random CSG trees, every
+ * seventh a copy of the one before (the same surfaces twice), and two unbounded kids (a
+ * floor, and a wall with a hole), moved by variant. */
+static void set_mixed_union(unsigned *seed, int variant, int n)
+{
+    CsgNode **flat = csg_arena_alloc(&scene->arena, (size_t)n * sizeof *flat);
+    for (int i = 0; i < n; i++) {
+        if (i >= 2 && i % 7 == 0) {
+            flat[i] = flat[i - 1];
+            continue;
+        }
+        double x = 24 * rnd(seed) - 12, y = 24 * rnd(seed) - 12;
+        double z = 24 * rnd(seed) - 12;
+        CsgNode *k = rand_r(seed) % 2 ? sphere(0.2 + 0.6 * rnd(seed)) : bounded_tree(seed, 2);
+        flat[i] = translate(x, y, z, k);
+    }
+    flat[0] = half_space(0.1 * variant, 0, 1, -13);
+    flat[1] = op2(CSG_DIFFERENCE, half_space(1, 0.2, 0, -13 + variant),
+                  translate(-13 + variant, 0, 0, sphere(3)));
+    set_root(node(CSG_UNION, (size_t)n, flat));
+}
+
+/* A packet of four neighbouring rays of beam b around (u0, t0); variant k makes every fifth
+ * packet hold a ray along an axis plane and every seventh a ray into another octant (true
+ * for the others, which can walk together). */
+static bool beam_packet(const Beam *b, double u0, double t0, int k, CsgRay r4[4])
+{
+    for (int i = 0; i < 4; i++)
+        beam_ray(b, fmax(-1, fmin(1, u0 + 0.01 * i)), t0, &r4[i]);
+    if (k % 5 == 4) {
+        r4[2].d[k % 3] = 0;
+        return false;
+    }
+    if (k % 7 == 6) {
+        for (int i = 0; i < 3; i++)
+            r4[1].d[i] = -r4[1].d[i];
+        return false;
+    }
+    return true;
+}
+
 /* Four rays at once answer as one at a time, to the bit and with the same primitive, and add
  * up the same counters: on mixed unions with duplicated solids (ties that only the walk's
  * order settles) and unbounded kids, for neighbouring rays of perspective and parallel
@@ -732,22 +773,7 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
         csg_scratch_init(&more[i], &mem);
     int hits = 0, together = 0;
     for (int sc = 0; sc < SCENES; sc++) {
-        CsgNode *flat[N];
-        for (int i = 0; i < N; i++) {
-            if (i >= 2 && i % 7 == 0) {  /* a copy of the one before: the same surfaces */
-                flat[i] = flat[i - 1];
-                continue;
-            }
-            double x = 24 * rnd(&seed) - 12, y = 24 * rnd(&seed) - 12;
-            double z = 24 * rnd(&seed) - 12;
-            CsgNode *k = rand_r(&seed) % 2 ? sphere(0.2 + 0.6 * rnd(&seed))
-                                           : bounded_tree(&seed, 2);
-            flat[i] = translate(x, y, z, k);
-        }
-        flat[0] = half_space(0.1 * sc, 0, 1, -13);
-        flat[1] = op2(CSG_DIFFERENCE, half_space(1, 0.2, 0, -13 + sc),
-                      translate(-13 + sc, 0, 0, sphere(3)));
-        set_root(node(CSG_UNION, N, flat));
+        set_mixed_union(&seed, sc, N);
         CsgWorld *w = world();
         for (int bi = 0; bi < BEAMS; bi++) {
             Beam b;
@@ -755,15 +781,7 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
             for (int k = 0; k < PACKETS; k++) {
                 CsgRay r4[4];
                 double u0 = 2 * rnd(&seed) - 1, t0 = 2 * rnd(&seed) - 1;
-                for (int i = 0; i < 4; i++)
-                    beam_ray(&b, fmax(-1, fmin(1, u0 + 0.01 * i)), t0, &r4[i]);
-                if (k % 5 == 4)
-                    r4[2].d[k % 3] = 0;  /* an axial ray */
-                else if (k % 7 == 6)
-                    for (int i = 0; i < 3; i++)
-                        r4[1].d[i] = -r4[1].d[i];  /* another octant */
-                else
-                    together++;
+                together += beam_packet(&b, u0, t0, k, r4);
                 double tmin = k % 3 ? 1e-6 : 0.5 * rnd(&seed);
                 CsgStats st4 = {0}, st1 = {0};
                 CsgEnd h4[4], h1;
@@ -826,6 +844,130 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
         }
     }
     cr_assert_eq(failed, 3, "the three rays with fresh scratches ran out of memory");
+    csg_world_free(w);
+    csg_scratch_fini(&s);
+    for (int i = 0; i < 3; i++)
+        csg_scratch_fini(&more[i]);
+}
+
+/* Four shadow rays at once answer as csg_world_occluded does for each: neighbouring rays
+ * from a beam's hits towards a point light, every subset of the four, with a fresh, a
+ * carried, a stale and an out-of-range hint, and packets that go one by one (an axial ray,
+ * another octant).  Out of memory, a ray's own scratch is marked failed. */
+Test(kernel, four_shadow_rays_match_one_at_a_time)
+{
+    unsigned seed = 777;
+    enum { N = 600, SCENES = 3, BEAMS = 30, PACKETS = 20 };
+    CsgScratch s, more[3];
+    CsgScratch *s4[4] = {&s, &more[0], &more[1], &more[2]};
+    csg_scratch_init(&s, &mem);
+    for (int i = 0; i < 3; i++)
+        csg_scratch_init(&more[i], &mem);
+    int blocked_n = 0, open_n = 0;
+    for (int sc = 0; sc < SCENES; sc++) {
+        set_mixed_union(&seed, sc, N);
+        CsgWorld *w = world();
+        uint32_t hint = 0;
+        for (int bi = 0; bi < BEAMS; bi++) {
+            Beam b;
+            random_beam(&seed, false, 0.03, &b);
+            /* above the cloud, or inside it with solids beyond it (outside the window) */
+            double light[3] = {30 * rnd(&seed) - 15, 30 * rnd(&seed) - 15, 30};
+            if (bi % 2)
+                for (int a = 0; a < 3; a++)
+                    light[a] = 16 * rnd(&seed) - 8;
+            for (int k = 0; k < PACKETS; k++) {
+                CsgRay cam[4], r4[4];
+                beam_packet(&b, 2 * rnd(&seed) - 1, 2 * rnd(&seed) - 1, k, cam);
+                double tmax[4];
+                unsigned rays = 0;
+                for (int i = 0; i < 4; i++) {  /* from each camera hit (or far along the
+                                                  ray) towards the light */
+                    CsgEnd e;
+                    double t = csg_world_first_hit(w, &cam[i], 1e-6, &s, NULL, &e) ? e.t : 30;
+                    double len = 0;
+                    for (int a = 0; a < 3; a++) {
+                        r4[i].o[a] = cam[i].o[a] + t * cam[i].d[a];
+                        r4[i].d[a] = light[a] - r4[i].o[a];
+                        len += r4[i].d[a] * r4[i].d[a];
+                    }
+                    len = sqrt(len);
+                    for (int a = 0; a < 3; a++)
+                        r4[i].d[a] /= len;
+                    tmax[i] = len - 1e-6;
+                    if (k % 2 || rand_r(&seed) % 4)
+                        rays |= 1u << i;
+                }
+                if (k % 5 == 4)
+                    r4[0].d[k % 3] = 0;
+                if (k % 11 == 3)
+                    hint = (uint32_t)(rand_r(&seed) % (N + 5));  /* stale or out of range */
+                if (k % 13 == 5)
+                    hint = 0;
+                bool b4[4];
+                CsgStats st = {0};
+                csg_world_occluded_hint4(w, r4, rays, 1e-6, tmax, s4, &st, &hint, b4);
+                for (int i = 0; i < 4; i++) {
+                    bool one = (rays >> i & 1) &&
+                               csg_world_occluded(w, &r4[i], 1e-6, tmax[i], &s, NULL);
+                    cr_assert_eq(b4[i], one, "scene %d beam %d packet %d ray %d", sc, bi, k, i);
+                    if (rays >> i & 1) {
+                        blocked_n += one;
+                        open_n += !one;
+                    }
+                }
+                cr_assert_eq(st.rays, (uint64_t)__builtin_popcount(rays));
+            }
+        }
+        csg_world_free(w);
+    }
+    cr_assert_gt(blocked_n, SCENES * BEAMS * PACKETS / 2, "only %d blocked", blocked_n);
+    cr_assert_gt(open_n, SCENES * BEAMS * PACKETS / 2, "only %d open", open_n);
+    for (int i = 0; i < 4; i++)
+        cr_assert(!s4[i]->failed);
+
+    /* out of memory: rays through a cloud of CSG trees (which need scratch) with fresh
+     * scratches that cannot grow */
+    CsgNode *many[200];
+    for (int i = 0; i < 200; i++) {
+        double x = 4 * rnd(&seed) - 2, y = 4 * rnd(&seed) - 2, z = 4 * rnd(&seed) - 2;
+        CsgNode *cut[10];  /* nine cutters: too many for stack lists, so scratch */
+        cut[0] = sphere(0.6);
+        for (int c = 1; c < 10; c++)
+            cut[c] = translate(0.1 * c, 0, 0.7, sphere(0.05));
+        many[i] = translate(x, y, z, node(CSG_DIFFERENCE, 10, cut));
+    }
+    set_root(node(CSG_UNION, 200, many));
+    CsgWorld *w = world();
+    for (int i = 0; i < 3; i++) {
+        csg_scratch_fini(&more[i]);
+        csg_scratch_init(&more[i], &mem);
+    }
+    CsgRay r4[4];
+    double tmax[4];
+    for (int i = 0; i < 4; i++) {
+        CsgRay r = {{-0.3 + 0.2 * i, 0.1, -40}, {0, 0, 1}};
+        r4[i] = r;
+        tmax[i] = 80;
+    }
+    bool b4[4];
+    uint32_t hint = 0;
+    CsgStats st = {0};
+    size_t limit = mem.limit;
+    mem.limit = mem.used;
+    csg_world_occluded_hint4(w, r4, 0xf, 1e-6, tmax, s4, &st, &hint, b4);
+    mem.limit = limit;
+    int failed = 0;
+    for (int i = 0; i < 4; i++) {
+        if (s4[i]->failed) {
+            cr_assert(!b4[i], "ray %d: out of memory answers open", i);
+            failed++;
+        } else {
+            cr_assert_eq(b4[i], csg_world_occluded(w, &r4[i], 1e-6, tmax[i], &s, NULL));
+        }
+    }
+    cr_assert(!s.failed, "the grown scratch's ray is answered");
+    cr_assert_gt(failed, 0, "some ray ran out of memory");
     csg_world_free(w);
     csg_scratch_fini(&s);
     for (int i = 0; i < 3; i++)
