@@ -489,6 +489,29 @@ AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray4 *v, double tm
                                _mm256_min_pd(hi, _mm256_set1_pd(tmax)), _CMP_LE_OS);
     return (unsigned)_mm256_movemask_pd(ok);
 }
+
+/* Four rays' numbers in lanes (lane i: ray i), for the four-ray tests. */
+typedef struct KRay4 { __m256d o[3], d[3], inv[3], dd, dlen, idd, idlen; } KRay4;
+
+AVX_INLINE void kray4(const KRay kr[4], KRay4 *R)
+{
+    for (int a = 0; a < 3; a++) {
+        R->o[a] = _mm256_setr_pd(kr[0].r.o[a], kr[1].r.o[a], kr[2].r.o[a], kr[3].r.o[a]);
+        R->d[a] = _mm256_setr_pd(kr[0].r.d[a], kr[1].r.d[a], kr[2].r.d[a], kr[3].r.d[a]);
+        R->inv[a] = _mm256_setr_pd(kr[0].inv[a], kr[1].inv[a], kr[2].inv[a], kr[3].inv[a]);
+    }
+    R->dd = _mm256_setr_pd(kr[0].dd, kr[1].dd, kr[2].dd, kr[3].dd);
+    R->dlen = _mm256_setr_pd(kr[0].dlen, kr[1].dlen, kr[2].dlen, kr[3].dlen);
+    R->idd = _mm256_setr_pd(kr[0].idd, kr[1].idd, kr[2].idd, kr[3].idd);
+    R->idlen = _mm256_setr_pd(kr[0].idlen, kr[1].idlen, kr[2].idlen, kr[3].idlen);
+}
+
+/* prim.c: prim_query for four rays of one octant without a zero direction component, the
+ * rays `lanes` (bits) of kr, their numbers in R: n[i] intervals of ray i into out[i], the
+ * same ends and counters as prim_query for each.  False (nothing done) for a primitive it
+ * has no four-lane form of. */
+bool prim_query4(const CsgPrim *p, const KRay kr[4], const KRay4 *R, unsigned lanes,
+                 CsgStats *st, CsgInterval out[4][2], int n[4]);
 #endif
 
 /* The boxes of wide node b that a shadow ray crosses within [tmin, tmax] (wlo, whi), as

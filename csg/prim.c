@@ -907,6 +907,145 @@ int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]
     return prim_spans(p, r, t0, t1, out);
 }
 
+#if KERNEL_AVX
+/* The lanes of v where mask m (from a compare) is set, as bits. */
+#define LANES(m) ((unsigned)_mm256_movemask_pd(m))
+
+/* prim_query for the rays `lanes` of kr (bits; one octant, no zero direction component;
+ * R their numbers in lanes): n[i] intervals of ray i into out[i], the counters as four
+ * calls of prim_query would count them.  Spheres and bounded PK_AXIS primitives cut by one
+ * slab (capped cylinders, cones and frusta) are tested in four lanes, each lane the scalar
+ * test's IEEE operations in its order, so the same ends: sphere_roots, and bb_hit,
+ * axis_rebased and axis_core's common path (the slab not parallel to the ray, a clearly
+ * positive leading coefficient).  A lane off that path takes axis_rebased from the same
+ * box crossing.  Returns false, having done nothing, for other kinds. */
+__attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[4],
+                                                const KRay4 *R, unsigned lanes, CsgStats *st,
+                                                CsgInterval out[4][2], int n[4])
+{
+    unsigned cnt = (unsigned)__builtin_popcount(lanes);
+    if (p->kind == PK_SPHERE) {
+        st->prim_tests += cnt;
+        __m256d oc[3], dot = _mm256_setzero_pd();
+        for (int a = 0; a < 3; a++)
+            oc[a] = R->o[a] - _mm256_set1_pd(p->center[a]);
+        dot = oc[0] * R->d[0] + oc[1] * R->d[1] + oc[2] * R->d[2];
+        __m256d tc = -dot * R->idd;
+        __m256d f0 = oc[0] + tc * R->d[0], f1 = oc[1] + tc * R->d[1], f2 = oc[2] + tc * R->d[2];
+        __m256d h2 = _mm256_set1_pd(p->r2) - (f0 * f0 + f1 * f1 + f2 * f2);
+        unsigned hit = LANES(_mm256_cmp_pd(h2, _mm256_setzero_pd(), _CMP_GT_OQ));
+        __m256d h = _mm256_sqrt_pd(h2) * R->idlen;
+        double t0[4], t1[4];
+        _mm256_storeu_pd(t0, tc - h);
+        _mm256_storeu_pd(t1, tc + h);
+        for (int i = 0; i < 4; i++) {
+            if (!(lanes >> i & 1))
+                continue;
+            n[i] = hit >> i & 1;
+            out[i][0].in = (CsgEnd){t0[i], p, 0, 0, 0};
+            out[i][0].out = (CsgEnd){t1[i], p, 0, 0, 0};
+        }
+        return true;
+    }
+    if (p->kind != PK_AXIS || !p->bounded || !p->slab)
+        return false;
+    st->box_tests += cnt;
+    /* bb_hit: the same faces (the rays share an octant) and the same max and min order */
+    __m256d bn[3], bf[3];
+    for (int a = 0; a < 3; a++) {
+        bn[a] = (_mm256_set1_pd(p->bb[kr[0].near[a]]) - R->o[a]) * R->inv[a];
+        bf[a] = (_mm256_set1_pd(p->bb[kr[0].far[a]]) - R->o[a]) * R->inv[a];
+    }
+    __m256d blo = _mm256_max_pd(bn[2], _mm256_max_pd(bn[0], bn[1]));
+    __m256d bhi = _mm256_min_pd(bf[2], _mm256_min_pd(bf[0], bf[1]));
+    unsigned in_box = LANES(_mm256_cmp_pd(blo, bhi, _CMP_LE_OQ)) & lanes;
+    for (int i = 0; i < 4; i++)
+        if (lanes >> i & 1)
+            n[i] = 0;
+    if (!in_box)
+        return true;
+    st->prim_tests += (unsigned)__builtin_popcount(in_box);
+    /* axis_rebased: the origin moved to the middle of the box crossing */
+    __m256d shift = (blo + bhi) / _mm256_set1_pd(2.0), o[3];
+    for (int a = 0; a < 3; a++)
+        o[a] = R->o[a] + shift * R->d[a];
+    /* axis_core's slab: the cap the ray leaves through faces along d */
+    int ax = p->pax[0];
+    __m256d x = _mm256_set1_pd(p->plane[0][ax]) * R->d[ax], zero = _mm256_setzero_pd();
+    __m256d absd = _mm256_andnot_pd(_mm256_set1_pd(-0.0), R->d[ax]);
+    unsigned ok = LANES(_mm256_cmp_pd(absd, _mm256_set1_pd(CSG_EPS_PARALLEL) * R->dlen,
+                                      _CMP_GT_OQ)) &
+                  LANES(_mm256_cmp_pd(x, zero, _CMP_NEQ_OQ));
+    __m256d pos = _mm256_cmp_pd(x, zero, _CMP_GT_OQ);
+    __m256d ta = (_mm256_set1_pd(p->pc[0]) - o[ax]) * R->inv[ax];
+    __m256d tb = (_mm256_set1_pd(p->pc[1]) - o[ax]) * R->inv[ax];
+    __m256d tx = _mm256_blendv_pd(tb, ta, pos), tn = _mm256_blendv_pd(ta, tb, pos);
+    __m256d inf = _mm256_set1_pd(CSG_INF);
+    __m256d txin = _mm256_cmp_pd(tx, inf, _CMP_LT_OQ), tnin = _mm256_cmp_pd(tn, -inf, _CMP_GT_OQ);
+    __m256d hi = _mm256_blendv_pd(inf, tx, txin), lo = _mm256_blendv_pd(-inf, tn, tnin);
+    /* the window's surfaces: 1 or 2 for the caps, 0 where an end stayed infinite */
+    __m256d shi = _mm256_blendv_pd(zero, _mm256_blendv_pd(_mm256_set1_pd(2), _mm256_set1_pd(1), pos),
+                                   txin);
+    __m256d slo = _mm256_blendv_pd(zero, _mm256_blendv_pd(_mm256_set1_pd(1), _mm256_set1_pd(2), pos),
+                                   tnin);
+    unsigned open = LANES(_mm256_cmp_pd(lo, hi, _CMP_LT_OQ));
+    /* a, b and c of the diagonal quadric, as axis_core sums them */
+    const double(*Q)[4] = p->Q;
+    __m256d A = _mm256_set1_pd(Q[0][0]), B = _mm256_set1_pd(Q[1][1]), C = _mm256_set1_pd(Q[2][2]);
+    __m256d G = _mm256_set1_pd(Q[0][3]), H = _mm256_set1_pd(Q[1][3]), I = _mm256_set1_pd(Q[2][3]);
+    __m256d G2 = _mm256_set1_pd(2 * Q[0][3]), H2 = _mm256_set1_pd(2 * Q[1][3]);
+    __m256d I2 = _mm256_set1_pd(2 * Q[2][3]);
+    const __m256d *d = R->d;
+    __m256d qa = A * d[0] * d[0] + B * d[1] * d[1] + C * d[2] * d[2];
+    __m256d qb = (A * o[0] + G) * d[0] + (B * o[1] + H) * d[1] + (C * o[2] + I) * d[2];
+    __m256d qc = (A * o[0] + G2) * o[0] + (B * o[1] + H2) * o[1] + (C * o[2] + I2) * o[2] +
+                 _mm256_set1_pd(Q[3][3]);
+    /* quadric_ends with a clearly positive: the stable roots, one interval on a hit */
+    ok &= LANES(_mm256_cmp_pd(qa, _mm256_set1_pd(p->lin_eps) * R->dd, _CMP_GT_OQ));
+    __m256d disc = qb * qb - qa * qc;
+    __m256d sq = _mm256_sqrt_pd(disc);
+    __m256d sgn = _mm256_and_pd(qb, _mm256_set1_pd(-0.0));
+    __m256d q = -(qb + _mm256_or_pd(sq, sgn));  /* copysign(sqrt(disc), b) */
+    __m256d r0 = q / qa, r1 = qc / q;
+    __m256d lt = _mm256_cmp_pd(r0, r1, _CMP_LT_OQ);
+    __m256d t0 = _mm256_blendv_pd(r1, r0, lt), t1 = _mm256_blendv_pd(r0, r1, lt);
+    unsigned root = LANES(_mm256_cmp_pd(disc, zero, _CMP_GE_OQ)) &
+                    LANES(_mm256_cmp_pd(q, zero, _CMP_NEQ_OQ)) &
+                    LANES(_mm256_cmp_pd(t0, t1, _CMP_LT_OQ));
+    /* clipped to the window */
+    __m256d qin = _mm256_cmp_pd(t0, lo, _CMP_GT_OQ), qout = _mm256_cmp_pd(t1, hi, _CMP_LT_OQ);
+    __m256d a0 = _mm256_blendv_pd(lo, t0, qin), b0 = _mm256_blendv_pd(hi, t1, qout);
+    unsigned keep = LANES(_mm256_cmp_pd(a0, b0, _CMP_LT_OQ));
+    __m256d sin_ = _mm256_blendv_pd(slo, zero, qin), sout = _mm256_blendv_pd(shi, zero, qout);
+    double ia[4], ib[4], ea[4], eb[4], si[4], so[4];
+    _mm256_storeu_pd(ia, a0 + shift);
+    _mm256_storeu_pd(ib, b0 + shift);
+    _mm256_storeu_pd(ea, a0);
+    _mm256_storeu_pd(eb, b0);
+    _mm256_storeu_pd(si, sin_);
+    _mm256_storeu_pd(so, sout);
+    double lo4[4], hi4[4];
+    _mm256_storeu_pd(lo4, blo);
+    _mm256_storeu_pd(hi4, bhi);
+    for (int i = 0; i < 4; i++) {
+        if (!(in_box >> i & 1))
+            continue;
+        if (!(ok >> i & 1)) {  /* off the common path: the scalar test, same crossing */
+            n[i] = axis_rebased(p, &kr[i], lo4[i], hi4[i], out[i]);
+            continue;
+        }
+        if (!(open >> i & 1) || !(root >> i & 1) || !(keep >> i & 1))
+            continue;
+        out[i][0].in = end_at(ea[i], p, (int)si[i]);
+        out[i][0].out = end_at(eb[i], p, (int)so[i]);
+        out[i][0].in.t = ia[i];
+        out[i][0].out.t = ib[i];
+        n[i] = 1;
+    }
+    return true;
+}
+#endif
+
 bool prim_inside(const CsgPrim *p, const double x[3])
 {
     if (p->kind == PK_SPHERE) {

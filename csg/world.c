@@ -942,6 +942,144 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
 }
 
 #if KERNEL_AVX
+/* flat_kid for the rays `lanes` of kr (one octant, no zero direction component): n[i]
+ * intervals of ray i into dst[i].  A primitive with a four-lane test (prim_query4) takes it
+ * for all the rays at once; anything else goes ray by ray. */
+AVX_INLINE void flat_kid4(const WNode *k, const KRay kr[4], const KRay4 *R, unsigned lanes,
+                          CsgStats *st, CsgInterval *const dst[4], size_t n[4])
+{
+    CsgInterval iv[4][2];
+    int m[4];
+    if (k->kind == WN_PRIM && prim_query4(k->prim, kr, R, lanes, st, iv, m)) {
+        for (int i = 0; i < 4; i++) {
+            if (!(lanes >> i & 1))
+                continue;
+            for (int j = 0; j < m[i]; j++)
+                dst[i][j] = iv[i][j];
+            n[i] = windowed(&kr[i], dst[i], m[i]);
+        }
+        return;
+    }
+    for (int i = 0; i < 4; i++)
+        if (lanes >> i & 1)
+            n[i] = flat_kid(k, &kr[i], st, dst[i]);
+}
+
+/* flat_spans for the rays `lanes` of kr: na[i] intervals of ray i into out[i], each ray's
+ * kids combined in flat_spans' order and stopping where it stops (an empty intersection or
+ * difference tests no more kids), so the same lists and counters. */
+__attribute__((target("avx")))
+static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgStats *st,
+                        CsgInterval *const out[4], size_t na[4])
+{
+    KRay4 R;
+    kray4(kr, &R);
+    CsgInterval buf[4][2][FLAT_SPANS + 1];
+    CsgInterval *acc[4], *res[4];
+    for (int i = 0; i < 4; i++) {
+        acc[i] = buf[i][0];
+        res[i] = buf[i][1];
+        na[i] = 0;
+    }
+    flat_kid4(n->kids[0], kr, &R, lanes, st, acc, na);
+    for (uint32_t c = 1; c < n->count; c++) {
+        unsigned need = 0;
+        for (int i = 0; i < 4; i++)
+            if ((lanes >> i & 1) && (na[i] || n->kind == WN_UNION))
+                need |= 1u << i;
+        if (!need)
+            break;
+        size_t nk[4];
+        flat_kid4(n->kids[c], kr, &R, need, st, out, nk);
+        for (int i = 0; i < 4; i++) {
+            if (!(need >> i & 1))
+                continue;
+            if (nk[i] == 0) {
+                if (n->kind == WN_INTERSECTION)
+                    na[i] = 0;
+                continue;
+            }
+            CsgSpans a = {na[i], acc[i]}, b = {nk[i], out[i]};
+            na[i] = n->kind == WN_UNION          ? spans_union(&a, &b, res[i])
+                    : n->kind == WN_INTERSECTION ? spans_intersection(&a, &b, res[i])
+                                                 : spans_difference(&a, &b, res[i]);
+            CsgInterval *t = acc[i];
+            acc[i] = res[i];
+            res[i] = t;
+        }
+        lanes = need;
+    }
+    for (int i = 0; i < 4; i++)
+        for (size_t j = 0; j < na[i]; j++)
+            out[i][j] = acc[i][j];
+}
+
+/* first_hit_leaf for the rays `lanes` of kr at once, each with its own list, cut and
+ * scratch: item after item, as each ray's own first_hit_leaf takes them.  A CSG kid
+ * evaluated in stack lists (flat) is found for the rays whose window crosses its box
+ * together (flat_spans4); any other item goes ray by ray.  A ray out of memory is added to
+ * *dead and dropped. */
+AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
+                                const KRay kr[4], double tmin, CsgScratch *const s[4],
+                                CsgStats *st, List acc[4], double cut[4], unsigned lanes,
+                                unsigned *dead)
+{
+    const Bvh *bvh = n->bvh;
+    for (uint32_t j = first; j < first + count && lanes; j++) {
+        const BvhSphere *q = &bvh->sph[j];
+        const WNode *kid = n->kids[bvh->items[j]];
+        if (q->r2 == q->r2 || kid->kind == WN_PRIM || !kid->flat ||
+            __builtin_popcount(lanes) < 2) {
+            for (int i = 0; i < 4; i++)
+                if ((lanes >> i & 1) &&
+                    first_hit_leaf(n, j, 1, &kr[i], tmin, s[i], st, &acc[i], &cut[i])) {
+                    *dead |= 1u << i;
+                    lanes &= ~(1u << i);
+                }
+            continue;
+        }
+        unsigned in = 0;  /* the rays whose window crosses the kid's box: eval_in's flat path */
+        for (int i = 0; i < 4; i++) {
+            double t0, t1;
+            if (!(lanes >> i & 1))
+                continue;
+            st->box_tests++;
+            if (!box_window(&kid->box, &kr[i], tmin, cut[i], &t0, &t1))
+                continue;
+            st->csg_evals++;
+            if (reserve(s[i], FLAT_SPANS + 1)) {
+                *dead |= 1u << i;
+                lanes &= ~(1u << i);
+                continue;
+            }
+            in |= 1u << i;
+        }
+        if (!in)
+            continue;
+        CsgInterval *const out[4] = {in & 1 ? s[0]->buf + s[0]->top : NULL,
+                                     in & 2 ? s[1]->buf + s[1]->top : NULL,
+                                     in & 4 ? s[2]->buf + s[2]->top : NULL,
+                                     in & 8 ? s[3]->buf + s[3]->top : NULL};
+        size_t na[4];
+        flat_spans4(kid, kr, in, st, out, na);
+        for (int i = 0; i < 4; i++) {
+            if (!(in >> i & 1) || na[i] == 0)
+                continue;
+            List k = {s[i]->top, na[i]};
+            s[i]->top += na[i];
+            if (combine(s[i], WN_UNION, 0, &acc[i], k)) {
+                *dead |= 1u << i;
+                lanes &= ~(1u << i);
+                continue;
+            }
+            const CsgEnd *best = first_visible(view(s[i], acc[i]), tmin, CSG_INF);
+            if (best)
+                cut[i] = best->t;
+        }
+    }
+}
+
+#if KERNEL_AVX
 /* A node waiting on first_hit_walk4's stack: its ref, the rays that crossed its box (bits)
  * and where each entered it (lane i: ray i). */
 typedef struct Pending4 {
@@ -996,10 +1134,8 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
         goto done;
     for (;;) {
         if (bvh4_count(ref)) {
-            for (int i = 0; i < 4; i++)
-                if ((mask >> i & 1) && first_hit_leaf(n, bvh4_index(ref), bvh4_count(ref),
-                                                      &kr[i], tmin, s[i], st, &acc[i], &cut[i]))
-                    dead |= 1u << i;
+            first_hit_leaf4(n, bvh4_index(ref), bvh4_count(ref), kr, tmin, s, st, acc, cut,
+                            mask, &dead);
         } else {
             const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
             st->box_tests += (uint64_t)b->n * (uint64_t)__builtin_popcount(mask);
@@ -1139,30 +1275,72 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
+/* The rays of r set up as KRays with window [wlo, whi[i]] (whi NULL: unbounded): true when
+ * all four share an octant with no zero direction component, *oct that octant. */
+static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const double *whi,
+                       KRay kr[4], unsigned *oct)
+{
+    bool together = true;
+    *oct = 8;
+    for (int i = 0; i < 4; i++) {
+        if (!(rays >> i & 1))
+            continue;
+        kray_init(&kr[i], &r[i]);
+        kr[i].wlo = wlo;
+        if (whi)
+            kr[i].whi = whi[i];
+        unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
+                     (unsigned)kr[i].neg[2] << 2;
+        if (*oct == 8)
+            *oct = o;
+        together &= !kr[i].axial && o == *oct;
+    }
+    return together && *oct < 8;
+}
+#endif
+
 void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
                           CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4])
 {
 #if KERNEL_AVX
-    if (w->root && w->root->bvh && !w->surfaces && st && kernel_avx()) {
-        KRay kr[4];
-        unsigned oct = 0;
-        bool together = true;
-        for (int i = 0; i < 4; i++) {
-            kray_init(&kr[i], &r[i]);
-            kr[i].wlo = tmin;
-            unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
-                         (unsigned)kr[i].neg[2] << 2;
-            if (i == 0)
-                oct = o;
-            together &= !kr[i].axial && o == oct;
-        }
-        if (together) {
-            for (int i = 0; i < 4; i++)
-                s[i]->top = 0;
-            st->rays += 4;
-            first_hit4_avx(w->root, kr, tmin, s, st, hit, got, oct);
+    const WNode *n = w->root;
+    KRay kr[4];
+    unsigned oct;
+    if (n && (n->bvh || n->flat) && !w->surfaces && st && kernel_avx() &&
+        kray4_init(r, 0xf, tmin, NULL, kr, &oct)) {
+        for (int i = 0; i < 4; i++)
+            s[i]->top = 0;
+        st->rays += 4;
+        if (n->bvh) {
+            first_hit4_avx(n, kr, tmin, s, st, hit, got, oct);
             return;
         }
+        /* a root of a few solids: solids_first_hit's flat path, four rays at once */
+        unsigned lanes = 0;
+        for (int i = 0; i < 4; i++) {
+            double t0, t1;
+            st->box_tests++;
+            got[i] = false;
+            if (box_hit(&n->box, &kr[i], &t0, &t1) && t1 >= kr[i].wlo && t0 <= kr[i].whi) {
+                st->csg_evals++;
+                lanes |= 1u << i;
+            }
+        }
+        if (!lanes)
+            return;
+        CsgInterval buf[4][FLAT_SPANS + 1];
+        CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
+        size_t na[4];
+        flat_spans4(n, kr, lanes, st, out, na);
+        for (int i = 0; i < 4; i++) {
+            if (!(lanes >> i & 1))
+                continue;
+            const CsgEnd *e = first_visible((CsgSpans){na[i], buf[i]}, tmin, CSG_INF);
+            got[i] = e != NULL;
+            if (e)
+                hit[i] = *e;
+        }
+        return;
     }
 #endif
     for (int i = 0; i < 4; i++)
@@ -1518,24 +1696,38 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
         blocked[i] = false;
 #if KERNEL_AVX
     const WNode *n = w->root;
-    if (n && n->kind == WN_UNION && n->bvh && n->bvh->nwide && !w->surfaces && st && hint &&
-        kernel_avx()) {
-        KRay kr[4];
-        unsigned oct = 8;
-        bool together = true;
+    KRay kr[4];
+    unsigned oct;
+    if (n && n->kind != WN_UNION && n->flat && !w->surfaces && st && kernel_avx() &&
+        kray4_init(r, rays, tmin, tmax, kr, &oct)) {
+        /* a flat operation at the root: occluded_kid's flat path, the rays at once */
+        unsigned lanes = 0;
         for (int i = 0; i < 4; i++) {
+            double t0, t1;
             if (!(rays >> i & 1))
                 continue;
-            kray_init(&kr[i], &r[i]);
-            kr[i].wlo = tmin;
-            kr[i].whi = tmax[i];
-            unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
-                         (unsigned)kr[i].neg[2] << 2;
-            if (oct == 8)
-                oct = o;
-            together &= !kr[i].axial && o == oct;
+            st->rays++;
+            s[i]->top = 0;
+            st->box_tests++;
+            if (box_window(&n->box, &kr[i], tmin, tmax[i], &t0, &t1)) {
+                st->csg_evals++;
+                lanes |= 1u << i;
+            }
         }
-        if (together && oct < 8) {
+        if (!lanes)
+            return;
+        CsgInterval buf[4][FLAT_SPANS + 1];
+        CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
+        size_t na[4];
+        flat_spans4(n, kr, lanes, st, out, na);
+        for (int i = 0; i < 4; i++)
+            blocked[i] = (lanes >> i & 1) &&
+                         first_visible((CsgSpans){na[i], buf[i]}, tmin, tmax[i]) != NULL;
+        return;
+    }
+    if (n && n->kind == WN_UNION && n->bvh && n->bvh->nwide && !w->surfaces && st && hint &&
+        kernel_avx() && kray4_init(r, rays, tmin, tmax, kr, &oct)) {
+        {
             /* each ray as solids_occluded takes it: the hinted kid, the unbounded kids, then
              * the tree (for the rays still open, together) */
             uint32_t skip[4] = {0, 0, 0, 0}, hit[4] = {0, 0, 0, 0}, h = *hint;

@@ -974,6 +974,122 @@ Test(kernel, four_shadow_rays_match_one_at_a_time)
         csg_scratch_fini(&more[i]);
 }
 
+/* A capped cylinder of radius r and height h centred at the origin, along axis ax. */
+static CsgNode *axis_cylinder(double r, double h, int ax)
+{
+    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
+    c->u.cylinder.h = h;
+    c->u.cylinder.r1 = c->u.cylinder.r2 = r;
+    c->u.cylinder.center = true;
+    static const double m[3][3][4] = {{{0, 0, 1, 0}, {0, 1, 0, 0}, {-1, 0, 0, 0}},
+                                      {{1, 0, 0, 0}, {0, 0, -1, 0}, {0, 1, 0, 0}},
+                                      {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
+    return xform(m[ax], c);
+}
+
+/* Four rays at once through a root of a few solids (no BVH: the flat path), first hits and
+ * shadow rays: the CSG logo (a sphere less three axis cylinders) and random small trees of
+ * spheres, boxes, cylinders, cones and ellipsoids, some standing on the axes (the four-lane
+ * primitive tests), with rays from a camera near them, rays along an axis plane and into
+ * another octant among them.  The same answers and first-hit counters as one at a time. */
+Test(kernel, four_rays_through_a_root_of_a_few_solids)
+{
+    unsigned seed = 99;
+    enum { SCENES = 60, BEAMS = 12, PACKETS = 12 };
+    CsgScratch s, more[3];
+    CsgScratch *s4[4] = {&s, &more[0], &more[1], &more[2]};
+    csg_scratch_init(&s, &mem);
+    for (int i = 0; i < 3; i++)
+        csg_scratch_init(&more[i], &mem);
+    int hits = 0, blocked_n = 0;
+    for (int sc = 0; sc < SCENES; sc++) {
+        if (sc % 4 == 0) {
+            CsgNode *k[4] = {sphere(1), axis_cylinder(0.5, 3, 0), axis_cylinder(0.5, 3, 1),
+                             axis_cylinder(0.5, 3, 2)};
+            set_root(node(CSG_DIFFERENCE, 4, k));
+        } else if (sc % 4 == 1) {
+            /* blind holes in a cube: their floors are the cutters' caps, seen from outside */
+            double d = 0.2 * (sc % 3);
+            CsgNode *k[4] = {cube(2, 2, 2, true),
+                             translate(1 - d, 0, 0, axis_cylinder(0.4, 1.2, 0)),
+                             translate(0, -1 + d, 0, axis_cylinder(0.3, 1.2, 1)),
+                             translate(0, 0, 1, axis_cylinder(0.5, 1.4 - d, 2))};
+            set_root(node(CSG_DIFFERENCE, 4, k));
+        } else {
+            set_root(bounded_tree(&seed, 2));
+        }
+        CsgWorld *w = world();
+        for (int bi = 0; bi < BEAMS; bi++) {
+            Beam b = {bi % 4 == 3, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0.03, 0.03};
+            double len = 0;
+            for (int a = 0; a < 3; a++) {  /* from about 6 units away towards the middle */
+                b.eye[a] = 12 * rnd(&seed) - 6;
+                b.c[a] = rnd(&seed) - 0.5 - b.eye[a];
+                len += b.c[a] * b.c[a];
+            }
+            len = sqrt(len);
+            double t[3] = {0.3, 0.5, 0.8};
+            for (int a = 0; a < 3; a++)
+                b.c[a] /= len;
+            cross3(b.c, t, b.u);
+            len = sqrt(dot3(b.u, b.u));
+            for (int a = 0; a < 3; a++)
+                b.u[a] /= len;
+            cross3(b.c, b.u, b.v);
+            if (b.parallel)
+                b.a = b.b = 0.4;
+            double light[3] = {20 * rnd(&seed) - 10, 20 * rnd(&seed) - 10, 8};
+            for (int k = 0; k < PACKETS; k++) {
+                CsgRay r4[4];
+                beam_packet(&b, 2 * rnd(&seed) - 1, 2 * rnd(&seed) - 1, k, r4);
+                CsgStats st4 = {0}, st1 = {0};
+                CsgEnd h4[4], h1;
+                bool g4[4];
+                csg_world_first_hit4(w, r4, 1e-6, s4, &st4, h4, g4);
+                CsgRay sr[4];
+                double tmax[4];
+                for (int i = 0; i < 4; i++) {
+                    bool g1 = csg_world_first_hit(w, &r4[i], 1e-6, &s, &st1, &h1);
+                    cr_assert_eq(g4[i], g1, "scene %d beam %d packet %d ray %d", sc, bi, k, i);
+                    if (g1) {
+                        assert_same_end(&h4[i], &h1, sc, k);
+                        hits++;
+                    }
+                    double tt = g1 ? h1.t : 8, l2 = 0;  /* a shadow ray from the hit */
+                    for (int a = 0; a < 3; a++) {
+                        sr[i].o[a] = r4[i].o[a] + tt * r4[i].d[a];
+                        sr[i].d[a] = light[a] - sr[i].o[a];
+                        l2 += sr[i].d[a] * sr[i].d[a];
+                    }
+                    for (int a = 0; a < 3; a++)
+                        sr[i].d[a] /= sqrt(l2);
+                    tmax[i] = sqrt(l2) - 1e-6;
+                }
+                cr_assert_eq(st4.box_tests, st1.box_tests, "packet %d: box tests", k);
+                cr_assert_eq(st4.prim_tests, st1.prim_tests, "packet %d: primitive tests", k);
+                cr_assert_eq(st4.csg_evals, st1.csg_evals, "packet %d: CSG evaluations", k);
+                unsigned rays = k % 3 ? 0xfu : 0x5u;
+                bool b4[4];
+                uint32_t hint = 0;
+                csg_world_occluded_hint4(w, sr, rays, 1e-6, tmax, s4, &st4, &hint, b4);
+                for (int i = 0; i < 4; i++) {
+                    bool one = (rays >> i & 1) &&
+                               csg_world_occluded(w, &sr[i], 1e-6, tmax[i], &s, NULL);
+                    cr_assert_eq(b4[i], one, "scene %d beam %d packet %d shadow %d", sc, bi, k,
+                                 i);
+                    blocked_n += one;
+                }
+            }
+        }
+        csg_world_free(w);
+    }
+    cr_assert_gt(hits, SCENES * BEAMS * PACKETS, "only %d hits", hits);
+    cr_assert_gt(blocked_n, SCENES * BEAMS * PACKETS / 4, "only %d blocked", blocked_n);
+    csg_scratch_fini(&s);
+    for (int i = 0; i < 3; i++)
+        csg_scratch_fini(&more[i]);
+}
+
 Test(kernel, reshot_ray_does_not_hit_the_same_surface)
 {
     unsigned seed = 4242;
