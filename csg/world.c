@@ -942,6 +942,10 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
 }
 
 #if KERNEL_AVX
+__attribute__((target("avx")))
+static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgStats *st,
+                        CsgInterval *const out[4], size_t na[4]);
+
 /* flat_kid for the rays `lanes` of kr (one octant, no zero direction component): n[i]
  * intervals of ray i into dst[i].  A primitive with a four-lane test (prim_query4) takes it
  * for all the rays at once; anything else goes ray by ray. */
@@ -960,9 +964,26 @@ AVX_INLINE void flat_kid4(const WNode *k, const KRay kr[4], const KRay4 *R, unsi
         }
         return;
     }
-    for (int i = 0; i < 4; i++)
-        if (lanes >> i & 1)
-            n[i] = flat_kid(k, &kr[i], st, dst[i]);
+    if (k->kind == WN_PRIM || __builtin_popcount(lanes) < 2) {
+        for (int i = 0; i < 4; i++)
+            if (lanes >> i & 1)
+                n[i] = flat_kid(k, &kr[i], st, dst[i]);
+        return;
+    }
+    unsigned in = 0;  /* a flat operation: flat_kid's box test, then its kids together */
+    for (int i = 0; i < 4; i++) {
+        double t0, t1;
+        if (!(lanes >> i & 1))
+            continue;
+        n[i] = 0;
+        st->box_tests++;
+        if (!box_hit(&k->box, &kr[i], &t0, &t1) || t1 < kr[i].wlo || t0 > kr[i].whi)
+            continue;
+        st->csg_evals++;
+        in |= 1u << i;
+    }
+    if (in)
+        flat_spans4(k, kr, in, st, dst, n);
 }
 
 /* flat_spans for the rays `lanes` of kr: na[i] intervals of ray i into out[i], each ray's
@@ -1014,6 +1035,15 @@ static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgSta
             out[i][j] = acc[i][j];
 }
 
+/* Is item j of BVH union n a CSG kid evaluated in stack lists (flat), which flat_spans4
+ * takes for several rays at once, with two rays or more in lanes? */
+static inline bool together4(const Bvh *bvh, const WNode *n, uint32_t j, unsigned lanes)
+{
+    const WNode *kid = n->kids[bvh->items[j]];
+    return !(bvh->sph[j].r2 == bvh->sph[j].r2) && kid->kind != WN_PRIM && kid->flat &&
+           __builtin_popcount(lanes) >= 2;
+}
+
 /* first_hit_leaf for the rays `lanes` of kr at once, each with its own list, cut and
  * scratch: item after item, as each ray's own first_hit_leaf takes them.  A CSG kid
  * evaluated in stack lists (flat) is found for the rays whose window crosses its box
@@ -1025,19 +1055,21 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
                                 unsigned *dead)
 {
     const Bvh *bvh = n->bvh;
-    for (uint32_t j = first; j < first + count && lanes; j++) {
-        const BvhSphere *q = &bvh->sph[j];
-        const WNode *kid = n->kids[bvh->items[j]];
-        if (q->r2 == q->r2 || kid->kind == WN_PRIM || !kid->flat ||
-            __builtin_popcount(lanes) < 2) {
+    for (uint32_t j = first, end = first + count; j < end && lanes; j++) {
+        uint32_t k = j;  /* a run of items for one ray at a time */
+        while (k < end && !together4(bvh, n, k, lanes))
+            k++;
+        if (k > j) {
             for (int i = 0; i < 4; i++)
                 if ((lanes >> i & 1) &&
-                    first_hit_leaf(n, j, 1, &kr[i], tmin, s[i], st, &acc[i], &cut[i])) {
+                    first_hit_leaf(n, j, k - j, &kr[i], tmin, s[i], st, &acc[i], &cut[i])) {
                     *dead |= 1u << i;
                     lanes &= ~(1u << i);
                 }
+            j = k - 1;
             continue;
         }
+        const WNode *kid = n->kids[bvh->items[j]];
         unsigned in = 0;  /* the rays whose window crosses the kid's box: eval_in's flat path */
         for (int i = 0; i < 4; i++) {
             double t0, t1;
@@ -1065,9 +1097,9 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
         for (int i = 0; i < 4; i++) {
             if (!(in >> i & 1) || na[i] == 0)
                 continue;
-            List k = {s[i]->top, na[i]};
+            List l = {s[i]->top, na[i]};
             s[i]->top += na[i];
-            if (combine(s[i], WN_UNION, 0, &acc[i], k)) {
+            if (combine(s[i], WN_UNION, 0, &acc[i], l)) {
                 *dead |= 1u << i;
                 lanes &= ~(1u << i);
                 continue;
@@ -1275,8 +1307,9 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
-/* The rays of r set up as KRays with window [wlo, whi[i]] (whi NULL: unbounded): true when
- * all four share an octant with no zero direction component, *oct that octant. */
+/* The rays of r marked in `rays` set up as KRays with window [wlo, whi[i]] (whi NULL:
+ * unbounded): true when they share an octant with no zero direction component, *oct that
+ * octant.  The other slots get a copy of a marked ray. */
 static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const double *whi,
                        KRay kr[4], unsigned *oct)
 {
@@ -1295,6 +1328,10 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
             *oct = o;
         together &= !kr[i].axial && o == *oct;
     }
+    for (int i = 0; i < 4 && rays; i++)  /* the slots of absent rays copy a present one, so
+                                            every lane holds a ray of the octant */
+        if (!(rays >> i & 1))
+            kr[i] = kr[__builtin_ctz(rays)];
     return together && *oct < 8;
 }
 #endif
@@ -1604,6 +1641,66 @@ bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *ray, double tmin, 
 /* A node waiting on occluded_tree4's stack, with the rays that crossed its box (bits). */
 typedef struct Waiting4 { uint32_t node; unsigned mask; } Waiting4;
 
+/* occluded_leaf for the rays `lanes` of kr, each with its own window and skip: the rays a
+ * leaf item blocks, item after item as each ray's own occluded_leaf takes them (its kid's
+ * index + 1 in hit[i]).  A CSG kid evaluated in stack lists is found for the rays whose
+ * window crosses its box together (flat_spans4, as occluded_kid's flat path); any other
+ * item goes ray by ray.  A ray out of memory goes to *oom and counts as done. */
+AVX_INLINE unsigned occluded_leaf4(const WNode *n, uint32_t first, uint32_t count,
+                                   const KRay kr[4], double tmin, const double tmax[4],
+                                   const uint32_t skip[4], CsgScratch *const s[4],
+                                   CsgStats *st, unsigned lanes, uint32_t hit[4], unsigned *oom)
+{
+    const Bvh *bvh = n->bvh;
+    unsigned done = 0;
+    for (uint32_t j = first, end = first + count; j < end && (lanes & ~done); j++) {
+        unsigned open = lanes & ~done;
+        uint32_t k = j;  /* a run of items for one ray at a time */
+        while (k < end && !together4(bvh, n, k, open))
+            k++;
+        if (k > j) {
+            for (int i = 0; i < 4; i++) {
+                if (!(open >> i & 1))
+                    continue;
+                int rc = occluded_leaf(n, j, k - j, &kr[i], tmin, tmax[i], skip[i], s[i], st,
+                                       &hit[i]);
+                if (rc < 0)
+                    *oom |= 1u << i;
+                if (rc)
+                    done |= 1u << i;
+            }
+            j = k - 1;
+            continue;
+        }
+        const WNode *kid = n->kids[bvh->items[j]];
+        unsigned in = 0;
+        for (int i = 0; i < 4; i++) {
+            double t0, t1;
+            if (!(open >> i & 1) || bvh->items[j] + 1 == skip[i])
+                continue;
+            s[i]->top = 0;
+            st->box_tests++;
+            if (box_window(&kid->box, &kr[i], tmin, tmax[i], &t0, &t1)) {
+                st->csg_evals++;
+                in |= 1u << i;
+            }
+        }
+        if (!in)
+            continue;
+        CsgInterval buf[4][FLAT_SPANS + 1];
+        CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
+        size_t na[4];
+        flat_spans4(kid, kr, in, st, out, na);
+        for (int i = 0; i < 4; i++)
+            if ((in >> i & 1) &&
+                first_visible((CsgSpans){na[i], buf[i]}, tmin, tmax[i]) != NULL) {
+                hit[i] = bvh->items[j] + 1;
+                done |= 1u << i;
+            }
+    }
+    return done;
+}
+
 /* occluded_tree for the rays `live` of kr (bits; one octant oct, no zero direction
  * component) at once: a node is opened once for the rays that reach it, its boxes tested
  * against them in four lanes (bvh4_hit_avx's operations per lane, each ray's own window
@@ -1654,16 +1751,7 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
                 stack[top++] = (Waiting4){first, m};
                 continue;
             }
-            for (int i = 0; i < 4; i++) {
-                if (!(m >> i & 1))
-                    continue;
-                int rc = occluded_leaf(n, first, cnt, &kr[i], tmin, tmax[i], skip[i], s[i],
-                                       st, &hit[i]);
-                if (rc < 0)
-                    *oom |= 1u << i;
-                if (rc)
-                    done |= 1u << i;
-            }
+            done |= occluded_leaf4(n, first, cnt, kr, tmin, tmax, skip, s, st, m, hit, oom);
         }
     }
     return done & ~*oom;
