@@ -36,17 +36,18 @@ typedef struct KRay {
                         dropped as soon as it is found; infinite for a full list */
 } KRay;
 
-/* Fills k from r with an unbounded window.  Inline: every camera and shadow ray pays it, and
- * its callers overwrite the window at once (dead stores the compiler can then drop). */
-static inline void kray_init(KRay *k, const CsgRay *r)
+/* Fills k from r and its numbers (inv = 1 / d per axis, dd = |d|^2 summed in axis order,
+ * dlen = sqrt(dd), idd = 1 / dd, idlen = 1 / dlen) with an unbounded window. */
+static inline void kray_fill(KRay *k, const CsgRay *r, const double inv[3], double dd,
+                             double dlen, double idd, double idlen)
 {
     k->r = *r;
     for (int i = 0; i < 3; i++)
-        k->inv[i] = 1.0 / r->d[i];
-    k->dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
-    k->dlen = sqrt(k->dd);
-    k->idd = 1.0 / k->dd;
-    k->idlen = 1.0 / k->dlen;
+        k->inv[i] = inv[i];
+    k->dd = dd;
+    k->dlen = dlen;
+    k->idd = idd;
+    k->idlen = idlen;
     /* the near and far faces by octant, from a table: fewer instructions than choosing each */
     static const uint32_t face[8][6] = {
         {0, 1, 2, 3, 4, 5}, {3, 1, 2, 0, 4, 5}, {0, 4, 2, 3, 1, 5}, {3, 4, 2, 0, 1, 5},
@@ -64,6 +65,18 @@ static inline void kray_init(KRay *k, const CsgRay *r)
     k->wlo = -CSG_INF;
     k->whi = CSG_INF;
     k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
+}
+
+/* Fills k from r with an unbounded window.  Inline: every camera and shadow ray pays it, and
+ * its callers overwrite the window at once (dead stores the compiler can then drop). */
+static inline void kray_init(KRay *k, const CsgRay *r)
+{
+    double inv[3];
+    for (int i = 0; i < 3; i++)
+        inv[i] = 1.0 / r->d[i];
+    double dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
+    double dlen = sqrt(dd);
+    kray_fill(k, r, inv, dd, dlen, 1.0 / dd, 1.0 / dlen);
 }
 
 /* A primitive in world space: the solid { p : f(p) <= 0 and every h_k(p) <= 0 } where

@@ -1307,31 +1307,45 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
-/* The rays of r marked in `rays` set up as KRays with window [wlo, whi[i]] (whi NULL:
- * unbounded): true when they share an octant with no zero direction component, *oct that
- * octant.  The other slots get a copy of a marked ray. */
+/* The rays of r marked in `rays` (not 0) set up as KRays with window [wlo, whi[i]] (whi
+ * NULL: unbounded): true when they share an octant with no zero direction component, *oct
+ * that octant.  The other slots get a copy of a marked ray, so every lane holds a ray of
+ * the octant. */
+__attribute__((target("avx")))
 static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const double *whi,
                        KRay kr[4], unsigned *oct)
 {
+    /* kray_init's divisions and square root in four lanes (the same IEEE results) */
+    const CsgRay *src[4];
+    for (int i = 0; i < 4; i++)
+        src[i] = rays >> i & 1 ? &r[i] : &r[__builtin_ctz(rays)];
+    __m256d d[3], one = _mm256_set1_pd(1.0);
+    double inv[3][4], dd[4], dlen[4], idd[4], idlen[4];
+    for (int a = 0; a < 3; a++) {
+        d[a] = _mm256_setr_pd(src[0]->d[a], src[1]->d[a], src[2]->d[a], src[3]->d[a]);
+        _mm256_storeu_pd(inv[a], one / d[a]);
+    }
+    __m256d vdd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], vlen = _mm256_sqrt_pd(vdd);
+    _mm256_storeu_pd(dd, vdd);
+    _mm256_storeu_pd(dlen, vlen);
+    _mm256_storeu_pd(idd, one / vdd);
+    _mm256_storeu_pd(idlen, one / vlen);
     bool together = true;
     *oct = 8;
     for (int i = 0; i < 4; i++) {
-        if (!(rays >> i & 1))
-            continue;
-        kray_init(&kr[i], &r[i]);
+        double iv[3] = {inv[0][i], inv[1][i], inv[2][i]};
+        kray_fill(&kr[i], src[i], iv, dd[i], dlen[i], idd[i], idlen[i]);
         kr[i].wlo = wlo;
         if (whi)
             kr[i].whi = whi[i];
+        if (!(rays >> i & 1))
+            continue;
         unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
                      (unsigned)kr[i].neg[2] << 2;
         if (*oct == 8)
             *oct = o;
         together &= !kr[i].axial && o == *oct;
     }
-    for (int i = 0; i < 4 && rays; i++)  /* the slots of absent rays copy a present one, so
-                                            every lane holds a ray of the octant */
-        if (!(rays >> i & 1))
-            kr[i] = kr[__builtin_ctz(rays)];
     return together && *oct < 8;
 }
 #endif
@@ -1782,6 +1796,8 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
 {
     for (int i = 0; i < 4; i++)
         blocked[i] = false;
+    if (!(rays & 0xfu))
+        return;
 #if KERNEL_AVX
     const WNode *n = w->root;
     KRay kr[4];
