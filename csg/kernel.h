@@ -37,9 +37,10 @@ typedef struct KRay {
 } KRay;
 
 /* Fills k from r and its numbers (inv = 1 / d per axis, dd = |d|^2 summed in axis order,
- * dlen = sqrt(dd), idd = 1 / dd, idlen = 1 / dlen) with an unbounded window. */
+ * dlen = sqrt(dd), idd = 1 / dd, idlen = 1 / dlen; oct bit i: inv[i] < 0; axial: some
+ * inv[i] infinite) with an unbounded window. */
 static inline void kray_fill(KRay *k, const CsgRay *r, const double inv[3], double dd,
-                             double dlen, double idd, double idlen)
+                             double dlen, double idd, double idlen, unsigned oct, bool axial)
 {
     k->r = *r;
     for (int i = 0; i < 3; i++)
@@ -53,18 +54,15 @@ static inline void kray_fill(KRay *k, const CsgRay *r, const double inv[3], doub
         {0, 1, 2, 3, 4, 5}, {3, 1, 2, 0, 4, 5}, {0, 4, 2, 3, 1, 5}, {3, 4, 2, 0, 1, 5},
         {0, 1, 5, 3, 4, 2}, {3, 1, 5, 0, 4, 2}, {0, 4, 5, 3, 1, 2}, {3, 4, 5, 0, 1, 2},
     };
-    bool n0 = k->inv[0] < 0, n1 = k->inv[1] < 0, n2 = k->inv[2] < 0;
-    const uint32_t *f = face[(unsigned)n0 | (unsigned)n1 << 1 | (unsigned)n2 << 2];
-    k->neg[0] = n0;
-    k->neg[1] = n1;
-    k->neg[2] = n2;
+    const uint32_t *f = face[oct];
     for (int i = 0; i < 3; i++) {
+        k->neg[i] = oct >> i & 1;
         k->near[i] = f[i];
         k->far[i] = f[3 + i];
     }
     k->wlo = -CSG_INF;
     k->whi = CSG_INF;
-    k->axial = isinf(k->inv[0]) || isinf(k->inv[1]) || isinf(k->inv[2]);  /* d tiny or 0 */
+    k->axial = axial;
 }
 
 /* Fills k from r with an unbounded window.  Inline: every camera and shadow ray pays it, and
@@ -76,7 +74,10 @@ static inline void kray_init(KRay *k, const CsgRay *r)
         inv[i] = 1.0 / r->d[i];
     double dd = r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2];
     double dlen = sqrt(dd);
-    kray_fill(k, r, inv, dd, dlen, 1.0 / dd, 1.0 / dlen);
+    unsigned oct = (unsigned)(inv[0] < 0) | (unsigned)(inv[1] < 0) << 1 |
+                   (unsigned)(inv[2] < 0) << 2;
+    bool axial = isinf(inv[0]) || isinf(inv[1]) || isinf(inv[2]);  /* d tiny or 0 */
+    kray_fill(k, r, inv, dd, dlen, 1.0 / dd, 1.0 / dlen, oct, axial);
 }
 
 /* A primitive in world space: the solid { p : f(p) <= 0 and every h_k(p) <= 0 } where

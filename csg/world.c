@@ -1319,32 +1319,36 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
     const CsgRay *src[4];
     for (int i = 0; i < 4; i++)
         src[i] = rays >> i & 1 ? &r[i] : &r[__builtin_ctz(rays)];
-    __m256d d[3], one = _mm256_set1_pd(1.0);
+    __m256d d[3], one = _mm256_set1_pd(1.0), inf = _mm256_set1_pd(CSG_INF);
     double inv[3][4], dd[4], dlen[4], idd[4], idlen[4];
+    unsigned neg[3], axial = 0;  /* lane bits: inv < 0; some inv infinite */
     for (int a = 0; a < 3; a++) {
         d[a] = _mm256_setr_pd(src[0]->d[a], src[1]->d[a], src[2]->d[a], src[3]->d[a]);
-        _mm256_storeu_pd(inv[a], one / d[a]);
+        __m256d iv = one / d[a];
+        _mm256_storeu_pd(inv[a], iv);
+        neg[a] = (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(iv, _mm256_setzero_pd(), _CMP_LT_OQ));
+        axial |= (unsigned)_mm256_movemask_pd(
+            _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), iv), inf, _CMP_EQ_OQ));
     }
     __m256d vdd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], vlen = _mm256_sqrt_pd(vdd);
     _mm256_storeu_pd(dd, vdd);
     _mm256_storeu_pd(dlen, vlen);
     _mm256_storeu_pd(idd, one / vdd);
     _mm256_storeu_pd(idlen, one / vlen);
-    bool together = true;
+    bool together = !(axial & rays);
     *oct = 8;
     for (int i = 0; i < 4; i++) {
         double iv[3] = {inv[0][i], inv[1][i], inv[2][i]};
-        kray_fill(&kr[i], src[i], iv, dd[i], dlen[i], idd[i], idlen[i]);
+        unsigned o = (neg[0] >> i & 1) | (neg[1] >> i & 1) << 1 | (neg[2] >> i & 1) << 2;
+        kray_fill(&kr[i], src[i], iv, dd[i], dlen[i], idd[i], idlen[i], o, axial >> i & 1);
         kr[i].wlo = wlo;
         if (whi)
             kr[i].whi = whi[i];
         if (!(rays >> i & 1))
             continue;
-        unsigned o = (unsigned)kr[i].neg[0] | (unsigned)kr[i].neg[1] << 1 |
-                     (unsigned)kr[i].neg[2] << 2;
         if (*oct == 8)
             *oct = o;
-        together &= !kr[i].axial && o == *oct;
+        together &= o == *oct;
     }
     return together && *oct < 8;
 }
