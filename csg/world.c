@@ -1659,6 +1659,37 @@ bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *ray, double tmin, 
 /* A node waiting on occluded_tree4's stack, with the rays that crossed its box (bits). */
 typedef struct Waiting4 { uint32_t node; unsigned mask; } Waiting4;
 
+/* occluded_kid's flat path for the rays `lanes` of kr, each with its own window: the rays
+ * that flat operation k blocks, its box tested per ray and its kids for those rays at once
+ * (flat_spans4). */
+AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], double tmin,
+                                   const double tmax[4], CsgScratch *const s[4], CsgStats *st,
+                                   unsigned lanes)
+{
+    unsigned in = 0, blocked = 0;
+    for (int i = 0; i < 4; i++) {
+        double t0, t1;
+        if (!(lanes >> i & 1))
+            continue;
+        s[i]->top = 0;
+        st->box_tests++;
+        if (box_window(&k->box, &kr[i], tmin, tmax[i], &t0, &t1)) {
+            st->csg_evals++;
+            in |= 1u << i;
+        }
+    }
+    if (!in)
+        return 0;
+    CsgInterval buf[4][FLAT_SPANS + 1];
+    CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
+    size_t na[4];
+    flat_spans4(k, kr, in, st, out, na);
+    for (int i = 0; i < 4; i++)
+        if ((in >> i & 1) && first_visible((CsgSpans){na[i], buf[i]}, tmin, tmax[i]) != NULL)
+            blocked |= 1u << i;
+    return blocked;
+}
+
 /* occluded_leaf for the rays `lanes` of kr, each with its own window and skip: the rays a
  * leaf item blocks, item after item as each ray's own occluded_leaf takes them (its kid's
  * index + 1 in hit[i]).  A CSG kid evaluated in stack lists is found for the rays whose
@@ -1690,31 +1721,15 @@ AVX_INLINE unsigned occluded_leaf4(const WNode *n, uint32_t first, uint32_t coun
             j = k - 1;
             continue;
         }
-        const WNode *kid = n->kids[bvh->items[j]];
-        unsigned in = 0;
-        for (int i = 0; i < 4; i++) {
-            double t0, t1;
-            if (!(open >> i & 1) || bvh->items[j] + 1 == skip[i])
-                continue;
-            s[i]->top = 0;
-            st->box_tests++;
-            if (box_window(&kid->box, &kr[i], tmin, tmax[i], &t0, &t1)) {
-                st->csg_evals++;
-                in |= 1u << i;
-            }
-        }
-        if (!in)
-            continue;
-        CsgInterval buf[4][FLAT_SPANS + 1];
-        CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
-        size_t na[4];
-        flat_spans4(kid, kr, in, st, out, na);
+        unsigned test = 0;  /* the rays for which the kid was not the hinted one */
         for (int i = 0; i < 4; i++)
-            if ((in >> i & 1) &&
-                first_visible((CsgSpans){na[i], buf[i]}, tmin, tmax[i]) != NULL) {
+            if ((open >> i & 1) && bvh->items[j] + 1 != skip[i])
+                test |= 1u << i;
+        unsigned b = occluded_flat4(n->kids[bvh->items[j]], kr, tmin, tmax, s, st, test);
+        for (int i = 0; i < 4; i++)
+            if (b >> i & 1)
                 hit[i] = bvh->items[j] + 1;
-                done |= 1u << i;
-            }
+        done |= b;
     }
     return done;
 }
@@ -1809,28 +1824,10 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
     if (n && n->kind != WN_UNION && n->flat && !w->surfaces && st && kernel_avx() &&
         kray4_init(r, rays, tmin, tmax, kr, &oct)) {
         /* a flat operation at the root: occluded_kid's flat path, the rays at once */
-        unsigned lanes = 0;
-        for (int i = 0; i < 4; i++) {
-            double t0, t1;
-            if (!(rays >> i & 1))
-                continue;
-            st->rays++;
-            s[i]->top = 0;
-            st->box_tests++;
-            if (box_window(&n->box, &kr[i], tmin, tmax[i], &t0, &t1)) {
-                st->csg_evals++;
-                lanes |= 1u << i;
-            }
-        }
-        if (!lanes)
-            return;
-        CsgInterval buf[4][FLAT_SPANS + 1];
-        CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
-        size_t na[4];
-        flat_spans4(n, kr, lanes, st, out, na);
+        st->rays += (unsigned)__builtin_popcount(rays & 0xfu);
+        unsigned b = occluded_flat4(n, kr, tmin, tmax, s, st, rays & 0xfu);
         for (int i = 0; i < 4; i++)
-            blocked[i] = (lanes >> i & 1) &&
-                         first_visible((CsgSpans){na[i], buf[i]}, tmin, tmax[i]) != NULL;
+            blocked[i] = b >> i & 1;
         return;
     }
     if (n && n->kind == WN_UNION && n->bvh && n->bvh->nwide && !w->surfaces && st && hint &&
