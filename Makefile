@@ -43,8 +43,8 @@ LIB_OBJ := $(call obj,$(csg_SRC) $(lang_SRC) $(render_SRC))
 CLI_OBJ := $(call obj,$(cli_SRC))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(unit_SRC))
 
-.PHONY: all test check bench deps demo install clean depcheck test-unit test-scripts test-docs \
-        test-render test-pov examples test-examples
+.PHONY: all test check bench deps demo install clean depcheck test-unit test-noavx test-scripts \
+        test-docs test-render test-pov examples test-examples
 all: $(BUILD)/qcsg
 
 $(BUILD)/csg/%.o: csg/%.c
@@ -120,7 +120,16 @@ test-pov: $(BUILD)/qcsg
 	@QCSG=$(BUILD)/qcsg tests/pov/run.sh
 	@QCSG=$(BUILD)/qcsg tests/pov/cli.sh
 
-test: depcheck all test-unit test-scripts test-docs test-render test-pov test-examples
+# The paths of CPUs without AVX: the kernel's unit tests again, on a build of their own
+# without the AVX copies (QCSG_NO_AVX), so the scalar forms and the one-ray-at-a-time
+# fallbacks of the four-ray queries are built and checked too.
+NOAVX_TESTS := test_kernel test_quadric test_bvh4
+test-noavx:
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/noavx CFLAGS="$(CFLAGS) -DQCSG_NO_AVX" \
+	    $(patsubst %,$(BUILD)/noavx/tests/%,$(NOAVX_TESTS)) >/dev/null
+	@for t in $(NOAVX_TESTS); do $(BUILD)/noavx/tests/$$t --jobs 2 || exit 1; done
+
+test: depcheck all test-unit test-noavx test-scripts test-docs test-render test-pov test-examples
 
 check:
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fno-omit-frame-pointer" \

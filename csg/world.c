@@ -1111,6 +1111,8 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
     }
 }
 
+#endif
+
 #if KERNEL_AVX
 /* A node waiting on first_hit_walk4's stack: its ref, the rays that crossed its box (bits)
  * and where each entered it (lane i: ray i). */
@@ -1307,6 +1309,7 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
     return mesh_surfaces_first_hit(w, r, tmin, got ? hit->t : CSG_INF, st, hit) || got;
 }
 
+#if KERNEL_AVX
 /* The rays of r marked in `rays` (not 0) set up as KRays with window [wlo, whi[i]] (whi
  * NULL: unbounded): true when they share an octant with no zero direction component, *oct
  * that octant.  The other slots get a copy of a marked ray, so every lane holds a ray of

@@ -84,9 +84,9 @@ static bool ref_hit(const Bvh4Node *n, int k, const KRay *kr, double tmin, doubl
     return k < n->n && bvh_node_hit(&b, kr, t0, &t1) && t1 >= tmin && *t0 <= tmax;
 }
 
+#if KERNEL_AVX
 static bool same(double a, double b) { return !memcmp(&a, &b, sizeof a); }
 
-#if KERNEL_AVX
 __attribute__((target("avx")))
 static unsigned hit_avx(const Bvh4Node *n, const Bvh4Ray *w, const KRay *kr, double tmin,
                         double tmax, double t0[4])
