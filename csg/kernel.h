@@ -520,6 +520,23 @@ AVX_INLINE void kray4(const KRay kr[4], KRay4 *R)
     R->idlen = _mm256_setr_pd(kr[0].idlen, kr[1].idlen, kr[2].idlen, kr[3].idlen);
 }
 
+/* sphere_roots for the four rays of R, lane i ray i with the same operations in the same
+ * order: the lanes that cross the sphere (bits), their entries and exits into t0 and t1. */
+AVX_INLINE unsigned sphere_roots4(const double c[3], double r2, const KRay4 *R, double t0[4],
+                                  double t1[4])
+{
+    __m256d oc[3];
+    for (int a = 0; a < 3; a++)
+        oc[a] = R->o[a] - _mm256_set1_pd(c[a]);
+    __m256d tc = -(oc[0] * R->d[0] + oc[1] * R->d[1] + oc[2] * R->d[2]) * R->idd;
+    __m256d f0 = oc[0] + tc * R->d[0], f1 = oc[1] + tc * R->d[1], f2 = oc[2] + tc * R->d[2];
+    __m256d h2 = _mm256_set1_pd(r2) - (f0 * f0 + f1 * f1 + f2 * f2);
+    __m256d h = _mm256_sqrt_pd(h2) * R->idlen;
+    _mm256_storeu_pd(t0, tc - h);
+    _mm256_storeu_pd(t1, tc + h);
+    return (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(h2, _mm256_setzero_pd(), _CMP_GT_OQ));
+}
+
 /* prim.c: prim_query for four rays of one octant without a zero direction component, the
  * rays `lanes` (bits) of kr, their numbers in R: n[i] intervals of ray i into out[i], the
  * same ends and counters as prim_query for each.  False (nothing done) for a primitive it

@@ -926,18 +926,8 @@ __attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[
     unsigned cnt = (unsigned)__builtin_popcount(lanes);
     if (p->kind == PK_SPHERE) {
         st->prim_tests += cnt;
-        __m256d oc[3], dot = _mm256_setzero_pd();
-        for (int a = 0; a < 3; a++)
-            oc[a] = R->o[a] - _mm256_set1_pd(p->center[a]);
-        dot = oc[0] * R->d[0] + oc[1] * R->d[1] + oc[2] * R->d[2];
-        __m256d tc = -dot * R->idd;
-        __m256d f0 = oc[0] + tc * R->d[0], f1 = oc[1] + tc * R->d[1], f2 = oc[2] + tc * R->d[2];
-        __m256d h2 = _mm256_set1_pd(p->r2) - (f0 * f0 + f1 * f1 + f2 * f2);
-        unsigned hit = LANES(_mm256_cmp_pd(h2, _mm256_setzero_pd(), _CMP_GT_OQ));
-        __m256d h = _mm256_sqrt_pd(h2) * R->idlen;
         double t0[4], t1[4];
-        _mm256_storeu_pd(t0, tc - h);
-        _mm256_storeu_pd(t1, tc + h);
+        unsigned hit = sphere_roots4(p->center, p->r2, R, t0, t1);
         for (int i = 0; i < 4; i++) {
             if (!(lanes >> i & 1))
                 continue;

@@ -778,6 +778,29 @@ static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigne
     return top + (int)(m >> c & 1);
 }
 
+/* A sphere's interval [t0, t1] as a list at the top of the scratch; -1 when out of memory. */
+static inline int sphere_list(CsgScratch *s, const CsgPrim *p, double t0, double t1, List *k)
+{
+    if (reserve(s, 1))
+        return -1;
+    s->buf[s->top].in = (CsgEnd){t0, p, 0, 0, 0};
+    s->buf[s->top].out = (CsgEnd){t1, p, 0, 0, 0};
+    *k = (List){s->top++, 1};
+    return 0;
+}
+
+/* List k, right after acc at the top of the scratch, into the first hit's union acc, cut
+ * lowered to the best visible end; -1 when out of memory. */
+static inline int take(CsgScratch *s, List *acc, List k, double tmin, double *cut)
+{
+    if (combine(s, WN_UNION, 0, acc, k))
+        return -1;
+    const CsgEnd *best = first_visible(view(s, *acc), tmin, CSG_INF);
+    if (best)
+        *cut = best->t;
+    return 0;
+}
+
 /* Leaf items first..first+count of BVH union n into the front-to-back union acc, lowering
  * cut to the best visible end so far; -1 when out of memory.  Inlined into each copy of the
  * walk (as it was into the one walk before there were two). */
@@ -797,12 +820,8 @@ KERNEL_INLINE int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count,
             st->prim_tests++;
             if (!sphere_roots(q->c, q->r2, r, &t0, &t1) || t1 < r->wlo || t0 > *cut)
                 continue;
-            if (reserve(s, 1))
+            if (sphere_list(s, n->kids[bvh->items[j]]->prim, t0, t1, &k))
                 return -1;
-            const CsgPrim *p = n->kids[bvh->items[j]]->prim;
-            s->buf[s->top].in = (CsgEnd){t0, p, 0, 0, 0};
-            s->buf[s->top].out = (CsgEnd){t1, p, 0, 0, 0};
-            k = (List){s->top++, 1};
         } else {
             const WNode *kid = n->kids[bvh->items[j]];
             double t0, t1;
@@ -817,13 +836,8 @@ KERNEL_INLINE int first_hit_leaf(const WNode *n, uint32_t first, uint32_t count,
                     return -1;
             }
         }
-        if (k.count == 0)
-            continue;
-        if (combine(s, WN_UNION, 0, acc, k))
+        if (k.count && take(s, acc, k, tmin, cut))
             return -1;
-        const CsgEnd *best = first_visible(view(s, *acc), tmin, CSG_INF);
-        if (best)
-            *cut = best->t;
     }
     return 0;
 }
@@ -943,8 +957,8 @@ static int first_hit_bvh(const WNode *n, const KRay *r, double tmin, CsgScratch 
 
 #if KERNEL_AVX
 __attribute__((target("avx")))
-static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgStats *st,
-                        CsgInterval *const out[4], size_t na[4]);
+static void flat_spans4(const WNode *n, const KRay kr[4], const KRay4 *R, unsigned lanes,
+                        CsgStats *st, CsgInterval *const out[4], size_t na[4]);
 
 /* flat_kid for the rays `lanes` of kr (one octant, no zero direction component): n[i]
  * intervals of ray i into dst[i].  A primitive with a four-lane test (prim_query4) takes it
@@ -983,18 +997,16 @@ AVX_INLINE void flat_kid4(const WNode *k, const KRay kr[4], const KRay4 *R, unsi
         in |= 1u << i;
     }
     if (in)
-        flat_spans4(k, kr, in, st, dst, n);
+        flat_spans4(k, kr, R, in, st, dst, n);
 }
 
 /* flat_spans for the rays `lanes` of kr: na[i] intervals of ray i into out[i], each ray's
  * kids combined in flat_spans' order and stopping where it stops (an empty intersection or
  * difference tests no more kids), so the same lists and counters. */
 __attribute__((target("avx")))
-static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgStats *st,
-                        CsgInterval *const out[4], size_t na[4])
+static void flat_spans4(const WNode *n, const KRay kr[4], const KRay4 *R, unsigned lanes,
+                        CsgStats *st, CsgInterval *const out[4], size_t na[4])
 {
-    KRay4 R;
-    kray4(kr, &R);
     CsgInterval buf[4][2][FLAT_SPANS + 1];
     CsgInterval *acc[4], *res[4];
     for (int i = 0; i < 4; i++) {
@@ -1002,7 +1014,7 @@ static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgSta
         res[i] = buf[i][1];
         na[i] = 0;
     }
-    flat_kid4(n->kids[0], kr, &R, lanes, st, acc, na);
+    flat_kid4(n->kids[0], kr, R, lanes, st, acc, na);
     for (uint32_t c = 1; c < n->count; c++) {
         unsigned need = 0;
         for (int i = 0; i < 4; i++)
@@ -1011,7 +1023,7 @@ static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgSta
         if (!need)
             break;
         size_t nk[4];
-        flat_kid4(n->kids[c], kr, &R, need, st, out, nk);
+        flat_kid4(n->kids[c], kr, R, need, st, out, nk);
         for (int i = 0; i < 4; i++) {
             if (!(need >> i & 1))
                 continue;
@@ -1035,13 +1047,16 @@ static void flat_spans4(const WNode *n, const KRay kr[4], unsigned lanes, CsgSta
             out[i][j] = acc[i][j];
 }
 
-/* Is item j of BVH union n a CSG kid evaluated in stack lists (flat), which flat_spans4
- * takes for several rays at once, with two rays or more in lanes? */
+/* Is item j of BVH union n one that several rays test at once, with two rays or more in
+ * lanes: a sphere (sphere_roots4), or a CSG kid evaluated in stack lists (flat_spans4)? */
 static inline bool together4(const Bvh *bvh, const WNode *n, uint32_t j, unsigned lanes)
 {
+    if (__builtin_popcount(lanes) < 2)
+        return false;
+    if (bvh->sph[j].r2 == bvh->sph[j].r2)
+        return true;
     const WNode *kid = n->kids[bvh->items[j]];
-    return !(bvh->sph[j].r2 == bvh->sph[j].r2) && kid->kind != WN_PRIM && kid->flat &&
-           __builtin_popcount(lanes) >= 2;
+    return kid->kind != WN_PRIM && kid->flat;
 }
 
 /* first_hit_leaf for the rays `lanes` of kr at once, each with its own list, cut and
@@ -1050,9 +1065,9 @@ static inline bool together4(const Bvh *bvh, const WNode *n, uint32_t j, unsigne
  * together (flat_spans4); any other item goes ray by ray.  A ray out of memory is added to
  * *dead and dropped. */
 AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
-                                const KRay kr[4], double tmin, CsgScratch *const s[4],
-                                CsgStats *st, List acc[4], double cut[4], unsigned lanes,
-                                unsigned *dead)
+                                const KRay kr[4], const KRay4 *R, double tmin,
+                                CsgScratch *const s[4], CsgStats *st, List acc[4],
+                                double cut[4], unsigned lanes, unsigned *dead)
 {
     const Bvh *bvh = n->bvh;
     for (uint32_t j = first, end = first + count; j < end && lanes; j++) {
@@ -1067,6 +1082,23 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
                     lanes &= ~(1u << i);
                 }
             j = k - 1;
+            continue;
+        }
+        const BvhSphere *q = &bvh->sph[j];
+        if (q->r2 == q->r2) {  /* first_hit_leaf's sphere, for the rays together */
+            double t0[4], t1[4];
+            st->prim_tests += (unsigned)__builtin_popcount(lanes);
+            unsigned hit = sphere_roots4(q->c, q->r2, R, t0, t1) & lanes;
+            for (int i = 0; i < 4; i++) {
+                List l;
+                if (!(hit >> i & 1) || t1[i] < kr[i].wlo || t0[i] > cut[i])
+                    continue;
+                if (sphere_list(s[i], n->kids[bvh->items[j]]->prim, t0[i], t1[i], &l) ||
+                    take(s[i], &acc[i], l, tmin, &cut[i])) {
+                    *dead |= 1u << i;
+                    lanes &= ~(1u << i);
+                }
+            }
             continue;
         }
         const WNode *kid = n->kids[bvh->items[j]];
@@ -1093,20 +1125,16 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
                                      in & 4 ? s[2]->buf + s[2]->top : NULL,
                                      in & 8 ? s[3]->buf + s[3]->top : NULL};
         size_t na[4];
-        flat_spans4(kid, kr, in, st, out, na);
+        flat_spans4(kid, kr, R, in, st, out, na);
         for (int i = 0; i < 4; i++) {
             if (!(in >> i & 1) || na[i] == 0)
                 continue;
             List l = {s[i]->top, na[i]};
             s[i]->top += na[i];
-            if (combine(s[i], WN_UNION, 0, &acc[i], l)) {
+            if (take(s[i], &acc[i], l, tmin, &cut[i])) {
                 *dead |= 1u << i;
                 lanes &= ~(1u << i);
-                continue;
             }
-            const CsgEnd *best = first_visible(view(s[i], acc[i]), tmin, CSG_INF);
-            if (best)
-                cut[i] = best->t;
         }
     }
 }
@@ -1152,10 +1180,12 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
         if (best)
             cut[i] = best->t;
     }
+    KRay4 R;
+    kray4(kr, &R);
     __m256d o[3], inv[3], lomin = _mm256_set1_pd(tmin);
     for (int a = 0; a < 3; a++) {
-        o[a] = _mm256_setr_pd(kr[0].r.o[a], kr[1].r.o[a], kr[2].r.o[a], kr[3].r.o[a]);
-        inv[a] = _mm256_setr_pd(kr[0].inv[a], kr[1].inv[a], kr[2].inv[a], kr[3].inv[a]);
+        o[a] = R.o[a];
+        inv[a] = R.inv[a];
     }
     /* the near and far faces of each axis, as bvh4_hit_avx picks them for the octant */
     const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
@@ -1168,8 +1198,8 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
         goto done;
     for (;;) {
         if (bvh4_count(ref)) {
-            first_hit_leaf4(n, bvh4_index(ref), bvh4_count(ref), kr, tmin, s, st, acc, cut,
-                            mask, &dead);
+            first_hit_leaf4(n, bvh4_index(ref), bvh4_count(ref), kr, &R, tmin, s, st, acc,
+                            cut, mask, &dead);
         } else {
             const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
             st->box_tests += (uint64_t)b->n * (uint64_t)__builtin_popcount(mask);
@@ -1357,6 +1387,41 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
 }
 #endif
 
+#if KERNEL_AVX
+/* solids_first_hit's flat path (a root of a few solids) for four rays at once. */
+__attribute__((target("avx")))
+static void flat_first4(const WNode *n, const KRay kr[4], double tmin, CsgStats *st,
+                        CsgEnd hit[4], bool got[4])
+{
+    unsigned lanes = 0;
+    for (int i = 0; i < 4; i++) {
+        double t0, t1;
+        st->box_tests++;
+        got[i] = false;
+        if (box_hit(&n->box, &kr[i], &t0, &t1) && t1 >= kr[i].wlo && t0 <= kr[i].whi) {
+            st->csg_evals++;
+            lanes |= 1u << i;
+        }
+    }
+    if (!lanes)
+        return;
+    KRay4 R;
+    kray4(kr, &R);
+    CsgInterval buf[4][FLAT_SPANS + 1];
+    CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
+    size_t na[4];
+    flat_spans4(n, kr, &R, lanes, st, out, na);
+    for (int i = 0; i < 4; i++) {
+        if (!(lanes >> i & 1))
+            continue;
+        const CsgEnd *e = first_visible((CsgSpans){na[i], buf[i]}, tmin, CSG_INF);
+        got[i] = e != NULL;
+        if (e)
+            hit[i] = *e;
+    }
+}
+#endif
+
 void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
                           CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4])
 {
@@ -1373,31 +1438,7 @@ void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
             first_hit4_avx(n, kr, tmin, s, st, hit, got, oct);
             return;
         }
-        /* a root of a few solids: solids_first_hit's flat path, four rays at once */
-        unsigned lanes = 0;
-        for (int i = 0; i < 4; i++) {
-            double t0, t1;
-            st->box_tests++;
-            got[i] = false;
-            if (box_hit(&n->box, &kr[i], &t0, &t1) && t1 >= kr[i].wlo && t0 <= kr[i].whi) {
-                st->csg_evals++;
-                lanes |= 1u << i;
-            }
-        }
-        if (!lanes)
-            return;
-        CsgInterval buf[4][FLAT_SPANS + 1];
-        CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
-        size_t na[4];
-        flat_spans4(n, kr, lanes, st, out, na);
-        for (int i = 0; i < 4; i++) {
-            if (!(lanes >> i & 1))
-                continue;
-            const CsgEnd *e = first_visible((CsgSpans){na[i], buf[i]}, tmin, CSG_INF);
-            got[i] = e != NULL;
-            if (e)
-                hit[i] = *e;
-        }
+        flat_first4(n, kr, tmin, st, hit, got);
         return;
     }
 #endif
@@ -1665,9 +1706,9 @@ typedef struct Waiting4 { uint32_t node; unsigned mask; } Waiting4;
 /* occluded_kid's flat path for the rays `lanes` of kr, each with its own window: the rays
  * that flat operation k blocks, its box tested per ray and its kids for those rays at once
  * (flat_spans4). */
-AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], double tmin,
-                                   const double tmax[4], CsgScratch *const s[4], CsgStats *st,
-                                   unsigned lanes)
+AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], const KRay4 *R,
+                                   double tmin, const double tmax[4], CsgScratch *const s[4],
+                                   CsgStats *st, unsigned lanes)
 {
     unsigned in = 0, blocked = 0;
     for (int i = 0; i < 4; i++) {
@@ -1686,7 +1727,7 @@ AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], double tmin
     CsgInterval buf[4][FLAT_SPANS + 1];
     CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
     size_t na[4];
-    flat_spans4(k, kr, in, st, out, na);
+    flat_spans4(k, kr, R, in, st, out, na);
     for (int i = 0; i < 4; i++)
         if ((in >> i & 1) && first_visible((CsgSpans){na[i], buf[i]}, tmin, tmax[i]) != NULL)
             blocked |= 1u << i;
@@ -1699,7 +1740,8 @@ AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], double tmin
  * window crosses its box together (flat_spans4, as occluded_kid's flat path); any other
  * item goes ray by ray.  A ray out of memory goes to *oom and counts as done. */
 AVX_INLINE unsigned occluded_leaf4(const WNode *n, uint32_t first, uint32_t count,
-                                   const KRay kr[4], double tmin, const double tmax[4],
+                                   const KRay kr[4], const KRay4 *R, double tmin,
+                                   const double tmax[4],
                                    const uint32_t skip[4], CsgScratch *const s[4],
                                    CsgStats *st, unsigned lanes, uint32_t hit[4], unsigned *oom)
 {
@@ -1724,11 +1766,24 @@ AVX_INLINE unsigned occluded_leaf4(const WNode *n, uint32_t first, uint32_t coun
             j = k - 1;
             continue;
         }
+        const BvhSphere *q = &bvh->sph[j];
+        if (q->r2 == q->r2) {  /* occluded_leaf's sphere (sphere_occludes), the rays together */
+            double t0[4], t1[4];
+            st->prim_tests += (unsigned)__builtin_popcount(open);
+            unsigned hit4 = sphere_roots4(q->c, q->r2, R, t0, t1) & open;
+            for (int i = 0; i < 4; i++)
+                if ((hit4 >> i & 1) && ((t0[i] > tmin && t0[i] < tmax[i]) ||
+                                        (t1[i] > tmin && t1[i] < tmax[i]))) {
+                    hit[i] = bvh->items[j] + 1;
+                    done |= 1u << i;
+                }
+            continue;
+        }
         unsigned test = 0;  /* the rays for which the kid was not the hinted one */
         for (int i = 0; i < 4; i++)
             if ((open >> i & 1) && bvh->items[j] + 1 != skip[i])
                 test |= 1u << i;
-        unsigned b = occluded_flat4(n->kids[bvh->items[j]], kr, tmin, tmax, s, st, test);
+        unsigned b = occluded_flat4(n->kids[bvh->items[j]], kr, R, tmin, tmax, s, st, test);
         for (int i = 0; i < 4; i++)
             if (b >> i & 1)
                 hit[i] = bvh->items[j] + 1;
@@ -1750,10 +1805,12 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
                                    uint32_t hit[4], unsigned *oom, unsigned oct)
 {
     const Bvh *bvh = n->bvh;
+    KRay4 R;
+    kray4(kr, &R);
     __m256d o[3], inv[3], lomin = _mm256_set1_pd(tmin), himax = _mm256_loadu_pd(tmax);
     for (int a = 0; a < 3; a++) {
-        o[a] = _mm256_setr_pd(kr[0].r.o[a], kr[1].r.o[a], kr[2].r.o[a], kr[3].r.o[a]);
-        inv[a] = _mm256_setr_pd(kr[0].inv[a], kr[1].inv[a], kr[2].inv[a], kr[3].inv[a]);
+        o[a] = R.o[a];
+        inv[a] = R.inv[a];
     }
     const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
     const int ff[3] = {oct & 1 ? 0 : 3, oct & 2 ? 1 : 4, oct & 4 ? 2 : 5};
@@ -1787,7 +1844,8 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
                 stack[top++] = (Waiting4){first, m};
                 continue;
             }
-            done |= occluded_leaf4(n, first, cnt, kr, tmin, tmax, skip, s, st, m, hit, oom);
+            done |= occluded_leaf4(n, first, cnt, kr, &R, tmin, tmax, skip, s, st, m, hit,
+                                   oom);
         }
     }
     return done & ~*oom;
@@ -1812,6 +1870,19 @@ static unsigned occluded4_avx(const WNode *n, const KRay kr[4], double tmin,
 }
 #endif
 
+#if KERNEL_AVX
+/* occluded_flat4 for a flat operation at the root. */
+__attribute__((target("avx")))
+static unsigned occluded_root4(const WNode *n, const KRay kr[4], double tmin,
+                               const double tmax[4], CsgScratch *const s[4], CsgStats *st,
+                               unsigned lanes)
+{
+    KRay4 R;
+    kray4(kr, &R);
+    return occluded_flat4(n, kr, &R, tmin, tmax, s, st, lanes);
+}
+#endif
+
 void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned rays, double tmin,
                               const double tmax[4], CsgScratch *const s[4], CsgStats *st,
                               uint32_t *hint, bool blocked[4])
@@ -1828,7 +1899,7 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
         kray4_init(r, rays, tmin, tmax, kr, &oct)) {
         /* a flat operation at the root: occluded_kid's flat path, the rays at once */
         st->rays += (unsigned)__builtin_popcount(rays & 0xfu);
-        unsigned b = occluded_flat4(n, kr, tmin, tmax, s, st, rays & 0xfu);
+        unsigned b = occluded_root4(n, kr, tmin, tmax, s, st, rays & 0xfu);
         for (int i = 0; i < 4; i++)
             blocked[i] = b >> i & 1;
         return;

@@ -895,6 +895,8 @@ Test(kernel, four_shadow_rays_match_one_at_a_time)
                     for (int a = 0; a < 3; a++)
                         r4[i].d[a] /= len;
                     tmax[i] = len - 1e-6;
+                    if (k % 3 == 1)  /* a window that ends among the solids */
+                        tmax[i] = len * (0.1 + 0.5 * rnd(&seed));
                     if (k % 2 || rand_r(&seed) % 4)
                         rays |= 1u << i;
                 }
