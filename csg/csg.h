@@ -282,10 +282,11 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
 
 /* csg_world_first_hit for four rays, ray i with its own scratch s[i]: got[i] and hit[i] are
  * what csg_world_first_hit gives for it, bit for bit, and the counters add up the same.
- * Rays of one octant with no zero direction component, through a world whose top level has
- * a BVH, walk it together on a CPU with AVX: a node is opened once for every ray that
- * reaches it and its boxes are tested against the four rays at once, while each ray still
- * meets its own leaves in its own order.  Other rays are traced one after another.  Meant
+ * Rays of one octant with no zero direction component go together on a CPU with AVX:
+ * through a top-level BVH, a node is opened once for every ray that reaches it and its
+ * boxes are tested against the four rays at once, while each ray still meets its own leaves
+ * in its own order; spheres, capped axis cylinders and cones (in leaves, or in a root of a
+ * few solids) are tested in four lanes.  Other rays are traced one after another.  Meant
  * for neighbouring camera rays, which mostly cross the same nodes. */
 void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
                           CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4]);
@@ -307,10 +308,10 @@ bool csg_world_occluded_hint(const CsgWorld *w, const CsgRay *r, double tmin, do
  * window tmin to tmax[i] and scratch s[i]: blocked[i] is its answer (false for the other
  * slots).  The answers are csg_world_occluded's; the hint is shared, read at the start and
  * left at the last ray's blocker, so the counters can differ from four calls.  Rays of one
- * octant with no zero direction component, through a top-level union with a BVH, walk it
- * together on a CPU with AVX (a node is opened once for the rays that reach it; a ray
- * leaves when blocked); others go one by one.  For the shadow rays of neighbouring pixels
- * towards one light. */
+ * octant with no zero direction component go together on a CPU with AVX, through a
+ * top-level union with a BVH (a node is opened once for the rays that reach it; a ray
+ * leaves when blocked) or a root of a few solids; others go one by one.  For the shadow
+ * rays of neighbouring pixels towards one light. */
 void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned rays, double tmin,
                               const double tmax[4], CsgScratch *const s[4], CsgStats *st,
                               uint32_t *hint, bool blocked[4]);

@@ -111,7 +111,7 @@ enum { RENDER_SHADOW_HINTS = 16 };
 typedef struct Tracer {
     const Setup *s;
     CsgScratch scratch;
-    CsgScratch more[3];   /* with scratch, one per ray of a camera ray packet */
+    CsgScratch more[3];   /* with scratch, one per ray of a four-ray packet */
     CsgStats kst;
     uint32_t shadow_hint[RENDER_SHADOW_HINTS]; /* per light: the solid that blocked its last
                                                   blocked shadow ray (0 at the start: none) */
@@ -177,9 +177,10 @@ void trace_camera_ray(Tracer *t, const CsgRay *r, Sample *out);
 /* trace_camera_ray's colour alone, for a setup that wants no aux fields. */
 void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3]);
 /* trace_camera_rgb for n <= RENDER_TILE neighbouring camera rays (a row of a tile), into
- * out[0 .. n): their first hits first, four at a time (csg_world_first_hit4), then each
- * shaded in turn, so the colours, the counters and the shadow cache's sequence are
- * trace_camera_rgb's. */
+ * out[0 .. n): their first hits first, four at a time (csg_world_first_hit4), then the row
+ * shaded light by light, each light's shadow rays four at a time
+ * (csg_world_occluded_hint4), then the reflections.  The colours are trace_camera_rgb's;
+ * the shadow rays' counters can differ (four rays share the shadow cache's hint). */
 void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out);
 
 #endif
