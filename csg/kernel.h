@@ -520,6 +520,28 @@ AVX_INLINE void kray4(const KRay kr[4], KRay4 *R)
     R->idlen = _mm256_setr_pd(kr[0].idlen, kr[1].idlen, kr[2].idlen, kr[3].idlen);
 }
 
+/* Child k of wide node b against the four rays of R, all of octant oct: the rays that cross
+ * its box within [tmin, tmax] (lane bits), each ray's entry in *lo.  Lane i is ray i with
+ * bvh4_hit_avx's operations for that box in its order (the same faces for the octant), so
+ * each ray crosses exactly the boxes its own walk crosses. */
+AVX_INLINE unsigned child4(const Bvh4Node *b, int k, const KRay4 *R, unsigned oct,
+                           __m256d tmin, __m256d tmax, __m256d *lo)
+{
+    const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
+    const int ff[3] = {oct & 1 ? 0 : 3, oct & 2 ? 1 : 4, oct & 4 ? 2 : 5};
+    __m256d l = _mm256_max_pd(
+        _mm256_max_pd((_mm256_set1_pd(b->bb[nf[0]][k]) - R->o[0]) * R->inv[0],
+                      (_mm256_set1_pd(b->bb[nf[1]][k]) - R->o[1]) * R->inv[1]),
+        (_mm256_set1_pd(b->bb[nf[2]][k]) - R->o[2]) * R->inv[2]);
+    __m256d h = _mm256_min_pd(
+        _mm256_min_pd((_mm256_set1_pd(b->bb[ff[0]][k]) - R->o[0]) * R->inv[0],
+                      (_mm256_set1_pd(b->bb[ff[1]][k]) - R->o[1]) * R->inv[1]),
+        (_mm256_set1_pd(b->bb[ff[2]][k]) - R->o[2]) * R->inv[2]);
+    *lo = l;
+    return (unsigned)_mm256_movemask_pd(
+        _mm256_cmp_pd(_mm256_max_pd(l, tmin), _mm256_min_pd(h, tmax), _CMP_LE_OS));
+}
+
 /* sphere_roots for the four rays of R, lane i ray i with the same operations in the same
  * order: the lanes that cross the sphere (bits), their entries and exits into t0 and t1. */
 AVX_INLINE unsigned sphere_roots4(const double c[3], double r2, const KRay4 *R, double t0[4],

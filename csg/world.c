@@ -1182,14 +1182,7 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
     }
     KRay4 R;
     kray4(kr, &R);
-    __m256d o[3], inv[3], lomin = _mm256_set1_pd(tmin);
-    for (int a = 0; a < 3; a++) {
-        o[a] = R.o[a];
-        inv[a] = R.inv[a];
-    }
-    /* the near and far faces of each axis, as bvh4_hit_avx picks them for the octant */
-    const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
-    const int ff[3] = {oct & 1 ? 0 : 3, oct & 2 ? 1 : 4, oct & 4 ? 2 : 5};
+    __m256d lomin = _mm256_set1_pd(tmin);
     Pending4 stack[BVH_STACK];
     int top = 0;
     uint64_t ref = 0;  /* the root, which every ray enters */
@@ -1206,22 +1199,8 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
             __m256d hicut = _mm256_loadu_pd(cut);
             __m256d lo[4];
             unsigned m[4];
-            for (int k = 0; k < 4; k++) {
-                __m256d l = _mm256_max_pd(
-                    _mm256_max_pd(
-                        (_mm256_set1_pd(b->bb[nf[0]][k]) - o[0]) * inv[0],
-                        (_mm256_set1_pd(b->bb[nf[1]][k]) - o[1]) * inv[1]),
-                    (_mm256_set1_pd(b->bb[nf[2]][k]) - o[2]) * inv[2]);
-                __m256d h = _mm256_min_pd(
-                    _mm256_min_pd(
-                        (_mm256_set1_pd(b->bb[ff[0]][k]) - o[0]) * inv[0],
-                        (_mm256_set1_pd(b->bb[ff[1]][k]) - o[1]) * inv[1]),
-                    (_mm256_set1_pd(b->bb[ff[2]][k]) - o[2]) * inv[2]);
-                lo[k] = l;
-                m[k] = (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(
-                           _mm256_max_pd(l, lomin), _mm256_min_pd(h, hicut), _CMP_LE_OS)) &
-                       mask;  /* only the rays that reached b */
-            }
+            for (int k = 0; k < 4; k++)  /* only the rays that reached b */
+                m[k] = child4(b, k, &R, oct, lomin, hicut, &lo[k]) & mask;
             unsigned ord = b->ord[oct], first = 4;
             for (int e = 3; e >= 0; e--) {  /* far first; the nearest crossed is taken */
                 unsigned k = ord >> (2 * e) & 3;
@@ -1807,13 +1786,7 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
     const Bvh *bvh = n->bvh;
     KRay4 R;
     kray4(kr, &R);
-    __m256d o[3], inv[3], lomin = _mm256_set1_pd(tmin), himax = _mm256_loadu_pd(tmax);
-    for (int a = 0; a < 3; a++) {
-        o[a] = R.o[a];
-        inv[a] = R.inv[a];
-    }
-    const int nf[3] = {oct & 1 ? 3 : 0, oct & 2 ? 4 : 1, oct & 4 ? 5 : 2};
-    const int ff[3] = {oct & 1 ? 0 : 3, oct & 2 ? 1 : 4, oct & 4 ? 2 : 5};
+    __m256d lomin = _mm256_set1_pd(tmin), himax = _mm256_loadu_pd(tmax);
     unsigned done = 0;
     Waiting4 stack[BVH_STACK];
     int top = 0;
@@ -1826,17 +1799,8 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
         const Bvh4Node *b = &bvh->wide[wt.node];
         st->box_tests += (uint64_t)b->n * (uint64_t)__builtin_popcount(mask);
         for (int k = 0; k < b->n; k++) {
-            __m256d l = _mm256_max_pd(
-                _mm256_max_pd((_mm256_set1_pd(b->bb[nf[0]][k]) - o[0]) * inv[0],
-                              (_mm256_set1_pd(b->bb[nf[1]][k]) - o[1]) * inv[1]),
-                (_mm256_set1_pd(b->bb[nf[2]][k]) - o[2]) * inv[2]);
-            __m256d h = _mm256_min_pd(
-                _mm256_min_pd((_mm256_set1_pd(b->bb[ff[0]][k]) - o[0]) * inv[0],
-                              (_mm256_set1_pd(b->bb[ff[1]][k]) - o[1]) * inv[1]),
-                (_mm256_set1_pd(b->bb[ff[2]][k]) - o[2]) * inv[2]);
-            unsigned m = (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(
-                             _mm256_max_pd(l, lomin), _mm256_min_pd(h, himax), _CMP_LE_OS)) &
-                         mask & ~done;
+            __m256d lo;
+            unsigned m = child4(b, k, &R, oct, lomin, himax, &lo) & mask & ~done;
             if (!m)
                 continue;
             uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
