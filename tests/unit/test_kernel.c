@@ -645,6 +645,29 @@ Test(kernel, wide_bvh_matches_brute_force_on_mixed_unions)
     csg_scratch_fini(&s);
 }
 
+/* The scratches of a packet of four rays: s4[0] is *s, s4[1 .. 3] are more[0 .. 2].  s NULL
+ * leaves *s and s4[0] as they are (only the three others made anew). */
+static void scratch4_init(CsgScratch *s, CsgScratch more[3], CsgScratch *s4[4])
+{
+    if (s) {
+        csg_scratch_init(s, &mem);
+        s4[0] = s;
+    }
+    for (int i = 0; i < 3; i++) {
+        csg_scratch_init(&more[i], &mem);
+        s4[i + 1] = &more[i];
+    }
+}
+
+/* Frees what scratch4_init made (s NULL: only more). */
+static void scratch4_fini(CsgScratch *s, CsgScratch more[3])
+{
+    if (s)
+        csg_scratch_fini(s);
+    for (int i = 0; i < 3; i++)
+        csg_scratch_fini(&more[i]);
+}
+
 /* A beam of neighbouring rays, as a tile's camera rays are: from eye (perspective) or from a
  * rectangle of origins around eye (parallel), about the unit direction c with the unit axes
  * u, v across it, half-widths a and b (directions for perspective, world units for
@@ -766,11 +789,8 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
 {
     unsigned seed = 4242;
     enum { N = 600, SCENES = 3, BEAMS = 40, PACKETS = 20 };
-    CsgScratch s, more[3];
-    CsgScratch *s4[4] = {&s, &more[0], &more[1], &more[2]};
-    csg_scratch_init(&s, &mem);
-    for (int i = 0; i < 3; i++)
-        csg_scratch_init(&more[i], &mem);
+    CsgScratch s, more[3], *s4[4];
+    scratch4_init(&s, more, s4);
     int hits = 0, together = 0;
     for (int sc = 0; sc < SCENES; sc++) {
         set_mixed_union(&seed, sc, N);
@@ -816,10 +836,8 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
     }
     set_root(node(CSG_UNION, 200, many));
     CsgWorld *w = world();
-    for (int i = 0; i < 3; i++) {
-        csg_scratch_fini(&more[i]);
-        csg_scratch_init(&more[i], &mem);
-    }
+    scratch4_fini(NULL, more);  /* fresh ones, which must grow to hold anything */
+    scratch4_init(NULL, more, s4);
     Beam b = {false, {0, 0, -40}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.01, 0.01};
     CsgRay r4[4];
     for (int i = 0; i < 4; i++)
@@ -845,9 +863,7 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
     }
     cr_assert_eq(failed, 3, "the three rays with fresh scratches ran out of memory");
     csg_world_free(w);
-    csg_scratch_fini(&s);
-    for (int i = 0; i < 3; i++)
-        csg_scratch_fini(&more[i]);
+    scratch4_fini(&s, more);
 }
 
 /* Four shadow rays at once answer as csg_world_occluded does for each: neighbouring rays
@@ -858,11 +874,8 @@ Test(kernel, four_shadow_rays_match_one_at_a_time)
 {
     unsigned seed = 777;
     enum { N = 600, SCENES = 3, BEAMS = 30, PACKETS = 20 };
-    CsgScratch s, more[3];
-    CsgScratch *s4[4] = {&s, &more[0], &more[1], &more[2]};
-    csg_scratch_init(&s, &mem);
-    for (int i = 0; i < 3; i++)
-        csg_scratch_init(&more[i], &mem);
+    CsgScratch s, more[3], *s4[4];
+    scratch4_init(&s, more, s4);
     int blocked_n = 0, open_n = 0;
     for (int sc = 0; sc < SCENES; sc++) {
         set_mixed_union(&seed, sc, N);
@@ -941,10 +954,8 @@ Test(kernel, four_shadow_rays_match_one_at_a_time)
     }
     set_root(node(CSG_UNION, 200, many));
     CsgWorld *w = world();
-    for (int i = 0; i < 3; i++) {
-        csg_scratch_fini(&more[i]);
-        csg_scratch_init(&more[i], &mem);
-    }
+    scratch4_fini(NULL, more);  /* fresh ones, which must grow to hold anything */
+    scratch4_init(NULL, more, s4);
     CsgRay r4[4];
     double tmax[4];
     for (int i = 0; i < 4; i++) {
@@ -971,9 +982,7 @@ Test(kernel, four_shadow_rays_match_one_at_a_time)
     cr_assert(!s.failed, "the grown scratch's ray is answered");
     cr_assert_gt(failed, 0, "some ray ran out of memory");
     csg_world_free(w);
-    csg_scratch_fini(&s);
-    for (int i = 0; i < 3; i++)
-        csg_scratch_fini(&more[i]);
+    scratch4_fini(&s, more);
 }
 
 /* A capped cylinder of radius r and height h centred at the origin, along axis ax. */
@@ -998,11 +1007,8 @@ Test(kernel, four_rays_through_a_root_of_a_few_solids)
 {
     unsigned seed = 99;
     enum { SCENES = 60, BEAMS = 12, PACKETS = 12 };
-    CsgScratch s, more[3];
-    CsgScratch *s4[4] = {&s, &more[0], &more[1], &more[2]};
-    csg_scratch_init(&s, &mem);
-    for (int i = 0; i < 3; i++)
-        csg_scratch_init(&more[i], &mem);
+    CsgScratch s, more[3], *s4[4];
+    scratch4_init(&s, more, s4);
     int hits = 0, blocked_n = 0;
     for (int sc = 0; sc < SCENES; sc++) {
         if (sc % 4 == 0) {
@@ -1087,9 +1093,7 @@ Test(kernel, four_rays_through_a_root_of_a_few_solids)
     }
     cr_assert_gt(hits, SCENES * BEAMS * PACKETS, "only %d hits", hits);
     cr_assert_gt(blocked_n, SCENES * BEAMS * PACKETS / 4, "only %d blocked", blocked_n);
-    csg_scratch_fini(&s);
-    for (int i = 0; i < 3; i++)
-        csg_scratch_fini(&more[i]);
+    scratch4_fini(&s, more);
 }
 
 Test(kernel, reshot_ray_does_not_hit_the_same_surface)
