@@ -560,11 +560,11 @@ AVX_INLINE unsigned sphere_roots4(const double c[3], double r2, const KRay4 *R, 
 }
 
 /* prim.c: prim_query for four rays of one octant without a zero direction component, the
- * rays `lanes` (bits) of kr, their numbers in R: n[i] intervals of ray i into out[i], the
- * same ends and counters as prim_query for each.  False (nothing done) for a primitive it
- * has no four-lane form of. */
+ * rays `lanes` (bits) of kr, their numbers in R: n[i] intervals of ray i into out[i] (room
+ * for 2), the same ends and counters as prim_query for each.  False (nothing done) for a
+ * primitive it has no four-lane form of. */
 bool prim_query4(const CsgPrim *p, const KRay kr[4], const KRay4 *R, unsigned lanes,
-                 CsgStats *st, CsgInterval out[4][2], int n[4]);
+                 CsgStats *st, CsgInterval *const out[4], int n[4]);
 #endif
 
 /* The boxes of wide node b that a shadow ray crosses within [tmin, tmax] (wlo, whi), as

@@ -921,7 +921,7 @@ int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2]
  * box crossing.  Returns false, having done nothing, for other kinds. */
 __attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[4],
                                                 const KRay4 *R, unsigned lanes, CsgStats *st,
-                                                CsgInterval out[4][2], int n[4])
+                                                CsgInterval *const out[4], int n[4])
 {
     unsigned cnt = (unsigned)__builtin_popcount(lanes);
     if (p->kind == PK_SPHERE) {

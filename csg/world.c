@@ -966,16 +966,11 @@ static void flat_spans4(const WNode *n, const KRay kr[4], const KRay4 *R, unsign
 AVX_INLINE void flat_kid4(const WNode *k, const KRay kr[4], const KRay4 *R, unsigned lanes,
                           CsgStats *st, CsgInterval *const dst[4], size_t n[4])
 {
-    CsgInterval iv[4][2];
     int m[4];
-    if (k->kind == WN_PRIM && prim_query4(k->prim, kr, R, lanes, st, iv, m)) {
-        for (int i = 0; i < 4; i++) {
-            if (!(lanes >> i & 1))
-                continue;
-            for (int j = 0; j < m[i]; j++)
-                dst[i][j] = iv[i][j];
-            n[i] = windowed(&kr[i], dst[i], m[i]);
-        }
+    if (k->kind == WN_PRIM && prim_query4(k->prim, kr, R, lanes, st, dst, m)) {
+        for (int i = 0; i < 4; i++)
+            if (lanes >> i & 1)
+                n[i] = windowed(&kr[i], dst[i], m[i]);
         return;
     }
     if (k->kind == WN_PRIM || __builtin_popcount(lanes) < 2) {
