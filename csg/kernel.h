@@ -507,17 +507,21 @@ AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray4 *v, double tm
 /* Four rays' numbers in lanes (lane i: ray i), for the four-ray tests. */
 typedef struct KRay4 { __m256d o[3], d[3], inv[3], dd, dlen, idd, idlen; } KRay4;
 
-AVX_INLINE void kray4(const KRay kr[4], KRay4 *R)
+/* box_hit on b for the four rays of R, which share kr0's octant and have no zero direction
+ * component: each lane box_hit's operations in its order, so each ray's own answer.  The
+ * rays whose lines cross b, as bits; their crossings in lo and hi. */
+AVX_INLINE unsigned box4(const CsgBox *b, const KRay *kr0, const KRay4 *R, __m256d *lo,
+                         __m256d *hi)
 {
+    __m256d n[3], f[3];
     for (int a = 0; a < 3; a++) {
-        R->o[a] = _mm256_setr_pd(kr[0].r.o[a], kr[1].r.o[a], kr[2].r.o[a], kr[3].r.o[a]);
-        R->d[a] = _mm256_setr_pd(kr[0].r.d[a], kr[1].r.d[a], kr[2].r.d[a], kr[3].r.d[a]);
-        R->inv[a] = _mm256_setr_pd(kr[0].inv[a], kr[1].inv[a], kr[2].inv[a], kr[3].inv[a]);
+        double near = kr0->neg[a] ? b->hi[a] : b->lo[a], far = kr0->neg[a] ? b->lo[a] : b->hi[a];
+        n[a] = (_mm256_set1_pd(near) - R->o[a]) * R->inv[a];
+        f[a] = (_mm256_set1_pd(far) - R->o[a]) * R->inv[a];
     }
-    R->dd = _mm256_setr_pd(kr[0].dd, kr[1].dd, kr[2].dd, kr[3].dd);
-    R->dlen = _mm256_setr_pd(kr[0].dlen, kr[1].dlen, kr[2].dlen, kr[3].dlen);
-    R->idd = _mm256_setr_pd(kr[0].idd, kr[1].idd, kr[2].idd, kr[3].idd);
-    R->idlen = _mm256_setr_pd(kr[0].idlen, kr[1].idlen, kr[2].idlen, kr[3].idlen);
+    *lo = _mm256_max_pd(n[2], _mm256_max_pd(n[0], n[1]));
+    *hi = _mm256_min_pd(f[2], _mm256_min_pd(f[0], f[1]));
+    return (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(*lo, *hi, _CMP_LE_OQ));
 }
 
 /* Child k of wide node b against the four rays of R, all of octant oct: the rays that cross

@@ -1155,9 +1155,9 @@ typedef struct Pending4 {
  * and are dropped for a ray whose cut has moved in front of its entry (as a pop drops it).
  * So each ray tests the same leaves in the same order with the same cut: the same answer,
  * and the same counters.  A ray whose scratch runs out is marked failed and dropped. */
-AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
-                               CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4],
-                               bool got[4], unsigned oct)
+AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], const KRay4 *R,
+                               double tmin, CsgScratch *const s[4], CsgStats *st,
+                               CsgEnd hit[4], bool got[4], unsigned oct)
 {
     const Bvh *bvh = n->bvh;
     List acc[4];
@@ -1175,8 +1175,6 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
         if (best)
             cut[i] = best->t;
     }
-    KRay4 R;
-    kray4(kr, &R);
     __m256d lomin = _mm256_set1_pd(tmin);
     Pending4 stack[BVH_STACK];
     int top = 0;
@@ -1186,7 +1184,7 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
         goto done;
     for (;;) {
         if (bvh4_count(ref)) {
-            first_hit_leaf4(n, bvh4_index(ref), bvh4_count(ref), kr, &R, tmin, s, st, acc,
+            first_hit_leaf4(n, bvh4_index(ref), bvh4_count(ref), kr, R, tmin, s, st, acc,
                             cut, mask, &dead);
         } else {
             const Bvh4Node *b = &bvh->wide[bvh4_index(ref)];
@@ -1195,7 +1193,7 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], double tmin,
             __m256d lo[4];
             unsigned m[4];
             for (int k = 0; k < 4; k++)  /* only the rays that reached b */
-                m[k] = child4(b, k, &R, oct, lomin, hicut, &lo[k]) & mask;
+                m[k] = child4(b, k, R, oct, lomin, hicut, &lo[k]) & mask;
             unsigned ord = b->ord[oct], first = 4;
             for (int e = 3; e >= 0; e--) {  /* far first; the nearest crossed is taken */
                 unsigned k = ord >> (2 * e) & 3;
@@ -1239,18 +1237,19 @@ done:
 }
 
 __attribute__((target("avx")))
-static void first_hit4_avx(const WNode *n, const KRay kr[4], double tmin, CsgScratch *const s[4],
-                           CsgStats *st, CsgEnd hit[4], bool got[4], unsigned oct)
+static void first_hit4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
+                           CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4],
+                           unsigned oct)
 {
     switch (oct) {
-    case 0: first_hit_walk4(n, kr, tmin, s, st, hit, got, 0); break;
-    case 1: first_hit_walk4(n, kr, tmin, s, st, hit, got, 1); break;
-    case 2: first_hit_walk4(n, kr, tmin, s, st, hit, got, 2); break;
-    case 3: first_hit_walk4(n, kr, tmin, s, st, hit, got, 3); break;
-    case 4: first_hit_walk4(n, kr, tmin, s, st, hit, got, 4); break;
-    case 5: first_hit_walk4(n, kr, tmin, s, st, hit, got, 5); break;
-    case 6: first_hit_walk4(n, kr, tmin, s, st, hit, got, 6); break;
-    default: first_hit_walk4(n, kr, tmin, s, st, hit, got, 7); break;
+    case 0: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 0); break;
+    case 1: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 1); break;
+    case 2: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 2); break;
+    case 3: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 3); break;
+    case 4: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 4); break;
+    case 5: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 5); break;
+    case 6: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 6); break;
+    default: first_hit_walk4(n, kr, R, tmin, s, st, hit, got, 7); break;
     }
 }
 #endif
@@ -1315,12 +1314,12 @@ bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScr
 
 #if KERNEL_AVX
 /* The rays of r marked in `rays` (not 0) set up as KRays with window [wlo, whi[i]] (whi
- * NULL: unbounded): true when they share an octant with no zero direction component, *oct
- * that octant.  The other slots get a copy of a marked ray, so every lane holds a ray of
- * the octant. */
+ * NULL: unbounded) and in the lanes of *R: true when they share an octant with no zero
+ * direction component, *oct that octant.  The other slots get a copy of a marked ray, so
+ * every lane holds a ray of the octant. */
 __attribute__((target("avx")))
 static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const double *whi,
-                       KRay kr[4], unsigned *oct)
+                       KRay kr[4], KRay4 *R, unsigned *oct)
 {
     /* kray_init's divisions and square root in four lanes (the same IEEE results) */
     const CsgRay *src[4];
@@ -1332,16 +1331,24 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
     for (int a = 0; a < 3; a++) {
         d[a] = _mm256_setr_pd(src[0]->d[a], src[1]->d[a], src[2]->d[a], src[3]->d[a]);
         __m256d iv = one / d[a];
+        R->o[a] = _mm256_setr_pd(src[0]->o[a], src[1]->o[a], src[2]->o[a], src[3]->o[a]);
+        R->d[a] = d[a];
+        R->inv[a] = iv;
         _mm256_storeu_pd(inv[a], iv);
         neg[a] = (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(iv, _mm256_setzero_pd(), _CMP_LT_OQ));
         axial |= (unsigned)_mm256_movemask_pd(
             _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), iv), inf, _CMP_EQ_OQ));
     }
     __m256d vdd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], vlen = _mm256_sqrt_pd(vdd);
+    /* the four-ray tests' lanes, the same numbers as the KRays get */
+    R->dd = vdd;
+    R->dlen = vlen;
+    R->idd = one / vdd;
+    R->idlen = one / vlen;
     _mm256_storeu_pd(dd, vdd);
     _mm256_storeu_pd(dlen, vlen);
-    _mm256_storeu_pd(idd, one / vdd);
-    _mm256_storeu_pd(idlen, one / vlen);
+    _mm256_storeu_pd(idd, R->idd);
+    _mm256_storeu_pd(idlen, R->idlen);
     bool together = !(axial & rays);
     *oct = 8;
     for (int i = 0; i < 4; i++) {
@@ -1364,27 +1371,25 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
 #if KERNEL_AVX
 /* solids_first_hit's flat path (a root of a few solids) for four rays at once. */
 __attribute__((target("avx")))
-static void flat_first4(const WNode *n, const KRay kr[4], double tmin, CsgStats *st,
+static void flat_first4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin, CsgStats *st,
                         CsgEnd hit[4], bool got[4])
 {
-    unsigned lanes = 0;
-    for (int i = 0; i < 4; i++) {
-        double t0, t1;
-        st->box_tests++;
+    /* eval's box test, ray by ray in lanes (the rays share the window kray4_init gave) */
+    __m256d lo, hi;
+    unsigned lanes = box4(&n->box, &kr[0], R, &lo, &hi) &
+                     (unsigned)_mm256_movemask_pd(_mm256_and_pd(
+                         _mm256_cmp_pd(hi, _mm256_set1_pd(kr[0].wlo), _CMP_GE_OQ),
+                         _mm256_cmp_pd(lo, _mm256_set1_pd(kr[0].whi), _CMP_LE_OQ)));
+    st->box_tests += 4;
+    st->csg_evals += (unsigned)__builtin_popcount(lanes);
+    for (int i = 0; i < 4; i++)
         got[i] = false;
-        if (box_hit(&n->box, &kr[i], &t0, &t1) && t1 >= kr[i].wlo && t0 <= kr[i].whi) {
-            st->csg_evals++;
-            lanes |= 1u << i;
-        }
-    }
     if (!lanes)
         return;
-    KRay4 R;
-    kray4(kr, &R);
     CsgInterval buf[4][FLAT_SPANS + 1];
     CsgInterval *const out[4] = {buf[0], buf[1], buf[2], buf[3]};
     size_t na[4];
-    flat_spans4(n, kr, &R, lanes, st, out, na);
+    flat_spans4(n, kr, R, lanes, st, out, na);
     for (int i = 0; i < 4; i++) {
         if (!(lanes >> i & 1))
             continue;
@@ -1402,17 +1407,18 @@ void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
 #if KERNEL_AVX
     const WNode *n = w->root;
     KRay kr[4];
+    KRay4 R;
     unsigned oct;
     if (n && (n->bvh || n->flat) && !w->surfaces && st && kernel_avx() &&
-        kray4_init(r, 0xf, tmin, NULL, kr, &oct)) {
+        kray4_init(r, 0xf, tmin, NULL, kr, &R, &oct)) {
         for (int i = 0; i < 4; i++)
             s[i]->top = 0;
         st->rays += 4;
         if (n->bvh) {
-            first_hit4_avx(n, kr, tmin, s, st, hit, got, oct);
+            first_hit4_avx(n, kr, &R, tmin, s, st, hit, got, oct);
             return;
         }
-        flat_first4(n, kr, tmin, st, hit, got);
+        flat_first4(n, kr, &R, tmin, st, hit, got);
         return;
     }
 #endif
@@ -1773,14 +1779,12 @@ AVX_INLINE unsigned occluded_leaf4(const WNode *n, uint32_t first, uint32_t coun
  * a boolean its own walk would give, as it meets every box it crosses; the kid that blocked
  * goes to hit[i].  Returns the rays blocked, or sets *oom for a ray out of memory (then
  * dropped). */
-AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin,
+AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
                                    const double tmax[4], const uint32_t skip[4],
                                    CsgScratch *const s[4], CsgStats *st, unsigned live,
                                    uint32_t hit[4], unsigned *oom, unsigned oct)
 {
     const Bvh *bvh = n->bvh;
-    KRay4 R;
-    kray4(kr, &R);
     __m256d lomin = _mm256_set1_pd(tmin), himax = _mm256_loadu_pd(tmax);
     unsigned done = 0;
     Waiting4 stack[BVH_STACK];
@@ -1795,7 +1799,7 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
         st->box_tests += (uint64_t)b->n * (uint64_t)__builtin_popcount(mask);
         for (int k = 0; k < b->n; k++) {
             __m256d lo;
-            unsigned m = child4(b, k, &R, oct, lomin, himax, &lo) & mask & ~done;
+            unsigned m = child4(b, k, R, oct, lomin, himax, &lo) & mask & ~done;
             if (!m)
                 continue;
             uint32_t first = bvh4_index(b->ref[k]), cnt = bvh4_count(b->ref[k]);
@@ -1803,7 +1807,7 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
                 stack[top++] = (Waiting4){first, m};
                 continue;
             }
-            done |= occluded_leaf4(n, first, cnt, kr, &R, tmin, tmax, skip, s, st, m, hit,
+            done |= occluded_leaf4(n, first, cnt, kr, R, tmin, tmax, skip, s, st, m, hit,
                                    oom);
         }
     }
@@ -1811,20 +1815,20 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], double tmin
 }
 
 __attribute__((target("avx")))
-static unsigned occluded4_avx(const WNode *n, const KRay kr[4], double tmin,
+static unsigned occluded4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
                               const double tmax[4], const uint32_t skip[4],
                               CsgScratch *const s[4], CsgStats *st, unsigned live,
                               uint32_t hit[4], unsigned *oom, unsigned oct)
 {
     switch (oct) {
-    case 0: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 0);
-    case 1: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 1);
-    case 2: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 2);
-    case 3: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 3);
-    case 4: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 4);
-    case 5: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 5);
-    case 6: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 6);
-    default: return occluded_tree4(n, kr, tmin, tmax, skip, s, st, live, hit, oom, 7);
+    case 0: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 0);
+    case 1: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 1);
+    case 2: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 2);
+    case 3: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 3);
+    case 4: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 4);
+    case 5: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 5);
+    case 6: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 6);
+    default: return occluded_tree4(n, kr, R, tmin, tmax, skip, s, st, live, hit, oom, 7);
     }
 }
 #endif
@@ -1832,13 +1836,11 @@ static unsigned occluded4_avx(const WNode *n, const KRay kr[4], double tmin,
 #if KERNEL_AVX
 /* occluded_flat4 for a flat operation at the root. */
 __attribute__((target("avx")))
-static unsigned occluded_root4(const WNode *n, const KRay kr[4], double tmin,
+static unsigned occluded_root4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
                                const double tmax[4], CsgScratch *const s[4], CsgStats *st,
                                unsigned lanes)
 {
-    KRay4 R;
-    kray4(kr, &R);
-    return occluded_flat4(n, kr, &R, tmin, tmax, s, st, lanes);
+    return occluded_flat4(n, kr, R, tmin, tmax, s, st, lanes);
 }
 #endif
 
@@ -1853,18 +1855,19 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
 #if KERNEL_AVX
     const WNode *n = w->root;
     KRay kr[4];
+    KRay4 R;
     unsigned oct;
     if (n && n->kind != WN_UNION && n->flat && !w->surfaces && st && kernel_avx() &&
-        kray4_init(r, rays, tmin, tmax, kr, &oct)) {
+        kray4_init(r, rays, tmin, tmax, kr, &R, &oct)) {
         /* a flat operation at the root: occluded_kid's flat path, the rays at once */
         st->rays += (unsigned)__builtin_popcount(rays & 0xfu);
-        unsigned b = occluded_root4(n, kr, tmin, tmax, s, st, rays & 0xfu);
+        unsigned b = occluded_root4(n, kr, &R, tmin, tmax, s, st, rays & 0xfu);
         for (int i = 0; i < 4; i++)
             blocked[i] = b >> i & 1;
         return;
     }
     if (n && n->kind == WN_UNION && n->bvh && n->bvh->nwide && !w->surfaces && st && hint &&
-        kernel_avx() && kray4_init(r, rays, tmin, tmax, kr, &oct)) {
+        kernel_avx() && kray4_init(r, rays, tmin, tmax, kr, &R, &oct)) {
         {
             /* each ray as solids_occluded takes it: the hinted kid, the unbounded kids, then
              * the tree (for the rays still open, together) */
@@ -1893,7 +1896,7 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
                 else
                     open |= 1u << i;
             }
-            unsigned got = open ? occluded4_avx(n, kr, tmin, tmax, skip, s, st, open, hit,
+            unsigned got = open ? occluded4_avx(n, kr, &R, tmin, tmax, skip, s, st, open, hit,
                                                 &oom, oct)
                                 : 0;
             for (int i = 0; i < 4; i++) {
