@@ -979,18 +979,19 @@ AVX_INLINE void flat_kid4(const WNode *k, const KRay kr[4], const KRay4 *R, unsi
                 n[i] = flat_kid(k, &kr[i], st, dst[i]);
         return;
     }
-    unsigned in = 0;  /* a flat operation: flat_kid's box test, then its kids together */
-    for (int i = 0; i < 4; i++) {
-        double t0, t1;
-        if (!(lanes >> i & 1))
-            continue;
-        n[i] = 0;
-        st->box_tests++;
-        if (!box_hit(&k->box, &kr[i], &t0, &t1) || t1 < kr[i].wlo || t0 > kr[i].whi)
-            continue;
-        st->csg_evals++;
-        in |= 1u << i;
-    }
+    /* a flat operation: flat_kid's box test in lanes, then its kids together */
+    __m256d lo, hi;
+    unsigned in = box4(&k->box, &kr[0], R, &lo, &hi) & lanes &
+                  (unsigned)_mm256_movemask_pd(_mm256_and_pd(
+                      _mm256_cmp_pd(hi, _mm256_setr_pd(kr[0].wlo, kr[1].wlo, kr[2].wlo,
+                                                       kr[3].wlo), _CMP_GE_OQ),
+                      _mm256_cmp_pd(lo, _mm256_setr_pd(kr[0].whi, kr[1].whi, kr[2].whi,
+                                                       kr[3].whi), _CMP_LE_OQ)));
+    for (int i = 0; i < 4; i++)
+        if (lanes >> i & 1)
+            n[i] = 0;
+    st->box_tests += (unsigned)__builtin_popcount(lanes);
+    st->csg_evals += (unsigned)__builtin_popcount(in);
     if (in)
         flat_spans4(k, kr, R, in, st, dst, n);
 }
@@ -1097,15 +1098,19 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
             continue;
         }
         const WNode *kid = n->kids[bvh->items[j]];
-        unsigned in = 0;  /* the rays whose window crosses the kid's box: eval_in's flat path */
+        /* the rays whose window crosses the kid's box (box_window in lanes): eval_in's
+         * flat path */
+        __m256d lo, hi;
+        unsigned cross = box4(&kid->box, &kr[0], R, &lo, &hi) & lanes &
+                         (unsigned)_mm256_movemask_pd(_mm256_and_pd(
+                             _mm256_cmp_pd(hi, _mm256_set1_pd(tmin), _CMP_GE_OQ),
+                             _mm256_cmp_pd(lo, _mm256_loadu_pd(cut), _CMP_LE_OQ)));
+        st->box_tests += (unsigned)__builtin_popcount(lanes);
+        st->csg_evals += (unsigned)__builtin_popcount(cross);
+        unsigned in = 0;
         for (int i = 0; i < 4; i++) {
-            double t0, t1;
-            if (!(lanes >> i & 1))
+            if (!(cross >> i & 1))
                 continue;
-            st->box_tests++;
-            if (!box_window(&kid->box, &kr[i], tmin, cut[i], &t0, &t1))
-                continue;
-            st->csg_evals++;
             if (reserve(s[i], FLAT_SPANS + 1)) {
                 *dead |= 1u << i;
                 lanes &= ~(1u << i);
@@ -1690,18 +1695,18 @@ AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], const KRay4
                                    double tmin, const double tmax[4], CsgScratch *const s[4],
                                    CsgStats *st, unsigned lanes)
 {
-    unsigned in = 0, blocked = 0;
-    for (int i = 0; i < 4; i++) {
-        double t0, t1;
-        if (!(lanes >> i & 1))
-            continue;
-        s[i]->top = 0;
-        st->box_tests++;
-        if (box_window(&k->box, &kr[i], tmin, tmax[i], &t0, &t1)) {
-            st->csg_evals++;
-            in |= 1u << i;
-        }
-    }
+    unsigned blocked = 0;
+    for (int i = 0; i < 4; i++)
+        if (lanes >> i & 1)
+            s[i]->top = 0;
+    /* box_window ray by ray, in lanes */
+    __m256d lo, hi;
+    unsigned in = box4(&k->box, &kr[0], R, &lo, &hi) & lanes &
+                  (unsigned)_mm256_movemask_pd(_mm256_and_pd(
+                      _mm256_cmp_pd(hi, _mm256_set1_pd(tmin), _CMP_GE_OQ),
+                      _mm256_cmp_pd(lo, _mm256_loadu_pd(tmax), _CMP_LE_OQ)));
+    st->box_tests += (unsigned)__builtin_popcount(lanes);
+    st->csg_evals += (unsigned)__builtin_popcount(in);
     if (!in)
         return 0;
     CsgInterval buf[4][FLAT_SPANS + 1];
