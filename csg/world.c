@@ -1880,17 +1880,29 @@ void csg_world_occluded_hint4(const CsgWorld *w, const CsgRay r[4], unsigned ray
             /* each ray as solids_occluded takes it: the hinted kid, the unbounded kids, then
              * the tree (for the rays still open, together) */
             uint32_t skip[4] = {0, 0, 0, 0}, hit[4] = {0, 0, 0, 0}, h = *hint;
-            unsigned open = 0, oom = 0;
+            unsigned open = 0, oom = 0, hinted = 0, by_hint = 0;
             const Bvh *bvh = n->bvh;
+            if (h >= 1 && h <= n->count && n->kids[h - 1]->flat &&
+                __builtin_popcount(rays & 0xfu) > 1) {
+                /* occluded_hinted on a flat operation (occluded_kid's flat path) for the
+                 * rays together */
+                hinted = rays & 0xfu;
+                by_hint = occluded_flat4(n->kids[h - 1], kr, &R, tmin, tmax, s, st, hinted);
+            }
             for (int i = 0; i < 4; i++) {
                 if (!(rays >> i & 1))
                     continue;
                 st->rays++;
-                s[i]->top = 0;
                 double t0 = tmin, t1 = tmax[i];
                 int rc = 0;
-                if (h >= 1 && h <= n->count)
-                    rc = occluded_hinted(n, h, &kr[i], t0, t1, s[i], st, &skip[i]);
+                if (hinted >> i & 1) {
+                    skip[i] = h;
+                    rc = by_hint >> i & 1;
+                } else {
+                    s[i]->top = 0;
+                    if (h >= 1 && h <= n->count)
+                        rc = occluded_hinted(n, h, &kr[i], t0, t1, s[i], st, &skip[i]);
+                }
                 for (uint32_t j = 0; !rc && j < bvh->nloose; j++) {
                     uint32_t k = bvh->loose[j];
                     if (k + 1 != skip[i] &&
