@@ -198,10 +198,17 @@ static void pixel_refine(Worker *w, int i, int j)
 
 /* ---- tiles and threads ----------------------------------------------------------------- */
 
+/* PREFETCHW, which fetches a cache line to be written (a NOP on x86-64 CPUs without it). */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FOR_WRITING __attribute__((target("prfchw")))
+#else
+#define FOR_WRITING
+#endif
+
 /* The commonest first pass, one centre sample per pixel into the colour plane alone: what
  * pixel_first and sample_at do for it (the same x0, y0 and ray), with their per-pixel
  * branches on the options taken once per tile and each column's x0 computed once. */
-static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
+FOR_WRITING static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
 {
     const Setup *s = w->job->s;
     const RenderCamera *cam = s->cam;
@@ -221,6 +228,14 @@ static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
             else
                 camera_ray_col(cam, col[i - x0], ys, &r[i - x0]);
             out[i - x0] = rgb + 3 * ((size_t)j * (size_t)s->width + (size_t)i);
+        }
+        if (j + 1 < y1) {
+            /* the next row's pixels, fetched for writing while this row is traced: with
+             * two threads the lines are often the other core's (it cleared the image, or
+             * drew the tile above), and waiting for them at the store cost 3-4% */
+            const char *next = (const char *)(out[0] + 3 * (size_t)s->width);
+            for (int b = 0; b < 12 * (x1 - x0) + 64; b += 64)
+                __builtin_prefetch(next + b, 1, 3);
         }
         trace_camera_row(&w->t, r, x1 - x0, out);
     }
