@@ -1243,7 +1243,7 @@ done:
 
 /* The walk for the packet's octant.  GCC keeps one copy of first_hit_walk4 with oct a
  * variable rather than a copy per case; forcing eight (always_inline) ran 11% fewer
- * instructions on 10,000 spheres but took 20% longer, the code eight times as large. */
+ * instructions on 10,000 spheres but took 22% longer, the code eight times as large. */
 __attribute__((target("avx")))
 static void first_hit4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
                            CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4],
