@@ -508,10 +508,11 @@ AVX_INLINE unsigned bvh4_hit_avx(const Bvh4Node *n, const Bvh4Ray4 *v, double tm
 typedef struct KRay4 { __m256d o[3], d[3], inv[3], dd, dlen, idd, idlen; } KRay4;
 
 /* box_hit on b for the four rays of R, which share kr0's octant and have no zero direction
- * component: each lane box_hit's operations in its order, so each ray's own answer.  The
- * rays whose lines cross b, as bits; their crossings in lo and hi. */
-AVX_INLINE unsigned box4(const CsgBox *b, const KRay *kr0, const KRay4 *R, __m256d *lo,
-                         __m256d *hi)
+ * component, each lane box_hit's operations in its order (so each ray's own answer): the
+ * rays whose lines cross b within their windows, lane i's crossing [t0, t1] taken where
+ * t1 >= wlo and t0 <= whi in lane i, as bits. */
+AVX_INLINE unsigned box4(const CsgBox *b, const KRay *kr0, const KRay4 *R, __m256d wlo,
+                         __m256d whi)
 {
     __m256d n[3], f[3];
     for (int a = 0; a < 3; a++) {
@@ -519,9 +520,12 @@ AVX_INLINE unsigned box4(const CsgBox *b, const KRay *kr0, const KRay4 *R, __m25
         n[a] = (_mm256_set1_pd(near) - R->o[a]) * R->inv[a];
         f[a] = (_mm256_set1_pd(far) - R->o[a]) * R->inv[a];
     }
-    *lo = _mm256_max_pd(n[2], _mm256_max_pd(n[0], n[1]));
-    *hi = _mm256_min_pd(f[2], _mm256_min_pd(f[0], f[1]));
-    return (unsigned)_mm256_movemask_pd(_mm256_cmp_pd(*lo, *hi, _CMP_LE_OQ));
+    __m256d lo = _mm256_max_pd(n[2], _mm256_max_pd(n[0], n[1]));
+    __m256d hi = _mm256_min_pd(f[2], _mm256_min_pd(f[0], f[1]));
+    __m256d ok = _mm256_and_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ),
+                               _mm256_and_pd(_mm256_cmp_pd(hi, wlo, _CMP_GE_OQ),
+                                             _mm256_cmp_pd(lo, whi, _CMP_LE_OQ)));
+    return (unsigned)_mm256_movemask_pd(ok);
 }
 
 /* Child k of wide node b against the four rays of R, all of octant oct: the rays that cross

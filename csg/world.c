@@ -980,13 +980,9 @@ AVX_INLINE void flat_kid4(const WNode *k, const KRay kr[4], const KRay4 *R, unsi
         return;
     }
     /* a flat operation: flat_kid's box test in lanes, then its kids together */
-    __m256d lo, hi;
-    unsigned in = box4(&k->box, &kr[0], R, &lo, &hi) & lanes &
-                  (unsigned)_mm256_movemask_pd(_mm256_and_pd(
-                      _mm256_cmp_pd(hi, _mm256_setr_pd(kr[0].wlo, kr[1].wlo, kr[2].wlo,
-                                                       kr[3].wlo), _CMP_GE_OQ),
-                      _mm256_cmp_pd(lo, _mm256_setr_pd(kr[0].whi, kr[1].whi, kr[2].whi,
-                                                       kr[3].whi), _CMP_LE_OQ)));
+    unsigned in = box4(&k->box, &kr[0], R,
+                       _mm256_setr_pd(kr[0].wlo, kr[1].wlo, kr[2].wlo, kr[3].wlo),
+                       _mm256_setr_pd(kr[0].whi, kr[1].whi, kr[2].whi, kr[3].whi)) & lanes;
     for (int i = 0; i < 4; i++)
         if (lanes >> i & 1)
             n[i] = 0;
@@ -1100,11 +1096,8 @@ AVX_INLINE void first_hit_leaf4(const WNode *n, uint32_t first, uint32_t count,
         const WNode *kid = n->kids[bvh->items[j]];
         /* the rays whose window crosses the kid's box (box_window in lanes): eval_in's
          * flat path */
-        __m256d lo, hi;
-        unsigned cross = box4(&kid->box, &kr[0], R, &lo, &hi) & lanes &
-                         (unsigned)_mm256_movemask_pd(_mm256_and_pd(
-                             _mm256_cmp_pd(hi, _mm256_set1_pd(tmin), _CMP_GE_OQ),
-                             _mm256_cmp_pd(lo, _mm256_loadu_pd(cut), _CMP_LE_OQ)));
+        unsigned cross =
+            box4(&kid->box, &kr[0], R, _mm256_set1_pd(tmin), _mm256_loadu_pd(cut)) & lanes;
         st->box_tests += (unsigned)__builtin_popcount(lanes);
         st->csg_evals += (unsigned)__builtin_popcount(cross);
         unsigned in = 0;
@@ -1379,15 +1372,12 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
 #if KERNEL_AVX
 /* solids_first_hit's flat path (a root of a few solids) for four rays at once. */
 __attribute__((target("avx")))
-static void flat_first4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin, CsgStats *st,
-                        CsgEnd hit[4], bool got[4])
+static void flat_first4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
+                        CsgStats *st, CsgEnd hit[4], bool got[4])
 {
     /* eval's box test, ray by ray in lanes (the rays share the window kray4_init gave) */
-    __m256d lo, hi;
-    unsigned lanes = box4(&n->box, &kr[0], R, &lo, &hi) &
-                     (unsigned)_mm256_movemask_pd(_mm256_and_pd(
-                         _mm256_cmp_pd(hi, _mm256_set1_pd(kr[0].wlo), _CMP_GE_OQ),
-                         _mm256_cmp_pd(lo, _mm256_set1_pd(kr[0].whi), _CMP_LE_OQ)));
+    unsigned lanes =
+        box4(&n->box, &kr[0], R, _mm256_set1_pd(kr[0].wlo), _mm256_set1_pd(kr[0].whi));
     st->box_tests += 4;
     st->csg_evals += (unsigned)__builtin_popcount(lanes);
     for (int i = 0; i < 4; i++)
@@ -1703,11 +1693,8 @@ AVX_INLINE unsigned occluded_flat4(const WNode *k, const KRay kr[4], const KRay4
         if (lanes >> i & 1)
             s[i]->top = 0;
     /* box_window ray by ray, in lanes */
-    __m256d lo, hi;
-    unsigned in = box4(&k->box, &kr[0], R, &lo, &hi) & lanes &
-                  (unsigned)_mm256_movemask_pd(_mm256_and_pd(
-                      _mm256_cmp_pd(hi, _mm256_set1_pd(tmin), _CMP_GE_OQ),
-                      _mm256_cmp_pd(lo, _mm256_loadu_pd(tmax), _CMP_LE_OQ)));
+    unsigned in =
+        box4(&k->box, &kr[0], R, _mm256_set1_pd(tmin), _mm256_loadu_pd(tmax)) & lanes;
     st->box_tests += (unsigned)__builtin_popcount(lanes);
     st->csg_evals += (unsigned)__builtin_popcount(in);
     if (!in)
@@ -1787,8 +1774,8 @@ AVX_INLINE unsigned occluded_leaf4(const WNode *n, uint32_t first, uint32_t coun
  * a boolean its own walk would give, as it meets every box it crosses; the kid that blocked
  * goes to hit[i].  Returns the rays blocked, or sets *oom for a ray out of memory (then
  * dropped). */
-AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
-                                   const double tmax[4], const uint32_t skip[4],
+AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], const KRay4 *R,
+                                   double tmin, const double tmax[4], const uint32_t skip[4],
                                    CsgScratch *const s[4], CsgStats *st, unsigned live,
                                    uint32_t hit[4], unsigned *oom, unsigned oct)
 {
@@ -1823,8 +1810,8 @@ AVX_INLINE unsigned occluded_tree4(const WNode *n, const KRay kr[4], const KRay4
 }
 
 __attribute__((target("avx")))
-static unsigned occluded4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
-                              const double tmax[4], const uint32_t skip[4],
+static unsigned occluded4_avx(const WNode *n, const KRay kr[4], const KRay4 *R,
+                              double tmin, const double tmax[4], const uint32_t skip[4],
                               CsgScratch *const s[4], CsgStats *st, unsigned live,
                               uint32_t hit[4], unsigned *oom, unsigned oct)
 {
@@ -1844,9 +1831,9 @@ static unsigned occluded4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, 
 #if KERNEL_AVX
 /* occluded_flat4 for a flat operation at the root. */
 __attribute__((target("avx")))
-static unsigned occluded_root4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
-                               const double tmax[4], CsgScratch *const s[4], CsgStats *st,
-                               unsigned lanes)
+static unsigned occluded_root4(const WNode *n, const KRay kr[4], const KRay4 *R,
+                               double tmin, const double tmax[4], CsgScratch *const s[4],
+                               CsgStats *st, unsigned lanes)
 {
     return occluded_flat4(n, kr, R, tmin, tmax, s, st, lanes);
 }
