@@ -133,10 +133,10 @@ trace_time() { sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$1" | tai
 
 best() { printf '%s\n' "$@" | sort -g | head -1; }
 
-time_qcsg() {  # NAME THREADS -> best trace seconds
-    local n=$1 t=$2 all=()
+time_qcsg() {  # NAME THREADS [W H] -> best trace seconds
+    local n=$1 t=$2 w=${3:-$W} h=${4:-$H} all=()
     for _ in $(seq "$runs"); do
-        "$QCSG" render -q "$work/$n.scad" -o "$work/$n.qcsg.png" -W "$W" -H "$H" --threads "$t" \
+        "$QCSG" render -q "$work/$n.scad" -o "$work/$n.qcsg.png" -W "$w" -H "$h" --threads "$t" \
             --stats 2>"$work/q.err" >/dev/null
         all+=("$(trace_time "$work/q.err")")
     done
@@ -175,12 +175,18 @@ done
 # The 1T/2T column can only reach what the machine gives two independent processes: two
 # one-thread renders of the logo started together, against one alone (best of N each; for the
 # pair, the slower of the two).  On a VM whose two cores share a physical core this is below 2.
+# Both at twice the width and height: at 800x600 a trace is short enough next to a
+# program's start-up that the pair need not overlap, and the best of N then flatters the
+# machine.  qcsg's own 1T/2T at that size follows (its times there have four times as many
+# milliseconds, so the ratio is good to under 1%).
+W2=$((2 * W))
+H2=$((2 * H))
 pair_time() {
     local all=()
     for _ in $(seq "$runs"); do
-        "$QCSG" render -q "$work/logo.scad" -o "$work/a.png" -W "$W" -H "$H" --threads 1 \
+        "$QCSG" render -q "$work/logo.scad" -o "$work/a.png" -W "$W2" -H "$H2" --threads 1 \
             --stats 2>"$work/a.err" >/dev/null &
-        "$QCSG" render -q "$work/logo.scad" -o "$work/b.png" -W "$W" -H "$H" --threads 1 \
+        "$QCSG" render -q "$work/logo.scad" -o "$work/b.png" -W "$W2" -H "$H2" --threads 1 \
             --stats 2>"$work/b.err" >/dev/null &
         wait
         all+=("$(printf '%s\n' "$(trace_time "$work/a.err")" "$(trace_time "$work/b.err")" | sort -g | tail -1)")
@@ -188,8 +194,11 @@ pair_time() {
     best "${all[@]}"
 }
 logo
-alone=$(time_qcsg logo 1)
+alone=$(time_qcsg logo 1 "$W2" "$H2")
+two=$(time_qcsg logo 2 "$W2" "$H2")
 pair=$(pair_time)
 echo
-echo "Two cores here: one 1T logo render alone ${alone} s, two at once ${pair} s each (the slower);" \
-     "the machine's own 1-to-2 scaling is $(awk -v a="$alone" -v p="$pair" 'BEGIN { printf "%.2f", 2 * a / p }')."
+echo "Two cores here (the logo at ${W2}x$H2): one 1T render alone ${alone} s, two at once" \
+     "${pair} s each (the slower); the machine's own 1-to-2 scaling is" \
+     "$(awk -v a="$alone" -v p="$pair" 'BEGIN { printf "%.2f", 2 * a / p }'); qcsg with two" \
+     "threads ${two} s, 1T/2T $(ratio "$alone" "$two")."
