@@ -65,14 +65,24 @@ static void from_scene(const CsgCamera *c, Look *lk)
 
 typedef struct Bounds { double lo[3], hi[3]; bool any; } Bounds;
 
+/* A solid whose box goes to infinity or NaN under its transform (a rotation by a NaN angle,
+ * which OpenSCAD warns of and keeps) is left out, as the world leaves the solid out: framing
+ * it would give the camera no position. */
 static void extend_local(Bounds *b, const CsgMat4 *m, const double lo[3], const double hi[3])
 {
+    double w[8][3];
     for (int c = 0; c < 8; c++) {
         double p[3] = {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]};
         for (int i = 0; i < 3; i++) {
-            double w = m->m[i][0] * p[0] + m->m[i][1] * p[1] + m->m[i][2] * p[2] + m->m[i][3];
-            if (!b->any || w < b->lo[i]) b->lo[i] = w;
-            if (!b->any || w > b->hi[i]) b->hi[i] = w;
+            w[c][i] = m->m[i][0] * p[0] + m->m[i][1] * p[1] + m->m[i][2] * p[2] + m->m[i][3];
+            if (!isfinite(w[c][i]))
+                return;
+        }
+    }
+    for (int c = 0; c < 8; c++) {
+        for (int i = 0; i < 3; i++) {
+            if (!b->any || w[c][i] < b->lo[i]) b->lo[i] = w[c][i];
+            if (!b->any || w[c][i] > b->hi[i]) b->hi[i] = w[c][i];
         }
         b->any = true;
     }

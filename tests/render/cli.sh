@@ -46,6 +46,12 @@ echo 'sphere(' >"$work/syntax.scad"
 expect 0 '' "$work/a.png" -- render "$s" -o "$work/a.png" -W 16 -H 12
 expect 0 '' "$work/a.ppm" -- "$s" -o "$work/a.ppm" --imgsize=16,12
 expect 0 'no solids' "$work/e.png" -- render "$work/empty.scad" -o "$work/e.png" -W 8 -H 8
+# a solid under a NaN rotation is left out, as OpenSCAD warns; the default camera frames the
+# rest (it once framed the NaN box and failed on 'camera vectors')
+echo 'rotate([0 / 0, 0, 0]) cube(1);' >"$work/nan.scad"
+echo 'rotate([0 / 0, 0, 0]) cube(1); sphere(1);' >"$work/nan2.scad"
+expect 0 'no solids' "$work/nan.png" -- render "$work/nan.scad" -o "$work/nan.png" -W 8 -H 8
+expect 0 'Problem converting rotate' "$work/nan2.png" -- render "$work/nan2.scad" -o "$work/nan2.png" -W 8 -H 8
 expect 65 'same point' "!$work/eye.png" -- render "$work/eye.scad" -o "$work/eye.png" -W 8 -H 8
 expect 0 'looks along its up' "$work/sky.png" -- render "$work/sky.scad" -o "$work/sky.png" -W 8 -H 8
 expect 0 'camera is inside a solid' "$work/in.png" -- render "$work/inside.scad" -o "$work/in.png" -W 8 -H 8
