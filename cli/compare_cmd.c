@@ -117,6 +117,10 @@ static int make_dir(Job *j)
     }
     if (!j->dir)
         return fail(j, 70, "out of memory");
+    /* povray is given the files' names in quotes, and has no escape for a quote itself */
+    if (strchr(j->dir, '"'))
+        return fail(j, 64, "povray cannot be given a path with a double quote in it: '%s'",
+                    j->dir);
     struct stat st;
     if (mkdir(j->dir, 0777) != 0 && !(errno == EEXIST && stat(j->dir, &st) == 0 &&
                                        S_ISDIR(st.st_mode)))
@@ -198,8 +202,11 @@ static int run_povray(Job *j, const char *pov, const char *png)
     char w[32], h[32], in[4096], out[4096];
     snprintf(w, sizeof w, "+W%d", j->width);
     snprintf(h, sizeof h, "+H%d", j->height);
-    snprintf(in, sizeof in, "+I%s", pov);
-    snprintf(out, sizeof out, "+O%s", png);
+    /* quoted: POV-Ray splits an option's file name at a space otherwise (make_dir has
+     * refused a folder with a quote in its name) */
+    if (snprintf(in, sizeof in, "+I\"%s\"", pov) >= (int)sizeof in ||
+        snprintf(out, sizeof out, "+O\"%s\"", png) >= (int)sizeof out)
+        return fail(j, 64, "the path is too long for povray: '%s'", j->dir);
     char a0[] = "povray", a1[] = "-D", a2[] = "-GR", a3[] = "-GS", a4[] = "+FN", a7[] = "-A";
     char *argv[] = {a0, a1, a2, a3, a4, w, h, a7, in, out, NULL};
     posix_spawn_file_actions_t fa;

@@ -78,6 +78,15 @@ done
 check "the page holds its images" has "$work/c1/index.html" 'data:image/png;base64,'
 check "the summary counts channels" has "$work/out" '0 of 1296 channels differ'
 check "compare leaves no temporary files" no_temp
+# a folder whose name has a space (POV-Ray is given the names quoted), or a quote (refused
+# before anything is made: POV-Ray has no escape for it)
+run -- compare "$s" -o "$work/with space" -W 8 -H 6
+check "compare into a folder with a space exits 0" [ "$rc" = 0 ]
+check "compare into a folder with a space gets POV-Ray's image" [ -s "$work/with space/povray.png" ]
+run -- compare "$s" -o "$work/q\"uote" -W 8 -H 6
+check "a folder with a quote exits 64" [ "$rc" = 64 ]
+check "a folder with a quote is refused" has "$work/err" 'double quote'
+check "a folder with a quote is not made" [ ! -e "$work/q\"uote" ]
 run -- compare tests/pov/other/inside-overlap.scad -o "$work/c2" -W 40 -H 30
 check "compare outside the thresholds exits 1" [ "$rc" = 1 ]
 check "compare says it is outside" has "$work/out" 'OUTSIDE THE THRESHOLDS'
