@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 /* Length in bytes of the character at s[i] of an n-byte text: a valid UTF-8 sequence, or 1
  * for a byte that starts none.  *safe is false for what must not reach a terminal as it is:
@@ -136,7 +137,7 @@ void cli_print_message(const LangMessage *m, FILE *echo, bool quiet)
 bool cli_ends_with(const char *s, const char *suffix)
 {
     size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
+    return a >= b && strcasecmp(s + a - b, suffix) == 0;
 }
 
 void cli_vusage_error(const char *help, const char *fmt, va_list ap)

@@ -404,6 +404,14 @@ static int parse_args(int argc, char **argv, Cmd *c)
         return usage_error("the POV-Ray scene '%s' must end in .pov", c->out);
     if (c->mode == MODE_RENDER && !c->out)
         return usage_error("give -o OUT.png or -o OUT.ppm for '%s'", c->file);
+    /* two images into one file: the second would replace the first */
+    const char *outs[] = {c->out, c->depth, c->normals, c->ids};
+    const char *flag[] = {"-o", "--depth", "--normals", "--ids"};
+    for (int a = 0; a < 4; a++)
+        for (int b = a + 1; b < 4; b++)
+            if (outs[a] && outs[b] && !strcmp(outs[a], outs[b]))
+                return usage_error("%s and %s name the same file '%s'", flag[a], flag[b],
+                                   outs[a]);
     return 0;
 }
 

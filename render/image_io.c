@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -214,10 +215,11 @@ static int put_png(FILE *f, const Rows *r, uint8_t *row)
 static bool ends_with(const char *s, const char *suffix)
 {
     size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
+    return a >= b && strcasecmp(s + a - b, suffix) == 0;
 }
 
-/* 0: PNG, 1: PPM, -1: unknown (by the name's ending, case-sensitive as OpenSCAD's). */
+/* 0: PNG, 1: PPM, -1: unknown (by the name's ending, in any case, as OpenSCAD takes it:
+ * `-o out.PNG` writes a PNG). */
 static int format_of(const char *path)
 {
     return ends_with(path, ".png") ? 0 : ends_with(path, ".ppm") ? 1 : -1;

@@ -127,6 +127,11 @@ printf 'echo("one");\necho("two");\n' > two.scad
 expect log-written 0 "" -- two.scad -o two.echo
 ok log-content sh -c 'printf "ECHO: \"one\"\nECHO: \"two\"\n" | cmp -s - two.echo'
 ok log-no-temps no_temps
+# the format by the ending in any case, as OpenSCAD takes -o x.CSG or x.Echo
+expect log-upper-case 0 "" -- two.scad -o two.Echo
+ok log-upper-case-content grep -qx 'ECHO: "two"' two.Echo
+expect csg-upper-case 0 "" -- ok.scad -o ok.CSG
+ok csg-upper-case-written test -s ok.CSG
 printf 'echo("before");\nassert(false, "stop");\n' > fails.scad
 expect log-on-error 65 "fails.scad:2:1: error: Assertion 'false' failed: \"stop\"" -- fails.scad -o fails.echo
 ok log-on-error-whole sh -c 'grep -qx "ECHO: \"before\"" fails.echo && grep -q "^ERROR: Assertion .false. failed: \"stop\" in file fails.scad, line 2$" fails.echo'

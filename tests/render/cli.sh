@@ -63,6 +63,12 @@ expect 64 '--imgsize needs' "!$work/b.png" -- render "$s" -o "$work/b.png" --img
 expect 64 'more than' "!$work/b.png" -- render "$s" -o "$work/b.png" --imgsize=30000,30000
 expect 64 '--imgsize needs' "!$work/b.png" -- render "$s" -o "$work/b.png" --imgsize=abc
 expect 64 'image format' "!$work/b.jpg" -- render "$s" -o "$work/b.jpg"
+expect 0 '' "$work/up.PNG" -- render "$s" -o "$work/up.PNG" -W 8 -H 6
+head -c 8 "$work/up.PNG" | od -c | grep -q 'P   N   G' ||
+    { echo "FAIL: -o up.PNG did not write a PNG"; fail=$((fail + 1)); }
+# two images into one file would lose the first
+expect 64 'name the same file' "!$work/same.png" -- render "$s" -o "$work/same.png" \
+    --depth "$work/same.png" -W 8 -H 6
 expect 74 'cannot write' '' -- render "$s" -o "$work/no/such/dir/b.png"
 expect 64 '--camera needs' '' -- render "$s" -o "$work/b.png" --camera=1,2,3
 expect 64 '--threads needs' '' -- render "$s" -o "$work/b.png" --threads=-1
