@@ -257,8 +257,13 @@ int render_camera_resolve(const CsgScene *s, const CsgWorld *w, const RenderView
                            "0 and 180 degrees", lk.fov);
     double dv[3];
     v3_sub(lk.eye, lk.centre, dv);
-    if ((lk.viewall || lk.autocenter) && v3_len(dv) > RENDER_VEC_EPS)
+    if ((lk.viewall || lk.autocenter) && v3_len(dv) > RENDER_VEC_EPS) {
         frame(s, &lk);
+        if (!isfinite(lk.eye[0]) || !isfinite(lk.eye[1]) || !isfinite(lk.eye[2]) ||
+            !isfinite(lk.centre[0]) || !isfinite(lk.centre[1]) || !isfinite(lk.centre[2]))
+            return rdiag_error(d, RENDER_EX_SCENE, "the scene is too large to frame: the "
+                               "camera's distance overflows (give a camera() or --camera)");
+    }
     if (lk.ortho && !(lk.height > 0)) {
         v3_sub(lk.eye, lk.centre, dv);
         lk.height = 2.0 * v3_len(dv) * tan(rad(lk.fov) / 2);

@@ -52,6 +52,9 @@ echo 'rotate([0 / 0, 0, 0]) cube(1);' >"$work/nan.scad"
 echo 'rotate([0 / 0, 0, 0]) cube(1); sphere(1);' >"$work/nan2.scad"
 expect 0 'no solids' "$work/nan.png" -- render "$work/nan.scad" -o "$work/nan.png" -W 8 -H 8
 expect 0 'Problem converting rotate' "$work/nan2.png" -- render "$work/nan2.scad" -o "$work/nan2.png" -W 8 -H 8
+# bounds whose framing distance overflows: said so, with the way out
+echo 'translate([1e300, 0, 0]) sphere(1); sphere(1);' >"$work/huge.scad"
+expect 65 'too large to frame' "!$work/huge.png" -- render "$work/huge.scad" -o "$work/huge.png" -W 8 -H 8
 expect 65 'same point' "!$work/eye.png" -- render "$work/eye.scad" -o "$work/eye.png" -W 8 -H 8
 expect 0 'looks along its up' "$work/sky.png" -- render "$work/sky.scad" -o "$work/sky.png" -W 8 -H 8
 expect 0 'camera is inside a solid' "$work/in.png" -- render "$work/inside.scad" -o "$work/in.png" -W 8 -H 8
