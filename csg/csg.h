@@ -280,6 +280,15 @@ void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 
+/* Does every ray from eye with a direction in the cone over the quadrilateral dirs[0..3]
+ * (a tile's corner rays, in order around it, not unit) miss every solid?  True only where
+ * that is certain, by a margin far above rounding, for a world whose first hits start with
+ * a box test (a root of a few solids, or a top-level BVH with nothing unbounded): then the
+ * first hit of each such ray is none, and st gets the counts that `rays` calls of
+ * csg_world_first_hit would have added.  False (nothing counted) otherwise. */
+bool csg_world_cone_misses(const CsgWorld *w, const double eye[3], const double *const dirs[4],
+                           uint64_t rays, CsgStats *st);
+
 /* csg_world_first_hit for four rays, ray i with its own scratch s[i]: got[i] and hit[i] are
  * what csg_world_first_hit gives for it, bit for bit, and the counters add up the same.
  * Rays of one octant with no zero direction component go together on a CPU with AVX:

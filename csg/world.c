@@ -1299,6 +1299,70 @@ KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double t
     return e != NULL;
 }
 
+/* Is box b wholly outside the cone from eye over the quadrilateral q[0..3]: all its corners
+ * beyond one of the cone's four side planes, each by more than 1e-9 of its distance?  (A
+ * ray's own box test errs by about 1e-16 of that.) */
+static bool cone_misses_box(const CsgBox *b, const double eye[3], const double *const q[4])
+{
+    double mid[3] = {0, 0, 0};
+    for (int k = 0; k < 4; k++)
+        for (int a = 0; a < 3; a++)
+            mid[a] += q[k][a];
+    for (int k = 0; k < 4; k++) {
+        const double *u = q[k], *v = q[(k + 1) % 4];
+        double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                       u[0] * v[1] - u[1] * v[0]};
+        double side = n[0] * mid[0] + n[1] * mid[1] + n[2] * mid[2];
+        double nl = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (!(fabs(side) > 0) || !(nl > 0))
+            return false;  /* a degenerate tile: no answer */
+        bool out = true;
+        for (int c = 0; c < 8 && out; c++) {
+            double p[3] = {(c & 1 ? b->hi[0] : b->lo[0]) - eye[0],
+                           (c & 2 ? b->hi[1] : b->lo[1]) - eye[1],
+                           (c & 4 ? b->hi[2] : b->lo[2]) - eye[2]};
+            double s = (n[0] * p[0] + n[1] * p[1] + n[2] * p[2]) * (side > 0 ? 1 : -1);
+            double pl = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+            out = s < -1e-9 * nl * pl;  /* false for NaN or an infinite box */
+        }
+        if (out)
+            return true;
+    }
+    return false;
+}
+
+bool csg_world_cone_misses(const CsgWorld *w, const double eye[3], const double *const dirs[4],
+                           uint64_t rays, CsgStats *st)
+{
+    const WNode *n = w->root;
+    if (!n || w->surfaces || !st)
+        return false;
+    uint64_t boxes;  /* the box tests of a ray that crosses no box */
+    CsgBox b;        /* and the boxes it is tested against, together */
+    if (n->flat) {
+        boxes = 1;  /* the root's (solids_first_hit) */
+        b = n->box;
+    } else if (n->bvh && n->bvh->nwide && !n->bvh->nloose) {
+        /* the root node's children (first_hit_walk), their boxes as the walk has them
+         * (rounded outward to single precision, so a little larger than the solids') */
+        const Bvh4Node *r = &n->bvh->wide[0];
+        boxes = r->n;
+        b = box_empty();
+        for (int k = 0; k < r->n; k++)
+            for (int a = 0; a < 3; a++) {
+                b.lo[a] = fmin(b.lo[a], r->bb[a][k]);
+                b.hi[a] = fmax(b.hi[a], r->bb[3 + a][k]);
+            }
+    } else {
+        return false;
+    }
+    if (!cone_misses_box(&b, eye, dirs))
+        return false;
+    st->rays += rays;
+    st->box_tests += boxes * rays;
+    return true;
+}
+
 /* The solids' first hit, then a nearer one on a surface (an open mesh, a polygon). */
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit)

@@ -218,6 +218,25 @@ FOR_WRITING static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
         xs[i - x0] = (i + 0.5) / s->width - 0.5;
         camera_col(cam, xs[i - x0], col[i - x0]);
     }
+    if (!cam->orthographic) {
+        /* a tile whose rays all miss the solids' bounds: the background, without the rays
+         * (the corners' directions span every pixel's: each is affine in x and y) */
+        double corner[4][3], ylo = 0.5 - (y0 + 0.5) / s->height, yhi = 0.5 - (y1 - 0.5) / s->height;
+        const double *cx[4] = {col[0], col[x1 - 1 - x0], col[x1 - 1 - x0], col[0]};
+        const double cy[4] = {ylo, ylo, yhi, yhi};
+        for (int k = 0; k < 4; k++)
+            for (int a = 0; a < 3; a++)
+                corner[k][a] = cx[k][a] + cy[k] * cam->up[a];
+        const double *const q[4] = {corner[0], corner[1], corner[2], corner[3]};
+        if (trace_cone_misses(&w->t, cam->location, q, (x1 - x0) * (y1 - y0))) {
+            for (int j = y0; j < y1; j++)
+                for (int i = x0; i < x1; i++)
+                    for (int k = 0; k < 3; k++)
+                        rgb[3 * ((size_t)j * (size_t)s->width + (size_t)i) + (size_t)k] =
+                            (float)s->background[k];
+            return;
+        }
+    }
     for (int j = y0; j < y1; j++) {
         double ys = 0.5 - (j + 0.5) / s->height;
         CsgRay r[RENDER_TILE];

@@ -182,5 +182,9 @@ void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3]);
  * (csg_world_occluded_hint4), then the reflections.  The colours are trace_camera_rgb's;
  * the shadow rays' counters can differ (four rays share the shadow cache's hint). */
 void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out);
+/* Do the n camera rays from eye within the cone over dirs[0..3] (csg_world_cone_misses)
+ * certainly all miss?  Then they are counted as traced, and each one's colour is the
+ * background, as trace_camera_row would give it. */
+bool trace_cone_misses(Tracer *t, const double eye[3], const double *const dirs[4], int n);
 
 #endif

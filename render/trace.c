@@ -347,6 +347,17 @@ void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3])
     trace(t, r, 0, 1.0, out, NULL);
 }
 
+bool trace_cone_misses(Tracer *t, const double eye[3], const double *const dirs[4], int n)
+{
+    const Setup *s = t->s;
+    if (0 >= s->max_level || 1.0 < s->adc)  /* trace's cut-off, which trace_camera_row keeps */
+        return false;
+    if (!csg_world_cone_misses(s->world, eye, dirs, (uint64_t)n, &t->kst))
+        return false;
+    t->camera_rays += (uint64_t)n;
+    return true;
+}
+
 void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out)
 {
     const Setup *s = t->s;

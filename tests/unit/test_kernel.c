@@ -1367,3 +1367,86 @@ Test(kernel, shadow_hint_does_not_change_the_answer)
     }
     csg_scratch_fini(&s);
 }
+
+/* csg_world_cone_misses is a promise about every ray of a cone: where it says they all
+ * miss, rays through the cone's corners, its edges and inside (as a camera tile's pixels)
+ * each miss, and their counters are exactly those it added.  Scenes: a root of a few solids
+ * (the logo) and a top-level BVH of spheres; cones of every size from eyes inside, beside
+ * and far from the solids, some wholly behind the eye.  Both answers must occur. */
+Test(kernel, cone_misses_only_where_every_ray_misses)
+{
+    unsigned seed = 4242;
+    enum { SCENES = 4, CONES = 400, RAYS = 40 };
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    int said = 0, unsure = 0;
+    for (int sc = 0; sc < SCENES; sc++) {
+        if (sc % 2 == 0) {
+            CsgNode *k[4] = {sphere(1), axis_cylinder(0.5, 3, 0), axis_cylinder(0.5, 3, 1),
+                             axis_cylinder(0.5, 3, 2)};
+            set_root(node(CSG_DIFFERENCE, 4, k));
+        } else {
+            enum { N = 60 };
+            CsgNode *kids[N];
+            for (int i = 0; i < N; i++)
+                kids[i] = translate(6 * rnd(&seed) - 3, 6 * rnd(&seed) - 3, 6 * rnd(&seed) - 3,
+                                    sphere(0.1 + 0.3 * rnd(&seed)));
+            set_root(node(CSG_UNION, N, kids));
+        }
+        CsgWorld *w = world();
+        for (int c = 0; c < CONES; c++) {
+            double eye[3], fwd[3], u[3], v[3], q[4][3];
+            double far = c % 3 == 0 ? 4 : c % 3 == 1 ? 12 : 60;
+            for (int a = 0; a < 3; a++) {
+                eye[a] = far * (2 * rnd(&seed) - 1);
+                fwd[a] = 2 * rnd(&seed) - 1;
+                u[a] = 2 * rnd(&seed) - 1;
+                v[a] = 2 * rnd(&seed) - 1;
+            }
+            double size = c % 4 == 0 ? 1.0 : c % 4 == 1 ? 0.1 : c % 4 == 2 ? 0.01 : 0.001;
+            for (int a = 0; a < 3; a++) {  /* a parallelogram about fwd, in order around it */
+                q[0][a] = fwd[a] - size * u[a] - size * v[a];
+                q[1][a] = fwd[a] + size * u[a] - size * v[a];
+                q[2][a] = fwd[a] + size * u[a] + size * v[a];
+                q[3][a] = fwd[a] - size * u[a] + size * v[a];
+            }
+            const double *const qs[4] = {q[0], q[1], q[2], q[3]};
+            CsgStats claimed = {0};
+            if (!csg_world_cone_misses(w, eye, qs, RAYS, &claimed)) {
+                cr_assert_eq(claimed.rays + claimed.box_tests, 0, "nothing counted");
+                unsure++;
+                continue;
+            }
+            said++;
+            CsgStats st = {0};
+            for (int k = 0; k < RAYS; k++) {
+                /* the corners, the edges' middles, then points inside */
+                double x = k < 4 ? (k == 1 || k == 2) : k < 8 ? 0.5 : rnd(&seed);
+                double y = k < 4 ? k >= 2 : k < 8 ? (k % 2) : rnd(&seed);
+                CsgRay r;
+                memcpy(r.o, eye, sizeof r.o);
+                double len = 0;
+                for (int a = 0; a < 3; a++) {
+                    r.d[a] = (1 - y) * ((1 - x) * q[0][a] + x * q[1][a]) +
+                             y * ((1 - x) * q[3][a] + x * q[2][a]);
+                    len += r.d[a] * r.d[a];
+                }
+                for (int a = 0; a < 3; a++)
+                    r.d[a] /= sqrt(len);
+                CsgEnd e;
+                cr_assert_not(csg_world_first_hit(w, &r, 1e-6, &s, &st, &e),
+                              "scene %d cone %d ray %d: promised a miss, hit at %g", sc, c, k,
+                              e.t);
+            }
+            cr_assert_eq(st.rays, claimed.rays, "scene %d cone %d: rays", sc, c);
+            cr_assert_eq(st.box_tests, claimed.box_tests, "scene %d cone %d: box tests", sc, c);
+            cr_assert_eq(st.prim_tests, claimed.prim_tests, "scene %d cone %d", sc, c);
+            cr_assert_eq(st.csg_evals, claimed.csg_evals, "scene %d cone %d", sc, c);
+        }
+        csg_world_free(w);
+    }
+    cr_assert_gt(said, SCENES * CONES / 10, "only %d cones said to miss", said);
+    cr_assert_gt(unsure, SCENES * CONES / 10, "only %d cones left to the rays", unsure);
+    cr_assert_not(s.failed);
+    csg_scratch_fini(&s);
+}
