@@ -138,6 +138,24 @@ static bool is_warning(const char *line)
     return strstr(line, "Warning:") || strstr(line, "Possible Parse Error");
 }
 
+/* POV-Ray's message when it gave up waiting for its own threads, and how often to try. */
+#define POV_THREAD_TIMEOUT "Timed out waiting for worker thread startup"
+enum { POV_ATTEMPTS = 3 };
+
+/* Does POV-Ray's log hold text? */
+static bool log_has(const char *log, const char *text)
+{
+    FILE *f = fopen(log, "r");
+    if (!f)
+        return false;
+    char line[1024];
+    bool found = false;
+    while (!found && fgets(line, sizeof line, f))
+        found = strstr(line, text) != NULL;
+    fclose(f);
+    return found;
+}
+
 /* Reads POV-Ray's log: keeps its warning lines; on failure shows the error part. */
 static void read_log(Job *j, const char *log, bool failed)
 {
@@ -209,23 +227,31 @@ static int run_povray(Job *j, const char *pov, const char *png)
         return fail(j, 64, "the path is too long for povray: '%s'", j->dir);
     char a0[] = "povray", a1[] = "-D", a2[] = "-GR", a3[] = "-GS", a4[] = "+FN", a7[] = "-A";
     char *argv[] = {a0, a1, a2, a3, a4, w, h, a7, in, out, NULL};
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 2, log, O_WRONLY | O_TRUNC, 0);
-    pid_t pid;
-    int e = posix_spawnp(&pid, "povray", &fa, NULL, argv, environ);
-    posix_spawn_file_actions_destroy(&fa);
     char cmd[8400];
     snprintf(cmd, sizeof cmd, "povray -D -GR -GS +FN %s %s -A %s %s", w, h, in, out);
-    if (e != 0)
-        return fail(j, 70, "cannot run '%s': %s (install POV-Ray 3.7: apt-get install "
-                    "povray)", cmd, e == ENOENT ? "povray is not in PATH" : strerror(e));
     int status;
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
-            return fail(j, 70, "waiting for povray: %s", strerror(errno));
+    for (int attempt = 1;; attempt++) {
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&fa, 2, log, O_WRONLY | O_TRUNC, 0);
+        pid_t pid;
+        int e = posix_spawnp(&pid, "povray", &fa, NULL, argv, environ);
+        posix_spawn_file_actions_destroy(&fa);
+        if (e != 0)
+            return fail(j, 70, "cannot run '%s': %s (install POV-Ray 3.7: apt-get install "
+                        "povray)", cmd, e == ENOENT ? "povray is not in PATH" : strerror(e));
+        while (waitpid(pid, &status, 0) < 0)
+            if (errno != EINTR)
+                return fail(j, 70, "waiting for povray: %s", strerror(errno));
+        /* POV-Ray 3.7 gives up when its render threads are slow to start, as on a loaded
+         * machine ("Timed out waiting for worker thread startup"); that run says nothing
+         * about the scene, so it is run again, up to three times in all */
+        bool failed = !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+        if (!failed || attempt == POV_ATTEMPTS || !log_has(log, POV_THREAD_TIMEOUT))
+            break;
+    }
     bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     read_log(j, log, !ok);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 127)

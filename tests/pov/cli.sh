@@ -143,6 +143,34 @@ check "a POV-Ray warning exits 1" [ "$rc" = 1 ]
 check "the warning is shown" has "$work/err" 'povray: File '"'"'scene.pov'"'"' line 1: Parse Warning'
 check "the warning is counted" has "$work/out" '2 POV-Ray warnings'
 
+# --- POV-Ray timing out on its own threads' start (a loaded machine) is run again: here
+# every run's first attempt times out; then one whose every attempt does
+cat >"$work/fakebin/povray" <<FAKE
+#!/bin/sh
+n=\$(cat "$work/attempts" 2>/dev/null || echo 0)
+echo \$((n + 1)) >"$work/attempts"
+if [ "\$((n % 2))" = 0 ]; then
+    echo "povray: Timed out waiting for worker thread startup" >&2
+    exit 1
+fi
+exec "$real_povray" "\$@"
+FAKE
+run PATH="$work/fakebin:$PATH" -- compare "$s" -o "$work/c9" -W 8 -H 8
+check "a thread start-up timeout is retried" [ "$rc" = 0 ]
+check "the retried comparison is bit-identical" has "$work/out" '0 of 192 channels differ'
+check "each of the two POV-Ray runs took two attempts" [ "$(cat "$work/attempts")" = 4 ]
+cat >"$work/fakebin/povray" <<FAKE
+#!/bin/sh
+echo x >>"$work/tries"
+echo "povray: Timed out waiting for worker thread startup" >&2
+exit 1
+FAKE
+run PATH="$work/fakebin:$PATH" -- compare "$s" -o "$work/c10" -W 8 -H 8
+check "a timeout every time exits 70" [ "$rc" = 70 ]
+check "after three attempts" [ "$(wc -l <"$work/tries")" = 3 ]
+check "the timeout is shown" has "$work/err" 'Timed out waiting for worker thread startup'
+check "the timed-out runs leave no temporary files" no_temp
+
 # --- unwritable outputs and bad options
 run -- pov "$s" -o /etc/passwd/x.pov
 check "unwritable .pov exits 74" [ "$rc" = 74 ]
