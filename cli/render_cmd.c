@@ -101,6 +101,16 @@ typedef struct Cmd {
     bool cmp_given;     /* a threshold option was given */
 } Cmd;
 
+/* The images a render writes, ORDER: the picture, depth, normals, ids (NULL: not asked). */
+enum { OUTPUTS = 4 };
+static void outputs_of(const Cmd *c, const char *outs[OUTPUTS])
+{
+    outs[0] = c->out;
+    outs[1] = c->depth;
+    outs[2] = c->normals;
+    outs[3] = c->ids;
+}
+
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static int usage_error(const char *fmt, ...)
 {
@@ -405,10 +415,10 @@ static int parse_args(int argc, char **argv, Cmd *c)
     if (c->mode == MODE_RENDER && !c->out)
         return usage_error("give -o OUT.png or -o OUT.ppm for '%s'", c->file);
     /* two images into one file: the second would replace the first */
-    const char *outs[] = {c->out, c->depth, c->normals, c->ids};
-    const char *flag[] = {"-o", "--depth", "--normals", "--ids"};
-    for (int a = 0; a < 4; a++)
-        for (int b = a + 1; b < 4; b++)
+    const char *outs[OUTPUTS], *flag[OUTPUTS] = {"-o", "--depth", "--normals", "--ids"};
+    outputs_of(c, outs);
+    for (int a = 0; a < OUTPUTS; a++)
+        for (int b = a + 1; b < OUTPUTS; b++)
             if (outs[a] && outs[b] && !strcmp(outs[a], outs[b]))
                 return usage_error("%s and %s name the same file '%s'", flag[a], flag[b],
                                    outs[a]);
@@ -486,8 +496,9 @@ static int check_outputs(const Cmd *c, RenderDiag *d)
 {
     if (c->mode != MODE_RENDER)
         return 0;  /* pov writes through render_pov_export; compare checks its folder */
-    const char *outs[] = {c->out, c->depth, c->normals, c->ids};
-    for (int k = 0; k < 4; k++) {
+    const char *outs[OUTPUTS];
+    outputs_of(c, outs);
+    for (int k = 0; k < OUTPUTS; k++) {
         if (!outs[k])
             continue;
         int rc = render_output_check(outs[k], d);
@@ -499,10 +510,11 @@ static int check_outputs(const Cmd *c, RenderDiag *d)
 
 static int write_outputs(const Cmd *c, const RenderImage *img, RenderDiag *d)
 {
-    const char *outs[] = {c->out, c->depth, c->normals, c->ids};
-    RenderLayer layers[] = {RENDER_LAYER_COLOR, RENDER_LAYER_DEPTH, RENDER_LAYER_NORMAL,
-                            RENDER_LAYER_ID};
-    for (int k = 0; k < 4; k++) {
+    const char *outs[OUTPUTS];
+    outputs_of(c, outs);
+    RenderLayer layers[OUTPUTS] = {RENDER_LAYER_COLOR, RENDER_LAYER_DEPTH, RENDER_LAYER_NORMAL,
+                                   RENDER_LAYER_ID};
+    for (int k = 0; k < OUTPUTS; k++) {
         if (!outs[k])
             continue;
         int rc = render_image_write(img, layers[k], outs[k], d);

@@ -347,10 +347,17 @@ void trace_camera_rgb(Tracer *t, const CsgRay *r, float out[3])
     trace(t, r, 0, 1.0, out, NULL);
 }
 
+/* Does trace cut a camera ray off before its first hit (max_trace_level 0, or an
+ * adc_bailout above the ray's weight)?  Then the row and tile shortcuts do not apply. */
+static bool cut_off(const Setup *s)
+{
+    return 0 >= s->max_level || 1.0 < s->adc;
+}
+
 bool trace_cone_misses(Tracer *t, const double eye[3], const double *const dirs[4], int n)
 {
     const Setup *s = t->s;
-    if (0 >= s->max_level || 1.0 < s->adc)  /* trace's cut-off, which trace_camera_row keeps */
+    if (cut_off(s))
         return false;
     if (!csg_world_cone_misses(s->world, eye, dirs, (uint64_t)n, &t->kst))
         return false;
@@ -361,7 +368,7 @@ bool trace_cone_misses(Tracer *t, const double eye[3], const double *const dirs[
 void trace_camera_row(Tracer *t, const CsgRay *r, int n, float *const *out)
 {
     const Setup *s = t->s;
-    if (n > RENDER_TILE || 0 >= s->max_level || 1.0 < s->adc) {  /* trace's cut-off */
+    if (n > RENDER_TILE || cut_off(s)) {
         for (int i = 0; i < n; i++)
             trace_camera_rgb(t, &r[i], out[i]);
         return;
