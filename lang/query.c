@@ -98,15 +98,22 @@ static Value q_ray_hit(Lang *L, CsgWorld *w, const double o[3], const double d[3
 static Value q_volume(Lang *L, CsgWorld *w, const Value *v, size_t n, Span sp)
 {
     double samples = DEFAULT_SAMPLES, seed = 0;
-    if (n > 1 && v[1].type == VAL_NUM)
-        samples = v[1].u.n;
-    if (n > 2 && v[2].type == VAL_NUM)
-        seed = v[2].u.n;
+    /* checked even where the volume is exact and needs no samples: a bad argument is the
+     * same mistake whatever the children are; undef takes the default */
+    if (n > 1 && v[1].type != VAL_UNDEF)
+        samples = v[1].type == VAL_NUM ? v[1].u.n : (double)NAN;
     if (!(samples >= 1 && samples <= 1e9)) {
-        warn(L, sp, "volume(): samples must be from 1 to 1e9");
+        warn(L, sp, "volume(): samples must be a number from 1 to 1e9");
         return val_undef();
     }
-    double err, vol = csg_world_volume(w, (uint64_t)samples, (uint64_t)fabs(seed), &err);
+    if (n > 2 && v[2].type != VAL_UNDEF) {
+        if (v[2].type != VAL_NUM || !isfinite(v[2].u.n)) {
+            warn(L, sp, "volume(): seed must be a finite number");
+            return val_undef();
+        }
+        seed = fmod(fabs(v[2].u.n), 0x1p64);  /* the generator's seed is 64 bits */
+    }
+    double err, vol = csg_world_volume(w, (uint64_t)samples, (uint64_t)seed, &err);
     if (isnan(vol))
         return val_undef();  /* unbounded */
     Value r = val_vec(L, 2);

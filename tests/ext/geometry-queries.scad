@@ -9,7 +9,12 @@
 // expect-echo: true
 // expect-echo: [[-5, -5, -5], [5, 5, 5]]
 // expect-echo: undef
-// expect-warning: 28:6: bbox() measures the children of a module: it has no meaning outside one
+// expect-echo: undef, undef, undef
+// expect-echo: [4.18879, 0]
+// expect-warning: 33:6: bbox() measures the children of a module: it has no meaning outside one
+// expect-warning: 35:28: volume(): samples must be a number from 1 to 1e9
+// expect-warning: 35:44: volume(): samples must be a number from 1 to 1e9
+// expect-warning: 35:58: volume(): seed must be a finite number
 module measure() {
     echo(bbox());
     echo(bbox(1));
@@ -26,3 +31,6 @@ module centred() { b = bbox(); translate(-(b[0] + b[1]) / 2) children(); }
 module show() { echo(bbox()); children(); }
 show() centred() translate([7, 8, 9]) cube(10);
 echo(bbox());
+// a bad sample count or seed is a warning even where the volume is exact and needs neither
+module bad_volume() { echo(volume(0, "x"), volume(0, 0), volume(0, 10, [1])); echo(volume(0, 10, -1e30)); children(); }
+bad_volume() sphere(1);
