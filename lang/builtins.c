@@ -346,32 +346,38 @@ static Value f_rands(Lang *L, Args *a)
 
 /* ---- min and max ------------------------------------------------------------------------- */
 
-/* x < y as min() and max() compare the elements of one vector: numbers, strings, bools,
- * and vectors element by element; values of different types are never less, and neither
- * is a vector whose first differing pair has different types. */
-static bool value_less(Value x, Value y)
+/* How min() and max() order the elements of one vector: -1 for x < y, 1 for y < x, 0 for
+ * neither.  Numbers, strings and bools compare; vectors element by element, the first
+ * ordered pair deciding; values of different types are neither, and a pair of different
+ * types ends a vector's comparison.  Each pair is compared once (asking "<" both ways at
+ * every level doubled the time per level of nesting). */
+static int value_order(Value x, Value y)
 {
     if (x.type != y.type)
-        return false;
+        return 0;
     switch (x.type) {
-    case VAL_NUM: return x.u.n < y.u.n;
-    case VAL_BOOL: return x.u.b < y.u.b;
-    case VAL_STR: return strcmp(x.u.s->s, y.u.s->s) < 0;
+    case VAL_NUM: return x.u.n < y.u.n ? -1 : y.u.n < x.u.n;
+    case VAL_BOOL: return x.u.b < y.u.b ? -1 : y.u.b < x.u.b;
+    case VAL_STR: {
+        int c = strcmp(x.u.s->s, y.u.s->s);
+        return c < 0 ? -1 : c > 0;
+    }
     case VAL_VEC: {
         const Vec *p = x.u.v, *q = y.u.v;
         for (size_t i = 0; i < p->count && i < q->count; i++) {
             if (p->items[i].type != q->items[i].type)
-                return false;  /* a pair of different types ends the comparison */
-            if (value_less(p->items[i], q->items[i]))
-                return true;
-            if (value_less(q->items[i], p->items[i]))
-                return false;
+                return 0;  /* a pair of different types ends the comparison */
+            int o = value_order(p->items[i], q->items[i]);
+            if (o)
+                return o;
         }
-        return p->count < q->count;
+        return p->count < q->count ? -1 : q->count < p->count;
     }
-    default: return false;
+    default: return 0;
     }
 }
+
+static bool value_less(Value x, Value y) { return value_order(x, y) < 0; }
 
 /* min(v) / max(v) of one vector's elements, or of several numbers. */
 static Value f_minmax(Lang *L, Args *a, bool is_max)

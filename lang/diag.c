@@ -191,16 +191,33 @@ _Noreturn void lang_raise(Lang *L, Span sp, const char *fmt, ...)
     longjmp(*L->bail, 1);
 }
 
+/* Where an error with no span of its own is reported: the innermost call, or else the
+ * statement being run; *at_call says which (the trace then skips that call). */
+static Span fallback_span(const Lang *L, Span sp, bool *at_call)
+{
+    *at_call = !sp.line && L->frame;
+    return *at_call ? L->frame->call : sp.line ? sp : L->here;
+}
+
 _Noreturn void lang_oom(Lang *L, Span sp)
 {
     L->stop_parsing = true;
-    bool at_call = !sp.line && L->frame;  /* no place given: the innermost call is the best */
-    if (at_call)
-        sp = L->frame->call;
-    else if (!sp.line)
-        sp = L->here;  /* or else the statement being run */
+    bool at_call;
+    sp = fallback_span(L, sp, &at_call);
     diag_at(L, LANG_ERROR, sp, "out of memory (limit %zu MiB; raise it with --max-memory)",
             L->mem->limit >> 20);
+    trace(L, at_call);
+    longjmp(*L->bail, 1);
+}
+
+_Noreturn void lang_raise_here(Lang *L, const char *fmt, ...)
+{
+    bool at_call;
+    Span sp = fallback_span(L, (Span){0}, &at_call);
+    va_list ap;
+    va_start(ap, fmt);
+    diag_vat(L, LANG_ERROR, sp, fmt, ap);
+    va_end(ap);
     trace(L, at_call);
     longjmp(*L->bail, 1);
 }

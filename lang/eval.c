@@ -8,7 +8,7 @@
 
 enum {
     LC_MAX_ELEMENTS = 1000000,  /* OpenSCAD: a comprehension range yields at most 999,999 */
-    CFOR_MAX_ITERATIONS = 10000000,  /* a C-style for that never ends stops here (~2 s) */
+    CFOR_MAX_ITERATIONS = 1000000,  /* OpenSCAD's limit: the 1,000,001st iteration is an error */
     TAIL_MAX_ITERATIONS = 1000000,   /* OpenSCAD: self tail calls loop at most this often */
 };
 
@@ -271,48 +271,58 @@ static void undefined_text(Buf *msg, Value x, const char *op, Value y)
     buf_puts(msg, t);
 }
 
-static Ord less(Value x, Value y, Buf *msg);
-
-static Ord vector_less(const Vec *a, const Vec *b, Buf *msg)
+/* Orders x against y, each comparison made once: -1 for x < y, 1 for y < x, 0 for
+ * neither (equal, or unordered like nan), 2 for an undefined operation with the reason in
+ * msg.  A vector's pairs are tried in turn until one is ordered, so asking "x < y" and then
+ * "y < x" of every pair, as OpenSCAD's definition reads, gives the same answers without
+ * the time doubling at every level of nesting. */
+static int order(Value x, Value y, Buf *msg)
 {
-    size_t n = a->count < b->count ? a->count : b->count;
-    for (size_t i = 0; i < n; i++) {
-        Ord o = less(a->items[i], b->items[i], msg);
-        if (o == ORD_FALSE)
-            o = less(b->items[i], a->items[i], msg) == ORD_TRUE ? ORD_FALSE
-                : msg->len ? ORD_UNDEF : (Ord)3;  /* 3: equal or unordered, go on */
-        if (o == ORD_UNDEF) {
-            char t[64];
-            snprintf(t, sizeof t, "\n\tin vector comparison at index %zu", i);
-            buf_puts(msg, t);
-        }
-        if (o != (Ord)3)
-            return o;
+    if (x.type != y.type) {
+        undefined_text(msg, x, "<", y);
+        return 2;
     }
-    return ord_of(a->count < b->count);
+    switch (x.type) {
+    case VAL_NUM: return x.u.n < y.u.n ? -1 : y.u.n < x.u.n;
+    case VAL_BOOL: return x.u.b < y.u.b ? -1 : y.u.b < x.u.b;
+    case VAL_STR: {
+        int c = strcmp(x.u.s->s, y.u.s->s);
+        return c < 0 ? -1 : c > 0;
+    }
+    case VAL_VEC: {
+        const Vec *a = x.u.v, *b = y.u.v;
+        size_t n = a->count < b->count ? a->count : b->count;
+        for (size_t i = 0; i < n; i++) {
+            int o = order(a->items[i], b->items[i], msg);
+            if (o == 2) {
+                char t[64];
+                snprintf(t, sizeof t, "\n\tin vector comparison at index %zu", i);
+                buf_puts(msg, t);
+            }
+            if (o)
+                return o;
+        }
+        return a->count < b->count ? -1 : b->count < a->count;
+    }
+    case VAL_RANGE: {
+        const Range *p = x.u.r, *q = y.u.r;
+        double u[3] = {p->begin, p->step, p->end}, w[3] = {q->begin, q->step, q->end};
+        for (int i = 0; i < 3; i++)
+            if (u[i] < w[i] || w[i] < u[i])
+                return u[i] < w[i] ? -1 : 1;
+        return 0;
+    }
+    default:
+        undefined_text(msg, x, "<", y);
+        return 2;
+    }
 }
 
 /* x < y; ORD_UNDEF with the reason in msg when the types cannot be ordered. */
 static Ord less(Value x, Value y, Buf *msg)
 {
-    if (x.type == y.type)
-        switch (x.type) {
-        case VAL_NUM: return ord_of(x.u.n < y.u.n);
-        case VAL_BOOL: return ord_of(x.u.b < y.u.b);
-        case VAL_STR: return ord_of(strcmp(x.u.s->s, y.u.s->s) < 0);
-        case VAL_VEC: return vector_less(x.u.v, y.u.v, msg);
-        case VAL_RANGE: {
-            const Range *p = x.u.r, *q = y.u.r;
-            double u[3] = {p->begin, p->step, p->end}, w[3] = {q->begin, q->step, q->end};
-            for (int i = 0; i < 3; i++)
-                if (u[i] < w[i] || w[i] < u[i])
-                    return ord_of(u[i] < w[i]);
-            return ORD_FALSE;
-        }
-        default: break;
-        }
-    undefined_text(msg, x, "<", y);
-    return ORD_UNDEF;
+    int o = order(x, y, msg);
+    return o == 2 ? ORD_UNDEF : ord_of(o < 0);
 }
 
 /* a OP b for < <= > >=. */
@@ -688,8 +698,7 @@ static void lc_cfor(Lang *L, const Expr *e, Env *env, Vec *out)
             break;
         if (n >= CFOR_MAX_ITERATIONS) {
             env_release(L, it);
-            lang_raise(L, e->span, "for loop ran more than %d iterations",
-                       CFOR_MAX_ITERATIONS);
+            lang_raise(L, e->span, "For loop counter exceeded limit");
         }
         lc_expand(L, e->u.cfor.body, it, out);
         bind_sequential(L, &e->u.cfor.update, it);

@@ -38,7 +38,11 @@ typedef struct Value {
 } Value;
 
 typedef struct Str { Obj o; size_t len; char s[]; } Str;       /* UTF-8, NUL-terminated */
-typedef struct Vec { Obj o; size_t count, cap; Value *items; } Vec;
+/* A vector; depth is how deeply vectors nest in it (0: no vector among its items), kept by
+ * vec_push, which refuses to nest past VEC_DEPTH_MAX: every recursive operation on values
+ * (arithmetic, comparison, printing) then stays within the evaluator's stack. */
+typedef struct Vec { Obj o; size_t count, cap; Value *items; uint32_t depth; } Vec;
+enum { VEC_DEPTH_MAX = 100000 };
 typedef struct Range { Obj o; double begin, step, end; } Range;
 typedef struct Env Env;
 typedef struct Closure { Obj o; const Expr *lit; Env *env; } Closure;  /* function literal */
@@ -148,6 +152,11 @@ _Noreturn void lang_raise(Lang *L, Span sp, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* Out of memory or another limit: reported at span and unwound like lang_raise. */
 _Noreturn void lang_oom(Lang *L, Span sp);
+
+/* An error where no span is at hand (a limit inside a builtin): reported at the innermost
+ * call, or else at the statement being run, and unwound like lang_raise. */
+_Noreturn void lang_raise_here(Lang *L, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
 /* The display name of a span's file. */
 const char *diag_file(const Lang *L, Span sp);
 

@@ -160,6 +160,13 @@ void vec_push(Lang *L, Vec *v, Value item)
         v->items = n;
         v->cap = ncap;
     }
+    if (item.type == VAL_VEC && item.u.v->depth >= v->depth) {
+        if (item.u.v->depth >= VEC_DEPTH_MAX) {
+            val_release(L, item);
+            lang_raise_here(L, "vectors nested more than %d deep", VEC_DEPTH_MAX);
+        }
+        v->depth = item.u.v->depth + 1;
+    }
     v->items[v->count++] = item;
 }
 
