@@ -110,39 +110,168 @@ Binding *env_lookup(Env *e, const Atom *name)
     return NULL;
 }
 
-static Env *used_env(Lang *L, const UseRef *u);
+static Source *used_source(Lang *L, const UseRef *u);
 
-/* The function (or module) name defined in scope s itself, the last definition winning. */
-static const FuncDef *func_here(const Env *s, const Atom *name)
+/* The function (or module) name defined in block b itself, the last definition winning. */
+static const FuncDef *func_in(const Block *b, const Atom *name)
 {
-    for (size_t i = s->block ? s->block->nfuncs : 0; i-- > 0;)
-        if (s->block->funcs[i]->name == name)
-            return s->block->funcs[i];
+    for (size_t i = b ? b->nfuncs : 0; i-- > 0;)
+        if (b->funcs[i]->name == name)
+            return b->funcs[i];
     return NULL;
 }
 
-static const ModDef *module_here(const Env *s, const Atom *name)
+static const ModDef *module_in(const Block *b, const Atom *name)
 {
-    for (size_t i = s->block ? s->block->nmods : 0; i-- > 0;)
-        if (s->block->mods[i]->name == name)
-            return s->block->mods[i];
+    for (size_t i = b ? b->nmods : 0; i-- > 0;)
+        if (b->mods[i]->name == name)
+            return b->mods[i];
     return NULL;
+}
+
+/* The builtin functions whose results depend on their arguments alone (no $-variable, no
+ * randomness); ORDER not needed.  Others (rands, the geometry queries, version) are not
+ * counted pure. */
+static bool pure_builtin(const char *name)
+{
+    static const char *const names[] = {
+        "abs", "sign", "sin", "cos", "tan", "acos", "asin", "atan", "atan2", "floor",
+        "round", "ceil", "ln", "log", "pow", "sqrt", "exp", "len", "min", "max", "norm",
+        "cross", "concat", "lookup", "str", "chr", "ord", "search", "is_undef", "is_bool",
+        "is_num", "is_string", "is_list", "is_function",
+    };
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+        if (!strcmp(names[i], name))
+            return true;
+    return false;
+}
+
+static bool pure_expr(const Block *b, const Expr *x);
+
+static bool pure_args(const Block *b, const ArgList *a)
+{
+    for (size_t i = 0; i < a->count; i++)
+        if ((a->items[i].name && a->items[i].name->dollar) || !pure_expr(b, a->items[i].expr))
+            return false;
+    return true;
+}
+
+/* Does x give the same value wherever a caller stands, with no echo, assert or function
+ * literal?  It may not name a $-variable (the only names a caller can change) or call
+ * anything but a pure builtin that file b does not redefine (b uses no other file). */
+static bool pure_expr(const Block *b, const Expr *x)
+{
+    if (!x)
+        return true;
+    switch (x->kind) {
+    case EX_NUM: case EX_STR: case EX_BOOL: case EX_UNDEF: return true;
+    case EX_VAR: return !x->u.var->dollar;
+    case EX_VEC:
+        for (size_t i = 0; i < x->u.vec.count; i++)
+            if (!pure_expr(b, x->u.vec.items[i]))
+                return false;
+        return true;
+    case EX_RANGE:
+        return pure_expr(b, x->u.range.begin) && pure_expr(b, x->u.range.step) &&
+               pure_expr(b, x->u.range.end);
+    case EX_UNARY: case EX_LC_EACH: return pure_expr(b, x->u.op.a);
+    case EX_BINARY: case EX_AND: case EX_OR:
+        return pure_expr(b, x->u.op.a) && pure_expr(b, x->u.op.b);
+    case EX_TERNARY: case EX_LC_IF:
+        return pure_expr(b, x->u.tern.cond) && pure_expr(b, x->u.tern.then) &&
+               pure_expr(b, x->u.tern.els);
+    case EX_CALL:
+        return x->u.call.name && !x->u.call.name->dollar && !b->nuses &&
+               !func_in(b, x->u.call.name) && pure_builtin(x->u.call.name->name) &&
+               pure_args(b, &x->u.call.args);
+    case EX_INDEX: return pure_expr(b, x->u.index.obj) && pure_expr(b, x->u.index.idx);
+    case EX_MEMBER: return pure_expr(b, x->u.member.obj);
+    case EX_LET: case EX_LC_FOR: case EX_LC_LET:
+        return pure_args(b, &x->u.let.args) && pure_expr(b, x->u.let.body);
+    case EX_LC_CFOR:
+        return pure_args(b, &x->u.cfor.init) && pure_expr(b, x->u.cfor.cond) &&
+               pure_args(b, &x->u.cfor.update) && pure_expr(b, x->u.cfor.body);
+    default: return false;  /* function literals, echo, assert */
+    }
+}
+
+/* File b's top-level assignments evaluated in order in a new scope under the builtins, with
+ * dyn as its dynamic parent. */
+static Env *eval_top(Lang *L, const Block *b, Env *dyn)
+{
+    Env *f = env_new(L, L->builtins, dyn, b);
+    f->file = L->sources[b->file];
+    for (size_t i = 0; i < b->nassigns; i++) {
+        const Assign *a = &b->assigns[i];
+        env_set(L, f, a->name, eval_expr(L, a->expr, f));
+    }
+    return f;
+}
+
+/* The scope of one call from e into used file s, as OpenSCAD 2021.01 makes it on every such
+ * call: the file's top-level assignments evaluated afresh (their echoes and warnings again),
+ * in order, with e as the dynamic parent.  So they see the caller's $-variables, and the
+ * file's own $-variables ($fn = 50 at its top) hold in its modules and functions, and in
+ * the children passed to them, over the caller's; its normal variables stay the file's.
+ * Where every assignment is pure (pure_expr) and their first evaluation warned of nothing,
+ * each call would compute the same values silently, so they are computed once and shared:
+ * a call then gets that scope itself (*fresh false), or, if the file sets $-variables, a
+ * new scope holding just those, over it. */
+static Env *call_scope(Lang *L, Source *s, Env *e, bool *fresh)
+{
+    const Block *b = s->block;
+    *fresh = true;
+    if (s->top == TOP_UNKNOWN) {
+        bool pure = true;
+        for (size_t i = 0; pure && i < b->nassigns; i++)
+            pure = pure_expr(b, b->assigns[i].expr);
+        if (!pure) {
+            s->top = TOP_IMPURE;
+        } else {
+            size_t diags = L->nwarnings + L->nerrors;
+            Env *f = eval_top(L, b, L->builtins);
+            if (L->nwarnings + L->nerrors != diags) {  /* this call's own scope, after all */
+                s->top = TOP_IMPURE;
+                env_release(L, f->dyn);
+                f->dyn = env_retain(e);
+                return f;
+            }
+            s->top = TOP_PURE;
+            s->env = f;  /* owned by the source; released at the end of the run */
+        }
+    }
+    if (s->top == TOP_IMPURE)
+        return eval_top(L, b, e);
+    Env *x = NULL;
+    for (size_t i = 0; i < s->env->count; i++) {
+        const Binding *v = &s->env->vars[i];
+        if (!v->name->dollar)
+            continue;
+        if (!x)
+            x = env_new(L, s->env, e, NULL);
+        env_set(L, x, v->name, val_retain(v->v));
+    }
+    *fresh = x != NULL;
+    return x ? x : s->env;
 }
 
 /* Searches the lexical chain; at a file's top level, then the files it `use`s, the last
- * use first.  use is not transitive: only a used file's own definitions are visible. */
-const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env)
+ * use first.  use is not transitive: only a used file's own definitions are visible.  A
+ * definition found in a used file gets a new scope for the call (file_call_scope). */
+const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env,
+                             bool *fresh)
 {
+    *fresh = false;
     for (Env *s = e; s; s = s->parent) {
-        const FuncDef *f = func_here(s, name);
+        const FuncDef *f = func_in(s->block, name);
         if (f) {
             *def_env = s;
             return f;
         }
         for (size_t u = s->file && s->block ? s->block->nuses : 0; u-- > 0;) {
-            Env *ue = used_env(L, &s->block->uses[u]);
-            if (ue && (f = func_here(ue, name))) {
-                *def_env = ue;
+            Source *src = used_source(L, &s->block->uses[u]);
+            if (src && (f = func_in(src->block, name))) {
+                *def_env = call_scope(L, src, e, fresh);
                 return f;
             }
         }
@@ -150,18 +279,20 @@ const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env)
     return NULL;
 }
 
-const ModDef *env_find_module(Lang *L, Env *e, const Atom *name, Env **def_env)
+const ModDef *env_find_module(Lang *L, Env *e, const Atom *name, Env **def_env,
+                              bool *fresh)
 {
+    *fresh = false;
     for (Env *s = e; s; s = s->parent) {
-        const ModDef *m = module_here(s, name);
+        const ModDef *m = module_in(s->block, name);
         if (m) {
             *def_env = s;
             return m;
         }
         for (size_t u = s->file && s->block ? s->block->nuses : 0; u-- > 0;) {
-            Env *ue = used_env(L, &s->block->uses[u]);
-            if (ue && (m = module_here(ue, name))) {
-                *def_env = ue;
+            Source *src = used_source(L, &s->block->uses[u]);
+            if (src && (m = module_in(src->block, name))) {
+                *def_env = call_scope(L, src, e, fresh);
                 return m;
             }
         }
@@ -169,14 +300,15 @@ const ModDef *env_find_module(Lang *L, Env *e, const Atom *name, Env **def_env)
     return NULL;
 }
 
-/* The top-level scope of a used file: parsed and its assignments evaluated once, on first
- * use.  Its geometry and echoes never run. */
-static Env *used_env(Lang *L, const UseRef *u)
+/* A used file, read and parsed once, on first use; NULL if it cannot be read (or while it is
+ * being parsed: a use cycle finds nothing).  Nothing of it runs here: its assignments run
+ * for the calls into it (call_scope). */
+static Source *used_source(Lang *L, const UseRef *u)
 {
     for (size_t i = 0; i < L->nsources; i++) {
         Source *s = L->sources[i];
         if (s->used && strcmp(s->path, u->path) == 0)
-            return s->env;  /* NULL while it is being loaded: a use cycle finds nothing */
+            return s->block ? s : NULL;
     }
     size_t len;
     const char *err = NULL;
@@ -190,7 +322,7 @@ static Env *used_env(Lang *L, const UseRef *u)
     s->used = true;
     bool was = L->evaluating;
     L->evaluating = false;
-    s->block = parse_file(L, f);
+    Block *b = parse_file(L, f);
     L->evaluating = was;
     if (L->nerrors) {
         /* a syntax error in a library stops the run, as in the main file; the errors are
@@ -198,12 +330,6 @@ static Env *used_env(Lang *L, const UseRef *u)
         diag_at(L, LANG_NOTE, u->span, "used from here");
         longjmp(*L->bail, 1);
     }
-    Env *e = env_new(L, L->builtins, L->builtins, s->block);
-    e->file = s;
-    for (size_t i = 0; i < s->block->nassigns; i++) {
-        const Assign *a = &s->block->assigns[i];
-        env_set(L, e, a->name, eval_expr(L, a->expr, e));
-    }
-    s->env = e;  /* owned by the source; released at the end of the run */
-    return e;
+    s->block = b;
+    return s;
 }

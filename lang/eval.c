@@ -895,7 +895,8 @@ static void check_depth(Lang *L, const char *kind, const Atom *name, Span sp)
 typedef struct Callee {
     const ParamList *params;
     const Expr *body;
-    Env *def;            /* borrowed */
+    Env *def;            /* borrowed, unless fresh */
+    bool fresh;          /* def is a used file's new scope for this call (env_find_func) */
     const Atom *name;
     Value hold;          /* keeps a closure alive while it runs */
 } Callee;
@@ -914,6 +915,7 @@ static const Atom *anon_name(Lang *L)
 static bool resolve(Lang *L, const Expr *e, Env *env, Callee *c)
 {
     c->hold = val_undef();
+    c->fresh = false;
     const Atom *name = e->u.call.name;
     if (name) {
         Binding *b = env_lookup(env, name);
@@ -921,7 +923,7 @@ static bool resolve(Lang *L, const Expr *e, Env *env, Callee *c)
             c->hold = val_retain(b->v);
         } else {
             Env *def;
-            const FuncDef *f = env_find_func(L, env, name, &def);
+            const FuncDef *f = env_find_func(L, env, name, &def, &c->fresh);
             if (!f)
                 return false;
             c->params = &f->params;
@@ -1005,7 +1007,9 @@ static Value invoke(Lang *L, Callee *c, CallArgs *args, Env *caller, Span call)
     Frame fr = {"function", c->name, call, L->frame};
     L->frame = &fr;
     L->depth++;
-    Env *cur = env_new(L, c->def, caller, NULL);
+    Env *cur = env_new(L, c->def, c->fresh ? c->def : caller, NULL);
+    if (c->fresh)
+        env_release(L, c->def);  /* cur holds it now */
     bind_params(L, c->params, args, cur, "function", c->name);
     callargs_fini(L, args);
     const Expr *e = c->body;

@@ -171,8 +171,10 @@ static size_t module_depth(const Lang *L, Env *caller)
     return 1;
 }
 
-static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, Env *env,
-                        NodeList *out)
+/* Runs module m, defined in scope def (fresh: a used file's new scope for this call, owned
+ * here and the dynamic parent of the module's scope), called by in from env. */
+static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, bool fresh,
+                        Env *env, NodeList *out)
 {
     char here;
     size_t used = (size_t)(L->stack_base > &here ? L->stack_base - &here
@@ -181,7 +183,9 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, Env 
         lang_raise(L, in->span, "Recursion detected calling module '%s'", in->name->name);
     CallArgs a;
     callargs_eval(L, &in->args, env, in->span, &a);
-    Env *me = env_new(L, def, env, m->body);
+    Env *me = env_new(L, def, fresh ? def : env, m->body);
+    if (fresh)
+        env_release(L, def);  /* me holds it now */
     me->is_module = true;
     me->module_name = in->name;
     me->children = in->children;
@@ -482,9 +486,10 @@ static void exec_inst(Lang *L, const Inst *in, Env *env, NodeList *out)
         }
     } else {
         Env *def;
-        const ModDef *m = env_find_module(L, env, in->name, &def);
+        bool fresh;
+        const ModDef *m = env_find_module(L, env, in->name, &def, &fresh);
         if (m)
-            call_module(L, in, m, def, env, &local);
+            call_module(L, in, m, def, fresh, env, &local);
         else if (!control_module(L, in, env, &local, &own) &&
                  !module_builtin(L, in, env, &local))
             warn(L, in->span, "Ignoring unknown module '%s'", in->name->name);

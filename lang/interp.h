@@ -77,7 +77,8 @@ typedef struct Source {
     uint32_t *lines;        /* byte offset of each line start */
     size_t nlines;
     Block *block;           /* parsed top level (use: cached) */
-    Env *env;               /* use: the file's evaluated top-level scope */
+    Env *env;               /* use: the top-level scope evaluated once, when top is TOP_PURE */
+    enum { TOP_UNKNOWN, TOP_PURE, TOP_IMPURE } top;  /* use: may calls share that scope? */
     bool used;              /* loaded by `use` */
     uint32_t included_from; /* source index + 1 of the includer; 0: none */
     Span included_at;
@@ -227,9 +228,11 @@ size_t env_vars_bytes(size_t cap);
 void env_set(Lang *L, Env *e, const Atom *name, Value v);   /* takes the reference to v */
 /* The binding of name along the lexical ($: dynamic) chain, or NULL. */
 Binding *env_lookup(Env *e, const Atom *name);
-/* Finds function or module `name` visible from e; *def_env receives its defining scope. */
-const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env);
-const ModDef *env_find_module(Lang *L, Env *e, const Atom *name, Env **def_env);
+/* Finds function or module `name` visible from e; *def_env receives its defining scope,
+ * borrowed.  For a definition in a used file it is instead a new scope for this one call
+ * (*fresh true): owned by the caller, and the dynamic parent of the callee's scope. */
+const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env, bool *fresh);
+const ModDef *env_find_module(Lang *L, Env *e, const Atom *name, Env **def_env, bool *fresh);
 static inline Env *env_retain(Env *e) { e->o.rc++; return e; }
 static inline void env_release(Lang *L, Env *e) { if (e) obj_release(L, &e->o); }
 
