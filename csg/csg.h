@@ -132,7 +132,8 @@ struct CsgNode {
         const char *label;    /* CSG_GROUP: the operation as written (render, hull), or NULL */
         const CsgMat4 *matrix;                              /* CSG_TRANSFORM */
         const CsgMaterial *material;                        /* CSG_MATERIAL */
-        struct { double size[3]; double autosz[3]; } resize; /* CSG_RESIZE */
+        struct { double size[3]; double autosz[3]; uint32_t convexity; } resize; /* CSG_RESIZE
+                                                   (convexity: for the tree only) */
         struct { double size[3]; bool center; } cube;
         struct { double r; CsgFrag frag; } sphere;
         struct { double h, r1, r2; bool center, open; CsgFrag frag; } cylinder;

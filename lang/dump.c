@@ -4,6 +4,7 @@
 #include "lang.h"
 
 #include <limits.h>
+#include <inttypes.h>
 #include <stdio.h>
 
 /* Numbers are written in two ways, as OpenSCAD 2021.01 does: the parameters of primitives,
@@ -187,7 +188,7 @@ static void head(FILE *f, const CsgNode *n)
         vec(f, n->u.resize.size, 3, ",");
         fputs(", auto = ", f);
         vec(f, n->u.resize.autosz, 3, ",");
-        fputs(", convexity = 0)", f);
+        fprintf(f, ", convexity = %" PRIu32 ")", n->u.resize.convexity);
         break;
     case CSG_CUBE:
         fputs("cube(size = ", f);

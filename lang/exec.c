@@ -426,11 +426,23 @@ static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out, boo
     const Atom *n = in->name;
     if (n == a->for_ || n == a->intersection_for) {
         exec_for(L, in, env, out, n == a->intersection_for);
-    } else if (n == a->children_mod) {
+    } else if (n == a->children_mod || n == a->child) {
+        if (n == a->child)  /* deprecated, as OpenSCAD 2021.01 says once, with no place */
+            diag_at(L, LANG_DEPRECATED, (Span){0},
+                    "child() will be removed in future releases. Use children() instead.");
         *own = exec_children_call(L, in, env, out);
-    } else if (n == a->let) {
+    } else if (n == a->let || n == a->assign) {
         Env *le = env_new(L, env, env, NULL);
-        let_bindings(L, &in->args, le);
+        if (n == a->let) {
+            let_bindings(L, &in->args, le);
+        } else {  /* deprecated assign(): each named value from the enclosing scope */
+            diag_at(L, LANG_DEPRECATED, in->span, "The assign() module will be removed in "
+                    "future releases. Use a regular assignment instead.");
+            for (size_t i = 0; i < in->args.count; i++)
+                if (in->args.items[i].name)
+                    env_set(L, le, in->args.items[i].name,
+                            eval_expr(L, in->args.items[i].expr, env));
+        }
         NodeList local = {0};
         exec_children(L, in->children, le, &local);
         emit_group(L, &local, in->span, out);

@@ -139,7 +139,7 @@ typedef struct Atoms {
     const Atom *pi, *r, *d, *h, *r1, *r2, *d1, *d2, *center, *size, *v, *a, *x, *y, *z;
     const Atom *begin, *step, *end, *points, *faces, *triangles, *convexity, *alpha, *c;
     const Atom *m, *newsize, *auto_, *open, *n, *dist, *sheets, *bounded, *coef;
-    const Atom *intersection_for, *for_, *let, *echo, *assert_, *children_mod;
+    const Atom *intersection_for, *for_, *let, *echo, *assert_, *children_mod, *assign, *child;
 } Atoms;
 
 /* ---- Diagnostics (diag.c) ------------------------------------------------------------------ */

@@ -720,6 +720,10 @@ static void m_resize(Lang *L, const Inst *in, Env *env, NodeList *out)
         for (size_t i = 0; i < 3 && i < a.v[1].u.v->count; i++)
             au[i] = val_truthy(a.v[1].u.v->items[i]);
     }
+    /* convexity as OpenSCAD keeps it: the number cast to int (INT_MIN out of range), shown
+     * unsigned (-4 is 4294967292); 0 unless a number */
+    double c = num_or(&a, 2, 0.0);
+    int ci = c > -2147483649.0 && c < 2147483648.0 ? (int)c : INT_MIN;
     args_fini(L, &a);
     NodeList kids = {0};
     exec_children(L, in->children, env, &kids);
@@ -727,6 +731,7 @@ static void m_resize(Lang *L, const Inst *in, Env *env, NodeList *out)
     nodes_fini(L, &kids);
     memcpy(n->u.resize.size, size, sizeof size);
     memcpy(n->u.resize.autosz, au, sizeof au);
+    n->u.resize.convexity = (uint32_t)ci;
     nodes_push(L, out, n);
 }
 

@@ -35,6 +35,7 @@ static void init_atoms(Lang *L, Atoms *a)
     a->intersection_for = must(L, "intersection_for"); a->for_ = must(L, "for");
     a->let = must(L, "let"); a->echo = must(L, "echo"); a->assert_ = must(L, "assert");
     a->children_mod = must(L, "children");
+    a->assign = must(L, "assign"); a->child = must(L, "child");
 }
 
 static Value vec3(Lang *L, double x, double y, double z)
