@@ -340,12 +340,24 @@ static void enter(Parser *p)
 static Expr *expr(Parser *p);
 static Expr *element(Parser *p);
 
-/* args = [ arg { "," arg } ] ; the caller has consumed "(" and expects ")" after. */
+/* Skips a run of commas; true if there was one.  OpenSCAD's lists take empty slots: several
+ * commas between items count as one, and so do commas before the first item of arguments
+ * and parameters. */
+static bool commas(Parser *p)
+{
+    bool any = false;
+    while (match(p, TOK_COMMA))
+        any = true;
+    return any;
+}
+
+/* args = [ { "," } arg { "," { "," } arg } ] ; the caller has consumed "(" and expects ")"
+ * after. */
 static ArgList args(Parser *p, bool allow_semi_end)
 {
     ArgList l = {0};
     size_t cap = 0;
-    if (check(p, TOK_RPAREN) || (allow_semi_end && check(p, TOK_SEMI)))
+    if (!commas(p) && (check(p, TOK_RPAREN) || (allow_semi_end && check(p, TOK_SEMI))))
         return l;
     for (;;) {
         Arg a = {0};
@@ -366,7 +378,7 @@ static ArgList args(Parser *p, bool allow_semi_end)
         a.expr = expr(p);
         a.span = span_to(a.span, p->prev.span);
         PUSH(p, l.items, l.count, cap, a);
-        if (!match(p, TOK_COMMA) || p->L->stop_parsing)
+        if (!commas(p) || p->L->stop_parsing)
             break;
         if (check(p, TOK_RPAREN)) {  /* OpenSCAD takes no trailing ',' in arguments */
             error_expected(p, "an argument after ','");
@@ -376,13 +388,14 @@ static ArgList args(Parser *p, bool allow_semi_end)
     return l;
 }
 
-/* params = [ param { "," param } [","] ] ; then the caller expects ")", and *what is how
- * to name what else could have come. */
+/* params = { "," } [ param { "," { "," } param } { "," } ] ; then the caller expects ")",
+ * and *what is how to name what else could have come. */
 static ParamList params(Parser *p, const char **what)
 {
     *what = "a parameter name or ')'";
     ParamList l = {0};
     size_t cap = 0;
+    commas(p);
     while (check(p, TOK_IDENT)) {
         Param q = {0};
         q.span = p->cur.span;
@@ -391,7 +404,7 @@ static ParamList params(Parser *p, const char **what)
         if (match(p, TOK_ASSIGN))
             q.def = expr(p);
         PUSH(p, l.items, l.count, cap, q);
-        if (!match(p, TOK_COMMA)) {
+        if (!commas(p)) {
             *what = "',' or ')'";
             return l;
         }
@@ -432,6 +445,16 @@ static Expr *vector(Parser *p)
 {
     Span open = p->prev.span;
     Expr *e = new_expr(p, EX_VEC, open);
+    if (check(p, TOK_COMMA)) {  /* [,] and [,,] are empty; [,1] is an error, as in OpenSCAD */
+        Lexer save = p->lx;
+        Token t = p->cur, pv = p->prev;
+        commas(p);
+        if (!check(p, TOK_RBRACKET)) {
+            p->lx = save;
+            p->cur = t;
+            p->prev = pv;
+        }
+    }
     if (match(p, TOK_RBRACKET)) {
         e->span = span_to(open, p->prev.span);
         return e;
@@ -454,7 +477,7 @@ static Expr *vector(Parser *p)
     }
     size_t cap = 0;
     PUSH(p, e->u.vec.items, e->u.vec.count, cap, first);
-    while (match(p, TOK_COMMA) && !check(p, TOK_RBRACKET) && !p->L->stop_parsing) {
+    while (commas(p) && !check(p, TOK_RBRACKET) && !p->L->stop_parsing) {
         Expr *x = element(p);
         PUSH(p, e->u.vec.items, e->u.vec.count, cap, x);
     }
