@@ -217,6 +217,11 @@ Bvh *bvh_build_fn(CsgArena *a, uint32_t n, BvhBoxFn box_of, const void *ctx, dou
 struct CsgWorld {
     CsgArena arena;
     WNode *root;                       /* a union of the scene's top-level solids, or NULL */
+    WNode *view_root;                  /* what camera rays merge: root, or root's solids less
+                                          the apart ones (NULL if none is left) */
+    WNode **apart;                     /* top-level solids with a hidden surface (an open
+                                          cylinder's caps): camera rays test each alone */
+    size_t napart;
     size_t nprims, capprims;
     CsgPrim **prims;
     struct MeshSurface *surfaces;      /* open meshes and polygons, drawn apart (mesh.h) */

@@ -324,6 +324,61 @@ static WNode *build(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMater
     return w;
 }
 
+/* Does a solid of n's have a surface that is none (invisible: an open cylinder's caps)? */
+static bool has_hidden(const WNode *n)
+{
+    if (n->kind == WN_PRIM)
+        return n->prim->invisible != 0;
+    for (uint32_t i = 0; n->kind != WN_MESH && i < n->count; i++)
+        if (has_hidden(n->kids[i]))
+            return true;
+    return false;
+}
+
+/* Camera rays see the top level as POV-Ray's union: each solid's own surfaces.  Merging the
+ * solids' intervals gives the same first hit from outside them, since a ray enters the
+ * nearest solid through its nearest surface, but not where that entry is a hidden surface:
+ * a ball inside an open tube lies inside the merged solid and would vanish.  Top-level
+ * solids with a hidden surface are therefore kept apart (w->apart), each tested on its own,
+ * and the rest merged as before (w->view_root; root itself when nothing is apart).  Shadow
+ * rays test every top-level solid on its own anyway. */
+static void split_apart(Build *b, CsgWorld *w)
+{
+    WNode *r = w->root;
+    w->view_root = r;
+    if (!r)
+        return;
+    WNode **kids = r->kind == WN_UNION ? r->kids : &w->root;
+    uint32_t count = r->kind == WN_UNION ? r->count : 1, nrest = 0;
+    for (uint32_t i = 0; i < count; i++)
+        w->napart += has_hidden(kids[i]);
+    if (!w->napart)
+        return;
+    w->apart = balloc(b, w->napart * sizeof *w->apart);
+    WNode **rest = balloc(b, count * sizeof *rest);
+    if (!w->apart || !rest)
+        return;
+    w->napart = 0;
+    for (uint32_t i = 0; i < count; i++) {
+        if (has_hidden(kids[i]))
+            w->apart[w->napart++] = kids[i];
+        else
+            rest[nrest++] = kids[i];
+    }
+    if (nrest <= 1) {
+        w->view_root = nrest ? rest[0] : NULL;
+        return;
+    }
+    /* a union of finished solids: finish_union's last steps, not its kids' again */
+    WNode *u = op_node(b, WN_UNION, rest, nrest);
+    if (!u)
+        return;
+    if (nrest >= BVH_MIN_KIDS)
+        attach_bvh(b, u);
+    mark_flat(u);
+    w->view_root = u;
+}
+
 CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
 {
     CsgWorld *w = csg_mem_realloc(mem, NULL, 0, sizeof *w);
@@ -347,6 +402,7 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
     csg_mem_free(mem, roots, (s->count ? s->count : 1) * sizeof *roots);
     if (w->root)
         finish(&b, w->root);
+    split_apart(&b, w);
     if (!b.oom && mesh_world_finish(w, &b.err))
         b.oom = true;
     if (!roots || b.oom) {
@@ -1256,16 +1312,51 @@ static void first_hit4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, dou
 #endif
 
 /* inlined into its one caller: a call and a second prologue fewer per camera ray */
+/* The nearest visible end past tmin (and before *hit's, if got) of the solids kept apart
+ * (split_apart), each on its own; true if *hit is set. */
+static bool apart_first_hit(const CsgWorld *w, const KRay *kr, double tmin, CsgScratch *s,
+                            CsgStats *st, CsgEnd *hit, bool got)
+{
+    for (size_t i = 0; i < w->napart; i++) {
+        s->top = 0;
+        List l;
+        if (eval(w->apart[i], kr, s, st, &l)) {
+            s->failed = true;
+            return got;
+        }
+        const CsgEnd *e = first_visible(view(s, l), tmin, got ? hit->t : CSG_INF);
+        if (e) {
+            *hit = *e;
+            got = true;
+        }
+    }
+    return got;
+}
+
 KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin,
                                     CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
     st->rays++;
     s->top = 0;
-    if (!w->root)
-        return false;
     KRay kr;
     kray_init(&kr, r);
     kr.wlo = tmin;
+    if (w->napart) {
+        bool got = false;
+        if (w->view_root) {
+            List l;
+            if (eval(w->view_root, &kr, s, st, &l)) {
+                s->failed = true;
+                return false;
+            }
+            const CsgEnd *e = first_visible(view(s, l), tmin, CSG_INF);
+            if ((got = e != NULL))
+                *hit = *e;
+        }
+        return apart_first_hit(w, &kr, tmin, s, st, hit, got);
+    }
+    if (!w->root)
+        return false;
     if (w->root->bvh) {
         int rc = first_hit_bvh(w->root, &kr, tmin, s, st, hit);
         if (rc < 0)
@@ -1335,7 +1426,7 @@ bool csg_world_cone_misses(const CsgWorld *w, const double eye[3], const double 
                            uint64_t rays, CsgStats *st)
 {
     const WNode *n = w->root;
-    if (!n || w->surfaces || !st)
+    if (!n || w->surfaces || w->napart || !st)
         return false;
     uint64_t boxes;  /* the box tests of a ray that crosses no box */
     CsgBox b;        /* and the boxes it is tested against, together */
@@ -1471,7 +1562,7 @@ void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
     KRay kr[4];
     KRay4 R;
     unsigned oct;
-    if (n && (n->bvh || n->flat) && !w->surfaces && st && kernel_avx() &&
+    if (n && (n->bvh || n->flat) && !w->surfaces && !w->napart && st && kernel_avx() &&
         kray4_init(r, 0xf, tmin, NULL, kr, &R, &oct)) {
         for (int i = 0; i < 4; i++)
             s[i]->top = 0;
