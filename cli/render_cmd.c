@@ -19,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -103,6 +104,39 @@ typedef struct Cmd {
 
 /* The images a render writes, ORDER: the picture, depth, normals, ids (NULL: not asked). */
 enum { OUTPUTS = 4 };
+/* Does the folder of path p (up to its last '/', else ".") exist?  Fills *st with it. */
+static bool folder_stat(const char *p, struct stat *st)
+{
+    const char *slash = strrchr(p, '/');
+    if (!slash)
+        return stat(".", st) == 0;
+    size_t n = slash == p ? 1 : (size_t)(slash - p);
+    char *dir = malloc(n + 1);
+    if (!dir)
+        return false;
+    memcpy(dir, p, n);
+    dir[n] = '\0';
+    bool ok = stat(dir, st) == 0;
+    free(dir);
+    return ok;
+}
+
+/* Do paths a and b name one file: the same text, one existing file (x.png and ./x.png, or
+ * a link), or the same name in one folder? */
+static bool same_file(const char *a, const char *b)
+{
+    if (!strcmp(a, b))
+        return true;
+    struct stat sa, sb;
+    if (stat(a, &sa) == 0 && stat(b, &sb) == 0)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    const char *na = strrchr(a, '/'), *nb = strrchr(b, '/');
+    if (strcmp(na ? na + 1 : a, nb ? nb + 1 : b))
+        return false;
+    return folder_stat(a, &sa) && folder_stat(b, &sb) && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+
 static void outputs_of(const Cmd *c, const char *outs[OUTPUTS])
 {
     outs[0] = c->out;
@@ -419,7 +453,7 @@ static int parse_args(int argc, char **argv, Cmd *c)
     outputs_of(c, outs);
     for (int a = 0; a < OUTPUTS; a++)
         for (int b = a + 1; b < OUTPUTS; b++)
-            if (outs[a] && outs[b] && !strcmp(outs[a], outs[b]))
+            if (outs[a] && outs[b] && same_file(outs[a], outs[b]))
                 return usage_error("%s and %s name the same file '%s'", flag[a], flag[b],
                                    outs[a]);
     return 0;

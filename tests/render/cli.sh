@@ -72,6 +72,15 @@ head -c 8 "$work/up.PNG" | od -c | grep -q 'P   N   G' ||
 # two images into one file would lose the first
 expect 64 'name the same file' "!$work/same.png" -- render "$s" -o "$work/same.png" \
     --depth "$work/same.png" -W 8 -H 6
+# also when spelt differently: through ./ or .., or an existing file reached by a link
+expect 64 'name the same file' "!$work/same.png" -- render "$s" -o "$work/same.png" \
+    --normals "$work/./same.png" -W 8 -H 6
+expect 64 'name the same file' "!$work/same.png" -- render "$s" -o "$work/same.png" \
+    --ids "$work/../$(basename "$work")/same.png" -W 8 -H 6
+expect 0 '' "$work/first.png" -- render "$s" -o "$work/first.png" -W 8 -H 6
+ln -s first.png "$work/link.png"
+expect 64 'name the same file' '' -- render "$s" -o "$work/first.png" --depth "$work/link.png" \
+    -W 8 -H 6
 expect 74 'cannot write' '' -- render "$s" -o "$work/no/such/dir/b.png"
 expect 64 '--camera needs' '' -- render "$s" -o "$work/b.png" --camera=1,2,3
 expect 64 '--threads needs' '' -- render "$s" -o "$work/b.png" --threads=-1
