@@ -514,9 +514,15 @@ static int compare(Job *j, const CsgScene *s, const CsgWorld *w, const RenderCam
     int rc = qcsg_image(j, s, w, cam, ro, &img, &qpx);
     if (!rc)
         rc = pov_image(j, s, cam, ro->max_trace_level, false, &ppx);
-    if (!rc)
-        rc = pov_image(j, s, cam, ro->max_trace_level, true, &mpx);
     size_t n = (size_t)j->width * (size_t)j->height;
+    /* the silhouettes: with no solid, no pixel (POV-Ray would warn of a mask file with no
+     * object, lights being left out of it) */
+    CsgBox b = csg_world_bounds(w);
+    bool none = !(b.lo[0] <= b.hi[0] && b.lo[1] <= b.hi[1] && b.lo[2] <= b.hi[2]);
+    if (!rc && none && !(mpx = calloc(3 * n, 1)))
+        rc = fail(j, 70, "out of memory");
+    if (!rc && !none)
+        rc = pov_image(j, s, cam, ro->max_trace_level, true, &mpx);
     Measures m;
     if (!rc && !(dpx = malloc(3 * n)))
         rc = fail(j, 70, "out of memory");

@@ -57,6 +57,13 @@ run -- compare tests/pov/other/polyhedron.scad -o "$work/polycmp" -W 64 -H 48
 check "compare on a mesh exits 0" [ "$rc" = 0 ]
 check "compare on a mesh: bit-identical" has "$work/out" ' 0 of 9216 channels differ'
 
+# a scene with no solids agrees (its silhouette file would have no object, which POV-Ray
+# warns about, so none is rendered)
+echo 'light(position = [3, -4, 5]);' >"$work/nosolid.scad"
+run -- compare "$work/nosolid.scad" -o "$work/nosolid" -W 16 -H 12
+check "compare with no solids exits 0" [ "$rc" = 0 ]
+check "compare with no solids: no POV-Ray warning" has "$work/out" ' 0 POV-Ray warnings: ok'
+
 # --- repeated subtrees are declared once
 run -- pov tests/pov/declare-shared.scad -o "$work/decl.pov"
 check "pov declare-shared exits 0" [ "$rc" = 0 ]
