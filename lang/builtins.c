@@ -356,12 +356,7 @@ static int value_order(Value x, Value y)
     if (x.type != y.type)
         return 0;
     switch (x.type) {
-    case VAL_NUM: return x.u.n < y.u.n ? -1 : y.u.n < x.u.n;
-    case VAL_BOOL: return x.u.b < y.u.b ? -1 : y.u.b < x.u.b;
-    case VAL_STR: {
-        int c = strcmp(x.u.s->s, y.u.s->s);
-        return c < 0 ? -1 : c > 0;
-    }
+    case VAL_NUM: case VAL_BOOL: case VAL_STR: return val_order_scalar(x, y);
     case VAL_VEC: {
         const Vec *p = x.u.v, *q = y.u.v;
         for (size_t i = 0; i < p->count && i < q->count; i++) {

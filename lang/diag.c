@@ -181,14 +181,21 @@ static void trace(Lang *L, bool skip_first)
     }
 }
 
+/* After an error: the call trace (skip_call: without the innermost call, which the error's
+ * place already names), then the run unwinds. */
+_Noreturn static void unwind(Lang *L, bool skip_call)
+{
+    trace(L, skip_call);
+    longjmp(*L->bail, 1);
+}
+
 _Noreturn void lang_raise(Lang *L, Span sp, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     diag_vat(L, LANG_ERROR, sp, fmt, ap);
     va_end(ap);
-    trace(L, false);
-    longjmp(*L->bail, 1);
+    unwind(L, false);
 }
 
 /* Where an error with no span of its own is reported: the innermost call, or else the
@@ -206,8 +213,7 @@ _Noreturn void lang_oom(Lang *L, Span sp)
     sp = fallback_span(L, sp, &at_call);
     diag_at(L, LANG_ERROR, sp, "out of memory (limit %zu MiB; raise it with --max-memory)",
             L->mem->limit >> 20);
-    trace(L, at_call);
-    longjmp(*L->bail, 1);
+    unwind(L, at_call);
 }
 
 _Noreturn void lang_raise_here(Lang *L, const char *fmt, ...)
@@ -218,6 +224,5 @@ _Noreturn void lang_raise_here(Lang *L, const char *fmt, ...)
     va_start(ap, fmt);
     diag_vat(L, LANG_ERROR, sp, fmt, ap);
     va_end(ap);
-    trace(L, at_call);
-    longjmp(*L->bail, 1);
+    unwind(L, at_call);
 }

@@ -283,12 +283,7 @@ static int order(Value x, Value y, Buf *msg)
         return 2;
     }
     switch (x.type) {
-    case VAL_NUM: return x.u.n < y.u.n ? -1 : y.u.n < x.u.n;
-    case VAL_BOOL: return x.u.b < y.u.b ? -1 : y.u.b < x.u.b;
-    case VAL_STR: {
-        int c = strcmp(x.u.s->s, y.u.s->s);
-        return c < 0 ? -1 : c > 0;
-    }
+    case VAL_NUM: case VAL_BOOL: case VAL_STR: return val_order_scalar(x, y);
     case VAL_VEC: {
         const Vec *a = x.u.v, *b = y.u.v;
         size_t n = a->count < b->count ? a->count : b->count;

@@ -201,6 +201,9 @@ Value val_closure(Lang *L, const Expr *lit, Env *env);
 const char *val_type_name(ValType t);  /* "number", "undefined", ...: as OpenSCAD names them */
 bool val_truthy(Value v);
 bool val_equal(Value a, Value b);
+/* x against y, both numbers, both bools or both strings: -1 for x < y, 1 for y < x, 0 for
+ * neither (equal, or nan). */
+int val_order_scalar(Value x, Value y);
 /* Number of UTF-8 code points in s. */
 size_t utf8_count(const char *s, size_t len);
 

@@ -207,6 +207,18 @@ bool val_truthy(Value v)
     }
 }
 
+int val_order_scalar(Value x, Value y)
+{
+    switch (x.type) {
+    case VAL_NUM: return x.u.n < y.u.n ? -1 : y.u.n < x.u.n;
+    case VAL_BOOL: return x.u.b < y.u.b ? -1 : y.u.b < x.u.b;
+    default: {
+        int c = strcmp(x.u.s->s, y.u.s->s);
+        return c < 0 ? -1 : c > 0;
+    }
+    }
+}
+
 bool val_equal(Value a, Value b)
 {
     if (a.type != b.type)
