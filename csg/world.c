@@ -1311,28 +1311,24 @@ static void first_hit4_avx(const WNode *n, const KRay kr[4], const KRay4 *R, dou
 }
 #endif
 
-/* inlined into its one caller: a call and a second prologue fewer per camera ray */
-/* The nearest visible end past tmin (and before *hit's, if got) of the solids kept apart
- * (split_apart), each on its own; true if *hit is set. */
-static bool apart_first_hit(const CsgWorld *w, const KRay *kr, double tmin, CsgScratch *s,
-                            CsgStats *st, CsgEnd *hit, bool got)
+/* n's nearest visible end past tmin, and before *hit's if got, into *hit: true if *hit is
+ * set (got, or n has such an end).  Out of memory marks s failed. */
+static bool nearer_hit(const WNode *n, const KRay *kr, double tmin, CsgScratch *s,
+                       CsgStats *st, CsgEnd *hit, bool got)
 {
-    for (size_t i = 0; i < w->napart; i++) {
-        s->top = 0;
-        List l;
-        if (eval(w->apart[i], kr, s, st, &l)) {
-            s->failed = true;
-            return got;
-        }
-        const CsgEnd *e = first_visible(view(s, l), tmin, got ? hit->t : CSG_INF);
-        if (e) {
-            *hit = *e;
-            got = true;
-        }
+    s->top = 0;
+    List l;
+    if (eval(n, kr, s, st, &l)) {
+        s->failed = true;
+        return got;
     }
-    return got;
+    const CsgEnd *e = first_visible(view(s, l), tmin, got ? hit->t : CSG_INF);
+    if (e)
+        *hit = *e;
+    return got || e != NULL;
 }
 
+/* inlined into its one caller: a call and a second prologue fewer per camera ray */
 KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double tmin,
                                     CsgScratch *s, CsgStats *st, CsgEnd *hit)
 {
@@ -1341,19 +1337,11 @@ KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double t
     KRay kr;
     kray_init(&kr, r);
     kr.wlo = tmin;
-    if (w->napart) {
-        bool got = false;
-        if (w->view_root) {
-            List l;
-            if (eval(w->view_root, &kr, s, st, &l)) {
-                s->failed = true;
-                return false;
-            }
-            const CsgEnd *e = first_visible(view(s, l), tmin, CSG_INF);
-            if ((got = e != NULL))
-                *hit = *e;
-        }
-        return apart_first_hit(w, &kr, tmin, s, st, hit, got);
+    if (w->napart) {  /* the merged solids, then each kept apart (split_apart) */
+        bool got = w->view_root && nearer_hit(w->view_root, &kr, tmin, s, st, hit, false);
+        for (size_t i = 0; i < w->napart; i++)
+            got = nearer_hit(w->apart[i], &kr, tmin, s, st, hit, got);
+        return got;
     }
     if (!w->root)
         return false;
@@ -1379,15 +1367,7 @@ KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double t
             *hit = *e;
         return e != NULL;
     }
-    List l;
-    if (eval(n, &kr, s, st, &l)) {
-        s->failed = true;
-        return false;
-    }
-    const CsgEnd *e = first_visible(view(s, l), tmin, CSG_INF);
-    if (e)
-        *hit = *e;
-    return e != NULL;
+    return nearer_hit(n, &kr, tmin, s, st, hit, false);
 }
 
 /* Is box b wholly outside the cone from eye over the quadrilateral q[0..3]: all its corners

@@ -257,7 +257,7 @@ static Env *call_scope(Lang *L, Source *s, Env *e, bool *fresh)
 
 /* Searches the lexical chain; at a file's top level, then the files it `use`s, the last
  * use first.  use is not transitive: only a used file's own definitions are visible.  A
- * definition found in a used file gets a new scope for the call (file_call_scope). */
+ * definition found in a used file gets a new scope for the call (call_scope). */
 const FuncDef *env_find_func(Lang *L, Env *e, const Atom *name, Env **def_env,
                              bool *fresh)
 {
