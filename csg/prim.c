@@ -811,28 +811,42 @@ static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 
 /* An axis-aligned box: the slab test, remembering which face gave the entry and the exit.
  * A ray with a zero direction component takes the general path, which handles it. */
+/* The slab test of an axis-aligned box as POV-Ray 3.7 makes it, so that rays through an
+ * edge or a corner agree with it: the times are divisions, the axes are taken x, y, z, and
+ * where a later axis's time lies within CSG_EPS_BOX_EDGE of the one so far it does not move
+ * it, but takes the face over if the ray runs more along its axis than along the face's.
+ * A ray that only touches an edge (entry time = exit time) hits it, as in POV-Ray, on the
+ * face it leaves by. */
 static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 {
     if (kr->axial)
         return spans_local(p, kr->r.o, kr, out);
-    const double *o = kr->r.o, *inv = kr->inv;
+    const double *o = kr->r.o, *d = kr->r.d;
     double tn = -CSG_INF, tf = CSG_INF;
-    int sn = 0, sf = 0;
+    int an = -1, af = -1;  /* the axes of the faces so far */
     for (int i = 0; i < 3; i++) {
         bool neg = kr->neg[i];
-        double a = ((neg ? p->box.hi : p->box.lo)[i] - o[i]) * inv[i];
-        double b = ((neg ? p->box.lo : p->box.hi)[i] - o[i]) * inv[i];
-        if (a > tn) {
-            tn = a;
-            sn = neg ? p->face[i][1] : p->face[i][0];
-        }
-        if (b < tf) {
+        double a = ((neg ? p->box.hi : p->box.lo)[i] - o[i]) / d[i];
+        double b = ((neg ? p->box.lo : p->box.hi)[i] - o[i]) / d[i];
+        double along = fabs(d[i]);
+        if (af < 0 || b <= tf - CSG_EPS_BOX_EDGE) {
             tf = b;
-            sf = neg ? p->face[i][0] : p->face[i][1];
+            af = i;
+        } else if (b <= tf + CSG_EPS_BOX_EDGE && along > fabs(d[af])) {
+            af = i;
+        }
+        if (an < 0 || a >= tn + CSG_EPS_BOX_EDGE) {
+            tn = a;
+            an = i;
+        } else if (a >= tn - CSG_EPS_BOX_EDGE && along > fabs(d[an])) {
+            an = i;
         }
     }
-    if (!(tn < tf))
+    if (!(tn <= tf))
         return 0;
+    int sf = kr->neg[af] ? p->face[af][0] : p->face[af][1];
+    /* a touch: POV-Ray's nearest of its two equal hits is the exit's face */
+    int sn = tn == tf ? sf : kr->neg[an] ? p->face[an][1] : p->face[an][0];
     out[0].in = (CsgEnd){tn, p, (uint8_t)sn, 0, 0};
     out[0].out = (CsgEnd){tf, p, (uint8_t)sf, 0, 0};
     return 1;

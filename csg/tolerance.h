@@ -42,6 +42,12 @@
 #define CSG_EPS_BOX_PAD 1e-9
 
 /* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
+/* Box faces whose slab times along a ray lie within this of each other meet at an edge the
+ * ray passes: which face it enters (or leaves) by is then POV-Ray's choice, the one whose
+ * axis the ray runs more along, and the time stays the first axis's (POV-Ray 3.7's box,
+ * CLOSE_TOLERANCE), so edge pixels shade as POV-Ray shades them.  Units of t. */
+#define CSG_EPS_BOX_EDGE 1e-6
+
 #define CSG_INF ((double)INFINITY)
 
 #endif

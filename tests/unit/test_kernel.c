@@ -191,6 +191,38 @@ Test(kernel, flush_faces_leave_no_sliver)
     csg_world_free(w);
 }
 
+/* Rays through a box's edges follow POV-Ray 3.7's box (csg/prim.c box_spans): a ray that
+ * only touches an edge hits it, on the face it leaves by; where two faces' times lie within
+ * CSG_EPS_BOX_EDGE, the time stays the first axis's and the face is the one the ray runs
+ * more along. */
+Test(kernel, box_edges_follow_povray)
+{
+    set_root(cube(1, 1, 1, false));
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    double n[3];
+    /* x = 1 - t, y = t - 1: inside x for t <= 1, inside y for t >= 1: a touch at t = 1 */
+    CsgSpans sp = shoot(w, &s, 1, -1, 0.5, -1, 1, 1e-3);  /* no zero component */
+    cr_assert_eq(sp.count, 1, "a touch at an edge is a hit");
+    cr_assert_eq(sp.items[0].in.t, 1.0);
+    cr_assert_eq(sp.items[0].out.t, 1.0);
+    double p[3] = {0, 0, 0.5};
+    csg_end_normal(&sp.items[0].in, p, n);
+    cr_assert(n[0] == -1.0 && n[1] == 0.0, "the face it leaves by, x = 0: %g %g", n[0], n[1]);
+    /* x enters at t = 1, y 1e-7 later: the time is x's, the face y's (|d_y| > |d_x|) */
+    sp = shoot(w, &s, -1, -2 - 2e-7, 0.5, 1, 2, 1e-3);
+    cr_assert_eq(sp.count, 1);
+    cr_assert_float_eq(sp.items[0].in.t, 1.0, 1e-15);
+    csg_end_normal(&sp.items[0].in, p, n);
+    cr_assert(n[0] == 0.0 && n[1] == -1.0, "the face of the larger component: %g %g", n[0], n[1]);
+    /* 1e-5 apart, beyond the band: the later time and its face, as any slab test */
+    sp = shoot(w, &s, -1, -2 - 2e-5, 0.5, 1, 2, 1e-3);
+    cr_assert_float_eq(sp.items[0].in.t, 1 + 1e-5, 1e-12);
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
 Test(kernel, mirror_keeps_inside)
 {
     const double m[3][4] = {{-1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
