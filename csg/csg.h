@@ -98,6 +98,18 @@ typedef struct CsgMaterial {
     bool is_color;       /* written as color() (true) or material() (false) */
 } CsgMaterial;
 
+/* Does m give a colour?  It must be set and usable: not OpenSCAD's -1 for an unknown name,
+ * nor with an infinite or nan component (which color() keeps for the tree, as OpenSCAD
+ * does).  Otherwise the inherited colour, or the default, shows, in the renderer and the
+ * POV-Ray export alike. */
+static inline bool csg_material_has_color(const CsgMaterial *m)
+{
+    bool finite = true;
+    for (int i = 0; i < 3; i++)
+        finite &= m->color[i] - m->color[i] == 0.0;  /* false for inf and nan */
+    return (m->set & CSG_MAT_COLOR) && m->color[0] >= 0 && finite;
+}
+
 /* Where an imported mesh came from, as OpenSCAD writes import() in its tree. */
 typedef struct CsgImport {
     const char *file;      /* as written in the script */

@@ -196,7 +196,7 @@ static const CsgMaterial *merge_material(Build *b, const CsgMaterial *outer,
     const double *src[] = {NULL, &inner->ambient, &inner->diffuse, &inner->brilliance,
                            &inner->phong, &inner->phong_size, &inner->specular,
                            &inner->roughness, &inner->metallic, &inner->reflection};
-    if (inner->set & CSG_MAT_COLOR && inner->color[0] >= 0) {
+    if (csg_material_has_color(inner)) {
         memcpy(m->color, inner->color, sizeof m->color);
         m->is_color = inner->is_color;  /* color() is sRGB, material(color=) linear */
     }

@@ -1027,6 +1027,17 @@ static void vec3_arg(Lang *L, const Args *a, int k, const char *what, double out
         warn(L, a->sp[k], "%s expects a vector [x, y, z]", what);
 }
 
+/* Are v[0..n) finite?  If not, a warning at sp that what falls back to its default. */
+static bool finite_or_warn(Lang *L, Span sp, const char *what, const double *v, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(v[i])) {
+            warn(L, sp, "%s must be finite numbers; using the default", what);
+            return false;
+        }
+    return true;
+}
+
 static void m_camera(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
     static const char *const names[] = {"eye", "center", "up", "fov", "projection", "height",
@@ -1074,17 +1085,26 @@ static void m_light(Lang *L, const Inst *in, Env *env, NodeList *out)
     CsgLight l = {0};
     l.kind = a.given[1] && !a.given[0] ? CSG_LIGHT_DIRECTIONAL : CSG_LIGHT_POINT;
     double p[3] = {0, 0, 100}, c[4] = {1, 1, 1, 1};
-    vec3_arg(L, &a, l.kind == CSG_LIGHT_POINT ? 0 : 1, "light(position/direction=...)", p);
+    int k = l.kind == CSG_LIGHT_POINT ? 0 : 1;
+    vec3_arg(L, &a, k, "light(position/direction=...)", p);
+    if (!finite_or_warn(L, a.sp[k], "light(position/direction=...)", p, 3))
+        memcpy(p, (double[3]){0, 0, 100}, sizeof p);
     if (a.given[0] && a.given[1])
         warn(L, in->span, "light() takes position (a point light) or direction (a "
              "directional light), not both: using position");
     if (a.given[2] && !color_arg(L, a.v[2], a.sp[2], c))
         warn(L, a.sp[2], "light(color=...) expects a colour name or [r, g, b]");
+    if (!finite_or_warn(L, a.sp[2], "light(color=...)", c, 3))
+        c[0] = c[1] = c[2] = 1;
     memcpy(l.position, p, sizeof p);
     memcpy(l.color, c, sizeof l.color);
     l.shadowless = a.given[3] && val_truthy(a.v[3]);
     l.fade_distance = num_or(&a, 4, 0.0);
     l.fade_power = num_or(&a, 5, 0.0);
+    if (!finite_or_warn(L, a.sp[4], "light(fade_distance=...)", &l.fade_distance, 1))
+        l.fade_distance = 0;
+    if (!finite_or_warn(L, a.sp[5], "light(fade_power=...)", &l.fade_power, 1))
+        l.fade_power = 0;
     CsgScene *s = L->scene;
     CsgLight *nl = csg_arena_alloc(&s->arena, (s->nlights + 1) * sizeof *nl);
     if (!nl)
@@ -1105,6 +1125,8 @@ static void m_background(Lang *L, const Inst *in, Env *env, NodeList *out)
     double c[4] = {0, 0, 0, 1};
     if (!color_arg(L, a.v[0], in->span, c))
         warn(L, in->span, "background() expects a colour name or [r, g, b]");
+    if (!finite_or_warn(L, in->span, "background()", c, 3))
+        c[0] = c[1] = c[2] = 0;
     memcpy(L->scene->background, c, sizeof L->scene->background);
     L->scene->has_background = true;
     args_fini(L, &a);

@@ -302,7 +302,7 @@ static void merge(CsgMaterial *m, bool *has, const CsgMaterial *inner)
         return;
     }
     CsgMaterial out = *m;
-    if (inner->set & CSG_MAT_COLOR && inner->color[0] >= 0) {
+    if (csg_material_has_color(inner)) {
         memcpy(out.color, inner->color, sizeof out.color);
         out.is_color = inner->is_color;
     }
@@ -350,7 +350,7 @@ static void texture(Pov *p, const Ctx *c, unsigned line)
     if (p->mask)
         return;  /* the #default texture: flat white */
     const CsgMaterial *m = c->has_mat ? &c->mat : NULL;
-    if (m && (m->set & CSG_MAT_COLOR) && m->color[0] >= 0) {
+    if (m && csg_material_has_color(m)) {
         if (m->color[3] < 1)
             warn_once(p, WARN_ALPHA, "qcsg renders every solid opaque; exported opaque",
                       "alpha below 1", line);

@@ -40,7 +40,7 @@ static inline float cmul(float c, double k)
  * linear `rgb`, used as given. */
 static void pigment(const Setup *s, const CsgEnd *e, const CsgMaterial *m, float out[3])
 {
-    if (m && (m->set & CSG_MAT_COLOR) && m->color[0] >= 0) {
+    if (m && csg_material_has_color(m)) {
         for (int i = 0; i < 3; i++)
             out[i] = (float)(m->is_color ? srgb_decode(m->color[i]) : m->color[i]);
         return;

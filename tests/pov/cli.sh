@@ -64,6 +64,11 @@ run -- compare "$work/nosolid.scad" -o "$work/nosolid" -W 16 -H 12
 check "compare with no solids exits 0" [ "$rc" = 0 ]
 check "compare with no solids: no POV-Ray warning" has "$work/out" ' 0 POV-Ray warnings: ok'
 
+# non-finite lights, background and colours fall back to their defaults in both renderers
+run -- compare tests/ext/nonfinite-scene.scad -o "$work/nonfinite" -W 16 -H 12
+check "compare with non-finite scene values exits 0" [ "$rc" = 0 ]
+check "compare with non-finite scene values: bit-identical" has "$work/out" ' 0 of 576 channels differ'
+
 # --- repeated subtrees are declared once
 run -- pov tests/pov/declare-shared.scad -o "$work/decl.pov"
 check "pov declare-shared exits 0" [ "$rc" = 0 ]
