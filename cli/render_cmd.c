@@ -471,6 +471,8 @@ static void on_render_message(void *ctx, RenderLevel level, const char *text)
 {
     const Cmd *c = ctx;
     static const char *const names[] = {"note", "warning", "error"};
+    if (level == RENDER_WARNING && c->strict)
+        level = RENDER_ERROR;  /* counted as a warning still: strict_stop ends the run */
     fprintf(stderr, "%s: %s: %s\n", c->where, names[level], text);
 }
 
@@ -582,11 +584,19 @@ static int run_script(Cmd *c, CsgMem *mem, CsgScene **scene)
 }
 
 /* Renders a compiled scene and writes the outputs. */
+/* Under --strict, a warning so far ends the run (exit 65) before anything is written. */
+static int strict_stop(const Cmd *c, const RenderDiag *d)
+{
+    return c->strict && d->warnings ? LANG_EX_SCENE : 0;
+}
+
 static int render_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag *d,
                         double parse_s, double build_s)
 {
     RenderCamera cam;
     int rc = render_camera_resolve(s, w, &c->view, c->ro.width, c->ro.height, &cam, d);
+    if (!rc)
+        rc = strict_stop(c, d);
     if (rc)
         return rc;
     Bar bar = {false};
@@ -601,6 +611,8 @@ static int render_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag
     RenderStats st;
     rc = render_image(s, w, &cam, &c->ro, &img, &st, d);
     bar_clear(&bar);
+    if (!rc && (rc = strict_stop(c, d)) != 0)
+        render_image_fini(&img);
     if (rc)
         return rc;
     rc = write_outputs(c, &img, d);
@@ -615,6 +627,8 @@ static int pov_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag *d
 {
     RenderCamera cam;
     int rc = render_camera_resolve(s, w, &c->view, c->ro.width, c->ro.height, &cam, d);
+    if (!rc)
+        rc = strict_stop(c, d);
     if (rc)
         return rc;
     RenderPovOptions po;
@@ -624,19 +638,23 @@ static int pov_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag *d
     po.max_trace_level = c->ro.max_trace_level;
     po.source = c->file;
     po.world = w;
-    return render_pov_export(s, &cam, &po, c->out ? c->out : "-", d);
+    rc = render_pov_export(s, &cam, &po, c->out ? c->out : "-", d);
+    return rc ? rc : strict_stop(c, d);  /* the export's own warnings: written, but 65 */
 }
 
 static int compare_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDiag *d)
 {
     RenderCamera cam;
     int rc = render_camera_resolve(s, w, &c->view, c->ro.width, c->ro.height, &cam, d);
+    if (!rc)
+        rc = strict_stop(c, d);
     if (rc)
         return rc;
     c->cmp.dir = c->out;
     c->cmp.source = c->file;
     c->cmp.quiet = c->quiet;
-    return cli_compare_scene(&c->cmp, s, w, &cam, &c->ro, d);
+    rc = cli_compare_scene(&c->cmp, s, w, &cam, &c->ro, d);
+    return rc ? rc : strict_stop(c, d);
 }
 
 /* The world's warnings (open meshes drawn as surfaces): true when --strict makes them fatal. */

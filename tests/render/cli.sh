@@ -59,6 +59,11 @@ expect 65 'same point' "!$work/eye.png" -- render "$work/eye.scad" -o "$work/eye
 expect 0 'looks along its up' "$work/sky.png" -- render "$work/sky.scad" -o "$work/sky.png" -W 8 -H 8
 expect 0 'camera is inside a solid' "$work/in.png" -- render "$work/inside.scad" -o "$work/in.png" -W 8 -H 8
 expect 0 'light 1' "$work/in2.png" -- render "$work/inside.scad" -o "$work/in2.png" -W 8 -H 8
+# --strict makes the renderer's own warnings errors too, and writes nothing
+expect 65 'error: the scene has no solids' "!$work/es.png" -- render --strict "$work/empty.scad" \
+    -o "$work/es.png" -W 8 -H 8
+expect 65 'error: the camera is inside a solid' "!$work/is.png" -- render --strict \
+    "$work/inside.scad" -o "$work/is.png" -W 8 -H 8
 expect 65 'expected' "!$work/syn.png" -- render "$work/syntax.scad" -o "$work/syn.png"
 expect 64 '-W needs' "!$work/b.png" -- render "$s" -o "$work/b.png" -W 0
 expect 64 '-H needs' "!$work/b.png" -- render "$s" -o "$work/b.png" -H -3
