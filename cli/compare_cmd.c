@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <spawn.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -211,6 +212,42 @@ static void read_log(Job *j, const char *log, bool failed)
     }
 }
 
+/* A signal that ends compare (SIGINT, SIGTERM, SIGHUP) first stops POV-Ray and removes the
+ * job's temporary files, so none is left in the folder.  A handler reaches them only through
+ * these, set for the job's run and cleared after: the one mutable state of the file. */
+static Job *volatile signal_job;
+static volatile pid_t signal_child;
+static const int ending_signals[] = {SIGINT, SIGTERM, SIGHUP};
+
+static void on_ending_signal(int sig)
+{
+    if (signal_child > 0)
+        kill(signal_child, SIGTERM);
+    Job *j = signal_job;
+    for (int i = 0; j && i < j->ntmp; i++)
+        unlink(j->tmp[i]);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+/* Installs on_ending_signal for job j (saving the old actions in old), or with j NULL puts
+ * the old actions back. */
+static void guard_signals(Job *j, struct sigaction old[3])
+{
+    for (int i = 0; i < 3; i++) {
+        if (!j) {
+            sigaction(ending_signals[i], &old[i], NULL);
+            continue;
+        }
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_ending_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(ending_signals[i], &sa, &old[i]);
+    }
+    signal_job = j;
+}
+
 /* Runs povray on pov, writing png; its output goes to a log.  0, or an exit status. */
 static int run_povray(Job *j, const char *pov, const char *png)
 {
@@ -239,12 +276,16 @@ static int run_povray(Job *j, const char *pov, const char *png)
         pid_t pid;
         int e = posix_spawnp(&pid, "povray", &fa, NULL, argv, environ);
         posix_spawn_file_actions_destroy(&fa);
+        signal_child = e == 0 ? pid : 0;
         if (e != 0)
             return fail(j, 70, "cannot run '%s': %s (install POV-Ray 3.7: apt-get install "
                         "povray)", cmd, e == ENOENT ? "povray is not in PATH" : strerror(e));
         while (waitpid(pid, &status, 0) < 0)
-            if (errno != EINTR)
+            if (errno != EINTR) {
+                signal_child = 0;
                 return fail(j, 70, "waiting for povray: %s", strerror(errno));
+            }
+        signal_child = 0;
         /* POV-Ray 3.7 gives up when its render threads are slow to start, as on a loaded
          * machine ("Timed out waiting for worker thread startup"); that run says nothing
          * about the scene, so it is run again, up to three times in all */
@@ -556,9 +597,12 @@ int cli_compare_scene(const CliCompare *c, const CsgScene *s, const CsgWorld *w,
     j.width = ro->width;
     j.world = w;
     j.height = ro->height;
+    struct sigaction old[3];
+    guard_signals(&j, old);
     int rc = make_dir(&j);
     if (!rc)
         rc = compare(&j, s, w, cam, ro);
+    guard_signals(NULL, old);
     cleanup(&j);
     return rc;
 }

@@ -142,6 +142,25 @@ run PATH="$work/fakebin:$PATH" -- compare "$s" -o "$work/c7" -W 8 -H 8
 check "killed povray exits 70" [ "$rc" = 70 ]
 check "killed povray is reported" has "$work/err" 'killed by signal 9'
 check "killed povray leaves no temporary files" no_temp
+# compare itself stopped (SIGTERM) while POV-Ray runs: POV-Ray is stopped too, and the
+# temporary files go
+cat >"$work/fakebin/povray" <<FAKE
+#!/bin/sh
+touch "$work/povray-started"
+trap 'touch "$work/povray-stopped"; exit 143' TERM
+sleep 60 & wait
+FAKE
+rm -f "$work/povray-started" "$work/povray-stopped"
+PATH="$work/fakebin:$PATH" "$QCSG" compare "$s" -o "$work/c8" -W 8 -H 8 >/dev/null 2>&1 &
+cpid=$!
+for _ in $(seq 100); do [ -e "$work/povray-started" ] && break; sleep 0.1; done
+kill -TERM "$cpid"
+wait "$cpid"
+rc=$?
+for _ in $(seq 50); do [ -e "$work/povray-stopped" ] && break; sleep 0.1; done
+check "compare stopped by SIGTERM dies of it" [ "$rc" = 143 ]
+check "compare stopped by SIGTERM stops povray" [ -e "$work/povray-stopped" ]
+check "compare stopped by SIGTERM leaves no temporary files" no_temp
 
 # --- a POV-Ray warning fails the comparison (the export promises warning-free SDL)
 real_povray=$(command -v povray)
