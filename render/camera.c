@@ -82,8 +82,9 @@ static bool finite3(const double v[3])
 }
 
 /* The unit view direction f, screen right r and screen up u of a camera at eye looking at
- * target with sky up; a sky along the view is replaced (with a warning) by the world axis
- * least aligned with it. */
+ * target with sky up.  A sky along the view is replaced (with a note) by the world axis least
+ * aligned with the view, y before x before z on a tie: so a view straight down or up the
+ * default +Z has +Y up, as in OpenSCAD. */
 static int look_axes(const double eye[3], const double target[3], const double sky[3],
                      double f[3], double r[3], double u[3], RenderDiag *d)
 {
@@ -99,10 +100,10 @@ static int look_axes(const double eye[3], const double target[3], const double s
     v3_cross(f, sky, r);
     if (!(v3_len(r) > RENDER_VEC_EPS * v3_len(sky))) {
         double alt[3] = {0, 0, 0};
-        int k = fabs(f[0]) <= fabs(f[1]) && fabs(f[0]) <= fabs(f[2]) ? 0
-                : fabs(f[1]) <= fabs(f[2]) ? 1 : 2;
+        int k = fabs(f[1]) <= fabs(f[0]) && fabs(f[1]) <= fabs(f[2]) ? 1
+                : fabs(f[0]) <= fabs(f[2]) ? 0 : 2;
         alt[k] = 1;
-        rdiag_warn(d, "the camera looks along its up vector: using [%g, %g, %g] as up",
+        rdiag_note(d, "the camera looks along its up vector: using [%g, %g, %g] as up",
                    alt[0], alt[1], alt[2]);
         v3_cross(f, alt, r);
     }

@@ -37,3 +37,12 @@ void rdiag_warn(RenderDiag *d, const char *fmt, ...)
         send(d, RENDER_WARNING, fmt, ap);
     va_end(ap);
 }
+
+void rdiag_note(RenderDiag *d, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (d)
+        send(d, RENDER_NOTE, fmt, ap);
+    va_end(ap);
+}

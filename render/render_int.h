@@ -68,6 +68,8 @@ static inline double as_float(double x)
 int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void rdiag_warn(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* A note: shown, not counted, so --strict lets it pass. */
+void rdiag_note(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* ---- the resolved scene ---------------------------------------------------------------------- */
 

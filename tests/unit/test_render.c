@@ -370,10 +370,14 @@ Test(render, degenerate_cameras_are_errors)
     double nan3[3] = {(double)NAN, 0, 0};
     cr_assert_eq(render_camera_look(nan3, zero, up, 30, false, 0, 1, &c, &d), RENDER_EX_SCENE);
     cr_assert_eq(d.errors, 5);
-    /* looking straight down with up = z: a warning and a usable camera */
-    double top[3] = {0, 0, 10};
+    /* looking straight down or up with up = z: a note (no warning) and OpenSCAD's picture,
+     * +Y up the screen; +X right from above, left from below */
+    double top[3] = {0, 0, 10}, bottom[3] = {0, 0, -10};
     cr_assert_eq(render_camera_look(top, zero, up, 30, false, 0, 1, &c, &d), RENDER_OK);
-    cr_assert_eq(d.warnings, 1);
+    cr_assert_eq(d.warnings, 0);
+    cr_assert(c.up[1] > 0 && c.right[0] > 0, "from above: up %g, right %g", c.up[1], c.right[0]);
+    cr_assert_eq(render_camera_look(bottom, zero, up, 30, false, 0, 1, &c, &d), RENDER_OK);
+    cr_assert(c.up[1] > 0 && c.right[0] < 0, "from below: up %g, right %g", c.up[1], c.right[0]);
 }
 
 /* OpenSCAD's default view of cube(10, center=true) (reference §18): eye from -Y/+X, 35 degrees
