@@ -1054,6 +1054,8 @@ static void m_camera(Lang *L, const Inst *in, Env *env, NodeList *out)
     memcpy(c.look_at, at, sizeof at);
     memcpy(c.up, up, sizeof up);
     c.fov = num_or(&a, 3, 22.5);
+    if (!(c.fov > 0 && c.fov < 180))  /* the renderer stops on it: here is its place */
+        warn(L, a.sp[3], "camera(fov=...) must be between 0 and 180 degrees");
     c.kind = CSG_CAMERA_PERSPECTIVE;
     if (a.given[4]) {
         const char *p = a.v[4].type == VAL_STR ? a.v[4].u.s->s : "";
@@ -1062,6 +1064,10 @@ static void m_camera(Lang *L, const Inst *in, Env *env, NodeList *out)
         else if (strcmp(p, "perspective") && strcmp(p, "p"))
             warn(L, a.sp[4], "camera(projection=...) is \"perspective\" or \"orthographic\"");
     }
+    if (c.kind == CSG_CAMERA_ORTHOGRAPHIC && a.given[5] &&
+        !(is_num(&a, 5) && a.v[5].u.n > 0 && isfinite(a.v[5].u.n)))
+        warn(L, a.sp[5], "camera(height=...) must be a positive number; the height follows "
+             "from the distance and fov");
     if (c.kind == CSG_CAMERA_ORTHOGRAPHIC && is_num(&a, 5))
         c.fov = a.v[5].u.n;
     else if (c.kind == CSG_CAMERA_ORTHOGRAPHIC)
