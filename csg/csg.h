@@ -286,6 +286,9 @@ int csg_world_spans(const CsgWorld *w, const CsgRay *r, CsgScratch *s, CsgStats 
                     CsgSpans *out);
 /* True if p is inside some solid of the world (boundary points may go either way). */
 bool csg_world_inside(const CsgWorld *w, const double p[3]);
+/* True if p is inside a top-level solid whose every surface is drawn: not an open cylinder or
+ * cone (nor anything holding one), which light and sight leave through its open ends. */
+bool csg_world_enclosed(const CsgWorld *w, const double p[3]);
 /* The outward unit normal of the surface at an interval end, at the point p on it. */
 void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 /* The first crossing of r's surfaces with t > tmin: returns true and fills *hit.  Out of

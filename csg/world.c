@@ -784,6 +784,11 @@ bool csg_world_inside(const CsgWorld *w, const double p[3])
     return w->root && inside(w->root, p);
 }
 
+bool csg_world_enclosed(const CsgWorld *w, const double p[3])
+{
+    return w->view_root && inside(w->view_root, p);  /* the solids not kept apart */
+}
+
 bool csg_end_visible(const CsgEnd *e)
 {
     return e->prim && !(e->prim->invisible & (1u << e->surface));

@@ -422,7 +422,7 @@ static void check_scene(const Setup *s, const CsgWorld *w, RenderDiag *d)
         rdiag_warn(d, "the camera is inside a solid: the image shows the solid from within");
     for (size_t i = 0; i < s->nlights; i++) {
         const Light *l = &s->lights[i];
-        if (!l->parallel && !l->shadowless && csg_world_inside(w, l->pos))
+        if (!l->parallel && !l->shadowless && csg_world_enclosed(w, l->pos))
             rdiag_warn(d, "light %zu at [%g, %g, %g] is inside a solid: it casts light only "
                        "inside it", i + 1, l->pos[0], l->pos[1], l->pos[2]);
     }

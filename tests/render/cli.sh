@@ -59,6 +59,15 @@ expect 65 'same point' "!$work/eye.png" -- render "$work/eye.scad" -o "$work/eye
 expect 0 'looks along its up' "$work/sky.png" -- render "$work/sky.scad" -o "$work/sky.png" -W 8 -H 8
 expect 0 'camera is inside a solid' "$work/in.png" -- render "$work/inside.scad" -o "$work/in.png" -W 8 -H 8
 expect 0 'light 1' "$work/in2.png" -- render "$work/inside.scad" -o "$work/in2.png" -W 8 -H 8
+# a light inside an open tube lights the world through its ends: no warning
+echo 'light(position = [0, 0, 0]); cylinder(h = 2, r = 1, center = true, open = true);' \
+    >"$work/opentube.scad"
+expect 0 '' "$work/ot.png" -- render "$work/opentube.scad" -o "$work/ot.png" -W 8 -H 8
+if grep -q 'inside a solid' "$work/err"; then
+    echo "FAIL: a light inside an open tube is warned about"; fail=$((fail + 1))
+else
+    pass=$((pass + 1))
+fi
 # --strict makes the renderer's own warnings errors too, and writes nothing
 expect 65 'error: the scene has no solids' "!$work/es.png" -- render --strict "$work/empty.scad" \
     -o "$work/es.png" -W 8 -H 8
