@@ -289,6 +289,9 @@ bool csg_world_inside(const CsgWorld *w, const double p[3]);
 /* True if p is inside a top-level solid whose every surface is drawn: not an open cylinder or
  * cone (nor anything holding one), which light and sight leave through its open ends. */
 bool csg_world_enclosed(const CsgWorld *w, const double p[3]);
+/* True if p is inside a top-level solid whose bounds meet another top-level solid's: where
+ * an eye sees surfaces inside other solids (POV-Ray's union) or not (the merged top level). */
+bool csg_world_inside_overlap(const CsgWorld *w, const double p[3]);
 /* The outward unit normal of the surface at an interval end, at the point p on it. */
 void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
 /* The first crossing of r's surfaces with t > tmin: returns true and fills *hit.  Out of

@@ -784,6 +784,24 @@ bool csg_world_inside(const CsgWorld *w, const double p[3])
     return w->root && inside(w->root, p);
 }
 
+bool csg_world_inside_overlap(const CsgWorld *w, const double p[3])
+{
+    const WNode *r = w->root;
+    if (!r || r->kind != WN_UNION)
+        return false;  /* one solid (or none) overlaps nothing */
+    for (uint32_t i = 0; i < r->count; i++) {
+        if (!inside(r->kids[i], p))
+            continue;
+        for (uint32_t j = 0; j < r->count; j++) {
+            CsgBox b = r->kids[i]->box;
+            box_clip(&b, &r->kids[j]->box);
+            if (j != i && !box_is_empty(&b))
+                return true;
+        }
+    }
+    return false;
+}
+
 bool csg_world_enclosed(const CsgWorld *w, const double p[3])
 {
     return w->view_root && inside(w->view_root, p);  /* the solids not kept apart */

@@ -1147,7 +1147,7 @@ static void inside_warning(Pov *p, const RenderCamera *c, const RenderPovOptions
     size_t solids = 0;
     for (size_t i = 0; i < p->s->count; i++)
         solids += !is_void(p, p->s->roots[i], &top->world);
-    if (o->world && solids > 1 && csg_world_inside(o->world, c->location))
+    if (o->world && solids > 1 && csg_world_inside_overlap(o->world, c->location))
         rdiag_warn(p->d, "the camera is inside a solid: qcsg merges top-level solids for "
                    "camera rays, POV-Ray's top level is a union, so surfaces inside other "
                    "top-level solids may show in POV-Ray only");

@@ -64,6 +64,18 @@ run -- compare "$work/nosolid.scad" -o "$work/nosolid" -W 16 -H 12
 check "compare with no solids exits 0" [ "$rc" = 0 ]
 check "compare with no solids: no POV-Ray warning" has "$work/out" ' 0 POV-Ray warnings: ok'
 
+# the merge warning is for an eye inside a solid that overlaps another, not a far one
+echo 'camera(eye = [0, -1, 0], center = [0, 0, 0], fov = 50); light(position = [3, -6, 4]);
+sphere(3); translate([0, 50, 0]) cube(1, center = true);' >"$work/apart.scad"
+run -- pov "$work/apart.scad" -o "$work/apart.pov" -W 16 -H 12
+check "an eye inside a solid apart from the others: no merge warning" \
+    [ "$rc" = 0 -a ! -s "$work/err" ]
+sed 's/translate(\[0, 50, 0\]) cube(1, center = true)/translate([0, 2, 0]) sphere(2)/' \
+    "$work/apart.scad" >"$work/overlap.scad"
+run -- pov "$work/overlap.scad" -o "$work/overlap.pov" -W 16 -H 12
+check "an eye inside a solid that overlaps another: the merge warning" \
+    has "$work/err" 'qcsg merges top-level solids'
+
 # non-finite lights, background and colours fall back to their defaults in both renderers
 run -- compare tests/ext/nonfinite-scene.scad -o "$work/nonfinite" -W 16 -H 12
 check "compare with non-finite scene values exits 0" [ "$rc" = 0 ]
