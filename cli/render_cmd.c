@@ -657,7 +657,8 @@ static int compare_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDia
     return rc ? rc : strict_stop(c, d);
 }
 
-/* The world's warnings (open meshes drawn as surfaces): true when --strict makes them fatal. */
+/* The world's warnings (open meshes drawn as surfaces, solids left out): true when --strict
+ * makes them fatal. */
 static bool mesh_warning(const Cmd *c, const CsgWorld *w)
 {
     size_t n;
@@ -666,7 +667,7 @@ static bool mesh_warning(const Cmd *c, const CsgWorld *w)
         return false;
     fprintf(stderr, "%s: %s: %s", c->file, c->strict ? "error" : "warning", text);
     if (n > 1)
-        fprintf(stderr, " (and %zu more such meshes)", n - 1);
+        fprintf(stderr, " (and %zu more such warnings)", n - 1);
     fputc('\n', stderr);
     return c->strict;
 }

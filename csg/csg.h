@@ -214,6 +214,9 @@ CsgNode *csg_node_new(CsgScene *s, CsgKind k);
 const char *csg_kind_name(CsgKind k);
 /* True for the solid kinds (CSG_CUBE .. CSG_QUADRIC). */
 bool csg_kind_is_solid(CsgKind k);
+/* Are solid n's own parameters (sizes, radii, coefficients, points) finite numbers?  One that
+ * is not is left out of the world and of the POV-Ray export alike. */
+bool csg_node_finite(const CsgNode *n);
 
 /* ---- The geometry kernel: exact solids and ray intervals ---------------------------------- */
 

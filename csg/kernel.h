@@ -226,7 +226,8 @@ struct CsgWorld {
     CsgPrim **prims;
     struct MeshSurface *surfaces;      /* open meshes and polygons, drawn apart (mesh.h) */
     char msg[256];                     /* an error built at run time (mesh.c) */
-    char warning[256];                 /* the first warning (mesh.c), if nwarnings */
+    char warning[256];                 /* the first warning (mesh.c, build_prim), if
+                                          nwarnings */
     size_t nwarnings;
 };
 

@@ -2,6 +2,7 @@
  * lang/ fills a CsgScene; render/ and the exporters read it. */
 #include "csg.h"
 
+#include <math.h>
 #include <string.h>
 
 /* ORDER CsgKind */
@@ -69,4 +70,37 @@ void csg_mat4_mul(const CsgMat4 *a, const CsgMat4 *b, CsgMat4 *out)
             r.m[i][j] = s;
         }
     *out = r;
+}
+
+static bool finite3(const double v[3])
+{
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+bool csg_node_finite(const CsgNode *n)
+{
+    switch (n->kind) {
+    case CSG_CUBE: return finite3(n->u.cube.size);
+    case CSG_SPHERE: return isfinite(n->u.sphere.r);
+    case CSG_ELLIPSOID: return finite3(n->u.ellipsoid.r);
+    case CSG_CYLINDER:
+        return isfinite(n->u.cylinder.h) && isfinite(n->u.cylinder.r1) &&
+               isfinite(n->u.cylinder.r2);
+    case CSG_PARABOLOID: return isfinite(n->u.paraboloid.r);
+    case CSG_HYPERBOLOID:
+        return isfinite(n->u.hyperboloid.r) && isfinite(n->u.hyperboloid.c) &&
+               (isfinite(n->u.hyperboloid.h) || !n->u.hyperboloid.bounded);
+    case CSG_PLANE: return finite3(n->u.plane.n) && isfinite(n->u.plane.d);
+    case CSG_QUADRIC:
+        for (int i = 0; i < 10; i++)
+            if (!isfinite(n->u.quadric.coef[i]))
+                return false;
+        return true;
+    case CSG_POLYHEDRON:
+        for (size_t i = 0; i < 3 * n->u.poly.npoints; i++)
+            if (!isfinite(n->u.poly.points[i]))
+                return false;
+        return true;
+    default: return true;
+    }
 }

@@ -5,6 +5,7 @@
 #include "mesh.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 /* ---- building ---------------------------------------------------------------------------- */
@@ -210,6 +211,15 @@ static const CsgMaterial *merge_material(Build *b, const CsgMaterial *outer,
 static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
 {
     CsgPrim tmp;
+    /* as the POV-Ray export leaves it out; reported once.  (A mesh instead drops just the
+     * triangles at a non-finite corner, mesh_prim_from_node.) */
+    if (n->kind != CSG_POLYHEDRON && !csg_node_finite(n)) {
+        CsgWorld *wd = b->w;
+        if (!wd->nwarnings++)
+            snprintf(wd->warning, sizeof wd->warning, "%s at line %u has a parameter that is "
+                     "not a finite number: it is left out", csg_kind_name(n->kind), n->line);
+        return NULL;
+    }
     int ok = n->kind == CSG_POLYHEDRON ? mesh_prim_from_node(b->w, n, m, &tmp, &b->err)
                                        : prim_from_node(n, m, &tmp, &b->err);
     b->oom |= ok < 0;

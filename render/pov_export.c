@@ -54,6 +54,7 @@ typedef struct Pov {
     bool in_decl;       /* writing a declaration's body: no nested declarations */
     bool oom;
     unsigned warned;    /* WARN_* bits: each warning once per export */
+    bool world;         /* built: its warnings name the non-finite solids but meshes */
 } Pov;
 
 enum {
@@ -400,34 +401,6 @@ static void texture(Pov *p, const Ctx *c, unsigned line)
 
 /* ---- primitives --------------------------------------------------------------------------- */
 
-static bool params_finite(const CsgNode *n)
-{
-    switch (n->kind) {
-    case CSG_CUBE: return finite3(n->u.cube.size);
-    case CSG_SPHERE: return isfinite(n->u.sphere.r);
-    case CSG_ELLIPSOID: return finite3(n->u.ellipsoid.r);
-    case CSG_CYLINDER:
-        return isfinite(n->u.cylinder.h) && isfinite(n->u.cylinder.r1) &&
-               isfinite(n->u.cylinder.r2);
-    case CSG_PARABOLOID: return isfinite(n->u.paraboloid.r);
-    case CSG_HYPERBOLOID:
-        return isfinite(n->u.hyperboloid.r) && isfinite(n->u.hyperboloid.c) &&
-               (isfinite(n->u.hyperboloid.h) || !n->u.hyperboloid.bounded);
-    case CSG_PLANE: return finite3(n->u.plane.n) && isfinite(n->u.plane.d);
-    case CSG_QUADRIC:
-        for (int i = 0; i < 10; i++)
-            if (!isfinite(n->u.quadric.coef[i]))
-                return false;
-        return true;
-    case CSG_POLYHEDRON:
-        for (size_t i = 0; i < 3 * n->u.poly.npoints; i++)
-            if (!isfinite(n->u.poly.points[i]))
-                return false;
-        return true;
-    default: return true;
-    }
-}
-
 /* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }.  As a direct operand of an intersection it is
  * written negated with `inverse` (the same coefficients after POV-Ray's inversion): POV-Ray
  * 3.7 computes wrong bounds for a plain quadric there (reference §13.1-2), not for an
@@ -681,9 +654,10 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 static void solid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
     FILE *f = p->out;
-    if (!params_finite(n)) {
-        warn_once(p, WARN_NONFINITE, "has a parameter that is not a finite number; left out",
-                  csg_kind_name(n->kind), n->line);
+    if (!csg_node_finite(n)) {
+        if (!p->world || n->kind == CSG_POLYHEDRON)
+            warn_once(p, WARN_NONFINITE, "has a parameter that is not a finite number; left out",
+                      csg_kind_name(n->kind), n->line);
         return;
     }
     Ctx e = *c;
@@ -1168,6 +1142,7 @@ static int export(const CsgScene *s, const RenderCamera *c, const RenderPovOptio
     p.mem = o->mem;
     p.mask = o->mask;
     p.lights = s->nlights > 0;
+    p.world = o->world != NULL;
     double bg[3];
     render_scheme_colors(p.face, p.cut, bg);
     for (int i = 0; i < 3; i++) {

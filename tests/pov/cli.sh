@@ -76,6 +76,16 @@ run -- pov "$work/overlap.scad" -o "$work/overlap.pov" -W 16 -H 12
 check "an eye inside a solid that overlaps another: the merge warning" \
     has "$work/err" 'qcsg merges top-level solids'
 
+# a solid with a non-finite parameter is left out by both renderers, with one warning
+printf '%s\n' 'light(position = [3, -4, 5]); ellipsoid([1 / 0, 1, 1]); cube(0.5);' \
+    'translate([1, 0, 0]) sphere(0 / 0);' >"$work/nonfinite.scad"
+run -- compare "$work/nonfinite.scad" -o "$work/nonfinite-solid" -W 16 -H 12
+check "compare with a non-finite solid exits 0" [ "$rc" = 0 ]
+check "compare with a non-finite solid warns once" \
+    [ "$(grep -c 'not a finite number' "$work/err")" = 1 ]
+check "the warning names the solid and its line" \
+    has "$work/err" 'ellipsoid at line 1 has a parameter that is not a finite number'
+
 # non-finite lights, background and colours fall back to their defaults in both renderers
 run -- compare tests/ext/nonfinite-scene.scad -o "$work/nonfinite" -W 16 -H 12
 check "compare with non-finite scene values exits 0" [ "$rc" = 0 ]
