@@ -269,8 +269,9 @@ typedef struct CsgWorld CsgWorld;
  * scene (materials), which must outlive it. */
 CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err);
 void csg_world_free(CsgWorld *w);
-/* The first of the world's warnings (a mesh that is not closed, drawn as a surface), text in
- * the world, or NULL when there is none; *count gets how many there are. */
+/* The first of the world's warnings (a mesh that is not closed, drawn as a surface; a solid
+ * with a non-finite parameter, left out), text in the world, or NULL when there is none;
+ * *count gets how many there are. */
 const char *csg_world_warning(const CsgWorld *w, size_t *count);
 /* The scale along x, y, z that resize() node n applies to children whose bounds are box:
  * size / extent where a size is given, the largest such ratio on an axis marked auto, 1
