@@ -107,7 +107,7 @@ static void sample_at(Worker *w, double x, double y, Sample *out)
 {
     const Setup *s = w->job->s;
     CsgRay r;
-    camera_ray(s->cam, x / s->width - 0.5, 0.5 - y / s->height, &r);
+    camera_ray(s->cam, x / s->width - 0.5, screen_y0(y, s->height), &r);
     trace_camera_ray(&w->t, &r, out);
 }
 
@@ -221,7 +221,8 @@ FOR_WRITING static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
     if (!cam->orthographic) {
         /* a tile whose rays all miss the solids' bounds: the background, without the rays
          * (the corners' directions span every pixel's: each is affine in x and y) */
-        double corner[4][3], ylo = 0.5 - (y0 + 0.5) / s->height, yhi = 0.5 - (y1 - 0.5) / s->height;
+        double corner[4][3], ylo = screen_y0(y0 + 0.5, s->height),
+               yhi = screen_y0(y1 - 0.5, s->height);
         const double *cx[4] = {col[0], col[x1 - 1 - x0], col[x1 - 1 - x0], col[0]};
         const double cy[4] = {ylo, ylo, yhi, yhi};
         for (int k = 0; k < 4; k++)
@@ -238,7 +239,7 @@ FOR_WRITING static void tile_plain(Worker *w, int x0, int y0, int x1, int y1)
         }
     }
     for (int j = y0; j < y1; j++) {
-        double ys = 0.5 - (j + 0.5) / s->height;
+        double ys = screen_y0(j + 0.5, s->height);
         CsgRay r[RENDER_TILE];
         float *out[RENDER_TILE];
         for (int i = x0; i < x1; i++) {

@@ -42,8 +42,8 @@ static inline void v3_cross(const double a[3], const double b[3], double out[3])
     out[1] = y;
     out[2] = z;
 }
-/* Unit vector along a, dividing by the length as POV-Ray's VNormalize does; a zero vector
- * stays zero.  out may alias a. */
+/* Unit vector along a, dividing by the length: qcsg's own vectors (the camera's frame, the
+ * default lights), whose bits are exported; a zero vector stays zero.  out may alias a. */
 static inline void v3_norm(const double a[3], double out[3])
 {
     double l = v3_len(a);
@@ -51,6 +51,22 @@ static inline void v3_norm(const double a[3], double out[3])
         out[0] = a[0] / l;
         out[1] = a[1] / l;
         out[2] = a[2] / l;
+    } else {
+        out[0] = out[1] = out[2] = 0.0;
+    }
+}
+
+/* Unit vector along a as POV-Ray's VNormalize makes it, for the rays POV-Ray builds itself
+ * (camera rays): scaled by the reciprocal of the length.  Dividing differs in the last bit
+ * now and then, which decides rays through an edge (reference: render/tracepixel.cpp). */
+static inline void v3_norm_pov(const double a[3], double out[3])
+{
+    double l = v3_len(a);
+    if (l > 0) {
+        double k = 1.0 / l;
+        out[0] = a[0] * k;
+        out[1] = a[1] * k;
+        out[2] = a[2] * k;
     } else {
         out[0] = out[1] = out[2] = 0.0;
     }
@@ -131,19 +147,26 @@ typedef struct Sample {
 /* ---- functions shared inside render/ ------------------------------------------------------- */
 
 /* render_camera_ray, inline for the tile loop (camera.c's definition calls it). */
+/* The screen y0 (0.5 at the top edge, -0.5 at the bottom) of a sample y pixels from the top
+ * (a pixel centre is j + 0.5), rounded as POV-Ray computes it: ((H - 1) - (y - 1)) / H - 0.5.
+ * The same value as 0.5 - y / H, but about half of the rows differ in the last bit. */
+static inline double screen_y0(double y, int height)
+{
+    return ((height - 1) - (y - 1.0)) / height - 0.5;
+}
 static inline void camera_ray(const RenderCamera *c, double x0, double y0, CsgRay *out)
 {
     if (c->orthographic) {
         for (int i = 0; i < 3; i++)
             out->o[i] = c->location[i] + x0 * c->right[i] + y0 * c->up[i];
-        v3_norm(c->direction, out->d);
+        v3_norm_pov(c->direction, out->d);
         return;
     }
     memcpy(out->o, c->location, sizeof out->o);
     double v[3];
     for (int i = 0; i < 3; i++)
         v[i] = c->direction[i] + x0 * c->right[i] + y0 * c->up[i];
-    v3_norm(v, out->d);
+    v3_norm_pov(v, out->d);
 }
 /* camera_ray for a perspective camera in two steps, for a tile: the part of the direction
  * that depends on x0 alone (col), computed once per column, then a pixel's ray from it.  The
@@ -160,7 +183,7 @@ static inline void camera_ray_col(const RenderCamera *c, const double col[3], do
     double v[3];
     for (int i = 0; i < 3; i++)
         v[i] = col[i] + y0 * c->up[i];
-    v3_norm(v, out->d);
+    v3_norm_pov(v, out->d);
 }
 /* camera.c: the camera's unit screen axes: right, up, and back (towards the viewer). */
 void camera_frame(const RenderCamera *c, double right[3], double up[3], double back[3]);
