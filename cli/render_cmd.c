@@ -691,6 +691,8 @@ static int pipeline(Cmd *c)
         return rc;
     const char *err = NULL;
     CsgWorld *w = csg_world_build(scene, &mem, &err);
+    if (w)
+        csg_world_pov_bounding(w, render_light_count(scene));  /* as POV-Ray's picture */
     double t2 = seconds();
     if (!w) {
         fprintf(stderr, "qcsg: error: out of memory building the scene\n");

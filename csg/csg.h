@@ -273,6 +273,14 @@ void csg_world_free(CsgWorld *w);
  * with a non-finite parameter, left out), text in the world, or NULL when there is none;
  * *count gets how many there are. */
 const char *csg_world_warning(const CsgWorld *w, size_t *count);
+/* POV-Ray's bounding, for rendering as POV-Ray renders: a scene of at least three finite
+ * objects and light sources together (its top-level unions split into their solids; planes
+ * and other unbounded solids do not count) gets POV-Ray's bounding tree, which tests each
+ * object's bounding box in single precision before the object.  That test misses some rays
+ * through a box's edges (a box is its own bounding box), so the world's boxes in such places
+ * then do as well.  Call once after csg_world_build, with the lights the render uses; a
+ * world queried for anything else (the language's geometry queries) leaves it. */
+void csg_world_pov_bounding(CsgWorld *w, size_t nlights);
 /* The scale along x, y, z that resize() node n applies to children whose bounds are box:
  * size / extent where a size is given, the largest such ratio on an axis marked auto, 1
  * elsewhere.  (The kernel's build and the POV-Ray export share it.) */

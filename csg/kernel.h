@@ -96,6 +96,10 @@ struct CsgPrim {
     double center[3], r2;              /* PK_SPHERE: world centre and squared radius */
     uint8_t face[3][2];                /* PK_BOX: surface (plane + 1) of each axis's lo, hi
                                           face; the box is `box` */
+    bool pov_bb;                       /* PK_BOX where POV-Ray would first test the box's
+                                          own bounding box (a top-level object, or what
+                                          bounds one): pbb, lo x, y, z then hi, as floats */
+    float pbb[6];
     uint8_t pax[PRIM_MAX_PLANES];      /* PK_AXIS: the axis plane k is normal to */
     double pc[PRIM_MAX_PLANES];        /* PK_AXIS: plane k is x[pax[k]] = pc[k] */
     bool slab;                         /* PK_AXIS: just planes 0 and 1, on one axis, facing
@@ -270,6 +274,8 @@ static inline int prim_query_inline(const CsgPrim *p, const KRay *r, CsgStats *s
     return prim_query(p, r, st, out);
 }
 bool prim_inside(const CsgPrim *p, const double x[3]);
+/* Marks a PK_BOX primitive as bounding a POV-Ray top-level object (CsgPrim.pov_bb). */
+void prim_mark_pov_bbox(CsgPrim *p);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
 

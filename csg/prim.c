@@ -4,6 +4,7 @@
 #include "kernel.h"
 #include "mesh.h"
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -809,6 +810,54 @@ static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     return 1;
 }
 
+/* x rounded to a float as the hardware does, to an infinity past the range (a C cast there
+ * is undefined) */
+static float round_float(double x)
+{
+    if (fabs(x) > (double)FLT_MAX)
+        return x > 0 ? INFINITY : -INFINITY;
+    return (float)x;
+}
+
+/* POV-Ray's bounding box of a box at its top level, as it keeps it: the lower corner and the
+ * size, each rounded to a float, the upper corner their float sum. */
+void prim_mark_pov_bbox(CsgPrim *p)
+{
+    if (p->kind != PK_BOX)
+        return;
+    p->pov_bb = true;
+    for (int i = 0; i < 3; i++) {
+        float lo = round_float(p->box.lo[i]);
+        float size = round_float(p->box.hi[i] - p->box.lo[i]);
+        p->pbb[i] = lo;
+        p->pbb[3 + i] = lo + size;
+    }
+}
+
+/* POV-Ray 3.7's test of a ray against an object's bounding box, in single precision: the
+ * origin and 1 / d rounded to floats, the slab times in float, x and y combined, then z.
+ * It misses some rays through the box's edges that the box itself hits. */
+static bool pov_bbox_hit(const float bb[6], const KRay *kr)
+{
+    float tlo[3], thi[3];
+    for (int i = 0; i < 3; i++) {
+        float o = round_float(kr->r.o[i]), inv = round_float(kr->inv[i]);
+        int neg = inv < 0.0f;
+        tlo[i] = (bb[3 * neg + i] - o) * inv;
+        thi[i] = (bb[3 * (1 - neg) + i] - o) * inv;
+    }
+    float tmin = tlo[0], tmax = thi[0];
+    for (int i = 1; i < 3; i++) {
+        if (tmin > thi[i] || tlo[i] > tmax)
+            return false;
+        if (tlo[i] > tmin)
+            tmin = tlo[i];
+        if (thi[i] < tmax)
+            tmax = thi[i];
+    }
+    return tmin < INFINITY && tmax > CSG_POV_BBOX_MIN;
+}
+
 /* An axis-aligned box: the slab test, remembering which face gave the entry and the exit.
  * A ray with a zero direction component takes the general path, which handles it. */
 /* The slab test of an axis-aligned box as POV-Ray 3.7 makes it, so that rays through an
@@ -819,6 +868,8 @@ static int sphere_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
  * face it leaves by. */
 static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 {
+    if (p->pov_bb && !pov_bbox_hit(p->pbb, kr))
+        return 0;
     if (kr->axial)
         return spans_local(p, kr->r.o, kr, out);
     const double *o = kr->r.o, *d = kr->r.d;

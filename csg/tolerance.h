@@ -41,12 +41,22 @@
  * box tests. */
 #define CSG_EPS_BOX_PAD 1e-9
 
-/* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
 /* Box faces whose slab times along a ray lie within this of each other meet at an edge the
  * ray passes: which face it enters (or leaves) by is then POV-Ray's choice, the one whose
  * axis the ray runs more along, and the time stays the first axis's (POV-Ray 3.7's box,
  * CLOSE_TOLERANCE), so edge pixels shade as POV-Ray shades them.  Units of t. */
 #define CSG_EPS_BOX_EDGE 1e-6
+
+/* POV-Ray tests a top-level object's bounding box in single precision before the object
+ * itself, and a box is its own bounding box, so that test decides rays through a box's
+ * edges (CsgPrim.pov_bb).  It passes a ray only if the box ends past this (MIN_ISECT_DEPTH,
+ * as a float), in units of t along the unit ray. */
+#define CSG_POV_BBOX_MIN 1e-4f
+/* POV-Ray's Bounding_Threshold: the count of finite objects and lights from which it builds
+ * its bounding tree (csg_world_pov_bounding); found by rendering with POV-Ray 3.7.0.10. */
+#define CSG_POV_BOUNDING_THRESHOLD 3
+
+/* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
 
 #define CSG_INF ((double)INFINITY)
 

@@ -389,6 +389,46 @@ static void split_apart(Build *b, CsgWorld *w)
     w->view_root = u;
 }
 
+/* POV-Ray's bounding tree tests each top-level object's single-precision bounding box before
+ * the object (a top-level union split into its kids, which the root's flattening has done
+ * already).  A box is its own bounding box, and it bounds a difference it is the first
+ * operand of and, near enough, an intersection it is an operand of: those boxes take the
+ * test (CsgPrim.pov_bb).  A union inside an operation is tested only as a whole by POV-Ray,
+ * so its kids do not. */
+static void mark_pov_object(CsgWorld *w, const WNode *n)
+{
+    if (n->kind == WN_PRIM)
+        prim_mark_pov_bbox(w->prims[n->prim->id]);
+    else if (n->kind == WN_DIFFERENCE)
+        mark_pov_object(w, n->kids[0]);
+    else if (n->kind == WN_INTERSECTION)
+        for (uint32_t i = 0; i < n->count; i++)
+            mark_pov_object(w, n->kids[i]);
+}
+static bool box_finite(const CsgBox *b)
+{
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(b->lo[i]) || !isfinite(b->hi[i]))
+            return false;
+    return true;
+}
+void csg_world_pov_bounding(CsgWorld *w, size_t nlights)
+{
+    const WNode *r = w->root;
+    if (!r)
+        return;
+    WNode *const *kids = r->kind == WN_UNION ? r->kids : &w->root;
+    uint32_t count = r->kind == WN_UNION ? r->count : 1;
+    size_t finite = nlights;
+    for (uint32_t i = 0; i < count; i++)
+        finite += box_finite(&kids[i]->box);
+    if (finite < CSG_POV_BOUNDING_THRESHOLD)
+        return;
+    for (uint32_t i = 0; i < count; i++)
+        if (box_finite(&kids[i]->box))
+            mark_pov_object(w, kids[i]);
+}
+
 CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
 {
     CsgWorld *w = csg_mem_realloc(mem, NULL, 0, sizeof *w);

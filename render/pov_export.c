@@ -1092,19 +1092,21 @@ static void header(Pov *p, const RenderCamera *c, const RenderPovOptions *o, FIL
             p->mask ? 1 : o->max_trace_level);
     camera(c, f);
     const CsgScene *s = p->s;
+    CsgLight def[RENDER_DEFAULT_LIGHTS];
+    size_t nl = s->nlights ? s->nlights : render_default_lights(c, def);
+    if (!s->nlights && !p->mask)
+        fputs("// no light() in the scene: the renderer's default pair, fixed to the camera\n",
+              f);
+    /* the mask keeps the lights, which light nothing there: POV-Ray counts them when it
+       decides whether to build its bounding tree, which decides rays through box edges */
+    for (size_t i = 0; i < nl; i++)
+        light(p, s->nlights ? &s->lights[i] : &def[i], f);
     if (p->mask) {
         fputs("background { rgb <0, 0, 0> }\n", f);
         fputs("#default { texture { pigment { rgb <1, 1, 1> } finish { ambient 1 diffuse 0 "
               "} } }\n", f);
         return;
     }
-    CsgLight def[2];
-    size_t nl = s->nlights ? s->nlights : render_default_lights(c, def);
-    if (!s->nlights)
-        fputs("// no light() in the scene: the renderer's default pair, fixed to the camera\n",
-              f);
-    for (size_t i = 0; i < nl; i++)
-        light(p, s->nlights ? &s->lights[i] : &def[i], f);
     double face[3], cut[3], bg[3];
     render_scheme_colors(face, cut, bg);
     fputs("background { rgb ", f);

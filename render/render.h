@@ -95,9 +95,12 @@ void render_camera_ray(const RenderCamera *c, double x0, double y0, CsgRay *out)
  * the same bytes): faces #f9d72c, cut faces of subtracted parts #9dcb51, background #ffffe5. */
 void render_scheme_colors(double face[3], double cut[3], double background[3]);
 
-/* The light set used when a scene has none: returns how many were written to out (at most
- * 2), lights fixed to the camera as OpenSCAD's preview lights are. */
-size_t render_default_lights(const RenderCamera *c, CsgLight out[2]);
+/* The light set used when a scene has none: returns how many were written to out
+ * (RENDER_DEFAULT_LIGHTS), lights fixed to the camera as OpenSCAD's preview lights are. */
+enum { RENDER_DEFAULT_LIGHTS = 2 };
+size_t render_default_lights(const RenderCamera *c, CsgLight out[RENDER_DEFAULT_LIGHTS]);
+/* How many lights a render of s uses: its own, or the default pair. */
+size_t render_light_count(const CsgScene *s);
 
 /* The finish of surfaces in a scene without lights (OpenSCAD's look): its terms with their
  * CSG_MAT_* bits set.  In scenes with lights, unset terms take POV-Ray's defaults. */

@@ -45,7 +45,12 @@ size_t render_default_lights(const RenderCamera *c, CsgLight out[2])
         out[k].color[0] = out[k].color[1] = out[k].color[2] = 1.0;
         out[k].shadowless = true;
     }
-    return 2;
+    return RENDER_DEFAULT_LIGHTS;
+}
+
+size_t render_light_count(const CsgScene *s)
+{
+    return s->nlights ? s->nlights : RENDER_DEFAULT_LIGHTS;
 }
 
 void render_scheme_finish(CsgMaterial *out)

@@ -240,11 +240,13 @@ Test(pov, different_materials_are_not_shared)
     free(o.sdl);
 }
 
-Test(pov, mask_is_flat_white_on_black_without_lights)
+/* The lights stay, lighting nothing (ambient 1, diffuse 0): POV-Ray counts them when it
+ * decides to build the bounding tree, which decides rays through box edges. */
+Test(pov, mask_is_flat_white_on_black_keeping_the_lights)
 {
     Out o = {0};
     export_script("light(position=[0,0,9]); color([1,0,0]) cube(1);", 32, 32, true, &o);
-    LACKS(o, "light_source");
+    HAS(o, "light_source { <0, 0, 9>");
     LACKS(o, "pigment { srgb");
     HAS(o, "background { rgb <0, 0, 0> }");
     HAS(o, "#default { texture { pigment { rgb <1, 1, 1> } finish { ambient 1 diffuse 0 } } }");
