@@ -579,6 +579,127 @@ static int build_triangles(Job *j)
     return rc;
 }
 
+static void cross3(const double a[3], const double b[3], double out[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+static double sumsq3(const double a[3])
+{
+    return a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+}
+/* a scaled by the reciprocal of its length, as POV-Ray normalises */
+static void pov_unit(double a[3])
+{
+    double k = 1.0 / sqrt(sumsq3(a));
+    for (int i = 0; i < 3; i++)
+        a[i] *= k;
+}
+
+/* An even-odd polygon3d as POV-Ray's polygon sees it, so that rays through its edges agree:
+ * the exported points (each loop of three or more closed by its first point), POV-Ray's
+ * frame from them (o the first point; u the first point away from it, v the next point off
+ * that line; then w = u x v, u = v x w, v = w x u, each made unit), the points in 2D on u and
+ * v, and the map into that frame.  Points are the node's own where the world matrix only
+ * translates (the export writes them with a translate, which POV-Ray composes), else the
+ * world points.  Leaves me->pov false, and the plain test on, where POV-Ray would call the
+ * polygon degenerate (collinear, or a point off the plane by more than 1e-10). */
+static int pov_polygon_frame(Job *j)
+{
+    const CsgNode *n = j->n;
+    Mesh *me = j->mesh;
+    const double (*a)[4] = j->m->m;
+    bool moved = false;  /* the matrix is a translation: local points, then the translation */
+    bool local = true;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            local &= a[r][c] == (r == c ? 1.0 : 0.0);
+    moved = local && (a[0][3] != 0 || a[1][3] != 0 || a[2][3] != 0);
+    const double *src = local ? n->u.poly.points : j->wp;
+    uint32_t total = 0;
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
+        uint32_t len = n->u.poly.face_start[f + 1] - n->u.poly.face_start[f];
+        total += len >= 3 ? len + 1 : 0;
+    }
+    if (total < 3)
+        return 0;
+    double (*pt)[3] = csg_mem_realloc(j->mem, NULL, 0, total * sizeof *pt);
+    me->pov_uv = csg_arena_alloc(&j->w->arena, total * sizeof *me->pov_uv);
+    if (!pt || !me->pov_uv) {
+        csg_mem_free(j->mem, pt, pt ? total * sizeof *pt : 0);
+        return -1;
+    }
+    uint32_t k = 0;
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
+        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[f];
+        uint32_t len = n->u.poly.face_start[f + 1] - n->u.poly.face_start[f];
+        for (uint32_t i = 0; len >= 3 && i <= len; i++)
+            memcpy(pt[k++], src + 3 * (size_t)ix[i % len], sizeof *pt);
+    }
+    const double *o = pt[0];
+    double u[3], v[3], w[3];
+    uint32_t i = 1;
+    for (; i < total; i++) {
+        for (int c = 0; c < 3; c++)
+            u[c] = pt[i][c] - o[c];
+        if (sumsq3(u) > CSG_POV_POLY_EPS)
+            break;
+    }
+    bool ok = i < total;
+    for (i++; ok && i < total; i++) {
+        for (int c = 0; c < 3; c++)
+            v[c] = pt[i][c] - o[c];
+        cross3(u, v, w);
+        if (sumsq3(v) > CSG_POV_POLY_EPS && sumsq3(w) > CSG_POV_POLY_EPS)
+            break;
+    }
+    ok = ok && i < total;
+    if (ok) {
+        cross3(v, w, u);
+        cross3(w, u, v);
+        pov_unit(u);
+        pov_unit(v);
+        pov_unit(w);
+        for (i = 0; i < total && ok; i++) {
+            double x = pt[i][0] - o[0], y = pt[i][1] - o[1], z = pt[i][2] - o[2];
+            ok = !(fabs(x * w[0] + y * w[1] + z * w[2]) > CSG_POV_POLY_EPS);
+            me->pov_uv[i][0] = x * u[0] + y * u[1] + z * u[2];
+            me->pov_uv[i][1] = x * v[0] + y * v[1] + z * v[2];
+        }
+    }
+    if (ok) {
+        /* rows 0..2: the frame's axes as columns; row 3: the first point moved to the origin,
+           then the translation composed after it, each row by row as POV-Ray multiplies */
+        for (int r = 0; r < 3; r++) {
+            me->pov_inv[r][0] = u[r];
+            me->pov_inv[r][1] = v[r];
+            me->pov_inv[r][2] = w[r];
+        }
+        for (int c = 0; c < 3; c++) {
+            double t = -o[0] * me->pov_inv[0][c] + -o[1] * me->pov_inv[1][c] +
+                       -o[2] * me->pov_inv[2][c] + 0.0;
+            if (moved)
+                t = -a[0][3] * me->pov_inv[0][c] + -a[1][3] * me->pov_inv[1][c] +
+                    -a[2][3] * me->pov_inv[2][c] + t;
+            me->pov_inv[3][c] = t;
+        }
+        /* its normal: w through the inverse transpose, made unit again; the sign stays the
+           loops' own (only the bits matter: shading faces it to the ray) */
+        double nw[3] = {w[0], w[1], w[2]};
+        pov_unit(nw);
+        double s = nw[0] * me->n[0] + nw[1] * me->n[1] + nw[2] * me->n[2] < 0 ? -1.0 : 1.0;
+        for (int c = 0; c < 3; c++)
+            me->n[c] = s * nw[c];
+        me->pov = true;
+        me->pov_count = total;
+    }
+    csg_mem_free(j->mem, pt, total * sizeof *pt);
+    return 0;
+}
+
 /* polygon3d: the loops (faces) in world space, their plane by Newell's method. */
 static int build_polygon(Job *j)
 {
@@ -619,7 +740,18 @@ static int build_polygon(Job *j)
     me->ax = (k + 1) % 3;
     me->ay = (k + 2) % 3;
     me->ntris = 1;  /* something to draw */
-    return 0;
+    /* the box a ray tests first grows as a mesh's triangle boxes do: POV-Ray's test counts a
+       point on an edge in, and the slab test must not drop rays that round to just past it */
+    double big = 0;
+    for (int i = 0; i < 3; i++)
+        big = fmax(big, fmax(fabs(me->box.lo[i]), fabs(me->box.hi[i])));
+    double pad = CSG_EPS_BOX_PAD * (big > 1 ? big : 1.0);
+    me->ray_box = me->box;
+    for (int i = 0; i < 3; i++) {
+        me->ray_box.lo[i] -= pad;
+        me->ray_box.hi[i] += pad;
+    }
+    return me->rule == CSG_RULE_EVENODD ? pov_polygon_frame(j) : 0;
 }
 
 static int mesh_build(Job *j)

@@ -29,6 +29,15 @@ typedef struct Mesh {
     uint32_t *loop_start;   /* nloops + 1 offsets into pts */
     double n[3], d;
     int ax, ay;
+    /* an even-odd polygon3d as POV-Ray's polygon tests it (pov_polygon_frame): the points in
+     * the order the export writes them (each loop closed by its first point), in 2D in
+     * POV-Ray's frame of the plane; a ray goes into that frame by the rows of inv (the first
+     * three map x, y, z, the fourth is the translation) */
+    bool pov;
+    uint32_t pov_count;
+    double (*pov_uv)[2];
+    double pov_inv[4][3];
+    CsgBox ray_box;         /* polygon: box, grown by CSG_EPS_BOX_PAD, for the ray's box test */
     /* for messages */
     const char *what;       /* "polyhedron", "import" or "polygon3d" */
     uint32_t line;

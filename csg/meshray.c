@@ -133,8 +133,66 @@ bool polygon_contains(const Mesh *m, double u, double v)
     return m->rule == CSG_RULE_NONZERO ? wind != 0 : (cross & 1) != 0;
 }
 
+/* POV-Ray's test of a point (x, y) in the plane of its polygon: Haines's crossings of the
+ * +x half-line, a vertex counting as above when y >= its, a point on an edge counting in;
+ * the points run as one list, a loop closing when a point repeats the loop's first. */
+static bool pov_in_polygon(const Mesh *m, double x, double y)
+{
+    double (*pt)[2] = m->pov_uv;
+    uint32_t n = m->pov_count, i = 1;
+    const double *a = pt[0], *b = pt[1], *first = a;
+    bool fa = a[1] >= y, inside = false;
+    while (i < n) {
+        bool fb = b[1] >= y;
+        if (fa != fb && ((b[1] - y) * (a[0] - b[0]) >= (b[0] - x) * (a[1] - b[1])) == fb)
+            inside = !inside;
+        if (i + 2 < n && b[0] == first[0] && b[1] == first[1]) {
+            a = pt[++i];
+            b = pt[++i];
+            fa = a[1] >= y;
+            first = a;
+        } else {
+            a = b;
+            if (++i < n)
+                b = pt[i];
+            fa = fb;
+        }
+    }
+    return inside;
+}
+
+/* The ray into POV-Ray's frame of the polygon, made unit there; the plane z = 0; the point
+ * in 2D; t back in world units along r. */
+static bool pov_polygon_hit(const Mesh *m, const CsgRay *r, double tmin, double tmax,
+                            double *t)
+{
+    const double (*inv)[3] = m->pov_inv;
+    double p[3], d[3];
+    for (int c = 0; c < 3; c++) {
+        p[c] = r->o[0] * inv[0][c] + r->o[1] * inv[1][c] + r->o[2] * inv[2][c] + inv[3][c];
+        d[c] = r->d[0] * inv[0][c] + r->d[1] * inv[1][c] + r->d[2] * inv[2][c];
+    }
+    double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), k = 1.0 / len;
+    for (int c = 0; c < 3; c++)
+        d[c] *= k;
+    if (fabs(d[2]) < CSG_POV_POLY_EPS)
+        return false;
+    double depth = -p[2] / d[2];
+    if (depth < CSG_POV_POLY_DEPTH || depth > CSG_POV_MAX_DISTANCE)
+        return false;
+    if (!pov_in_polygon(m, p[0] + depth * d[0], p[1] + depth * d[1]))
+        return false;
+    double th = depth / len;
+    if (!(th > tmin && th < tmax))
+        return false;
+    *t = th;
+    return true;
+}
+
 bool polygon_hit(const Mesh *m, const CsgRay *r, double tmin, double tmax, double *t)
 {
+    if (m->pov)
+        return pov_polygon_hit(m, r, tmin, tmax, t);
     double nd = m->n[0] * r->d[0] + m->n[1] * r->d[1] + m->n[2] * r->d[2];
     double dl = sqrt(r->d[0] * r->d[0] + r->d[1] * r->d[1] + r->d[2] * r->d[2]);
     if (!(fabs(nd) > CSG_EPS_PARALLEL * dl))
@@ -411,7 +469,8 @@ static bool surface_hit(const CsgPrim *p, const KRay *kr, const TriRay *q, doubl
     const Mesh *m = p->mesh;
     double t0, t1;
     st->box_tests++;
-    if (!box_hit(&m->box, kr, &t0, &t1) || t1 < tmin || t0 > *tmax)
+    if (!box_hit(m->polygon ? &m->ray_box : &m->box, kr, &t0, &t1) || t1 < tmin ||
+        t0 > *tmax)
         return false;
     Nearest c = {tmin, tmax, 0, false};
     if (m->polygon) {

@@ -56,6 +56,15 @@
  * its bounding tree (csg_world_pov_bounding); found by rendering with POV-Ray 3.7.0.10. */
 #define CSG_POV_BOUNDING_THRESHOLD 3
 
+/* POV-Ray's polygon (its frame, its plane test): a squared length below this is no
+ * direction when the frame is chosen; a ray running along the plane within this (the unit
+ * direction's component along the normal) misses it.  POV-Ray's EPSILON and ZERO_TOLERANCE,
+ * both 1e-10, and its polygon's own DEPTH_TOLERANCE, 1e-8 (t in the polygon's frame). */
+#define CSG_POV_POLY_EPS 1e-10
+#define CSG_POV_POLY_DEPTH 1e-8
+/* POV-Ray's MAX_DISTANCE: no hit farther along a unit ray. */
+#define CSG_POV_MAX_DISTANCE 1e7
+
 /* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
 
 #define CSG_INF ((double)INFINITY)
