@@ -97,6 +97,7 @@ typedef struct Cmd {
     RenderOptions ro;
     RenderView view;
     const char *where;  /* what render messages are about: "qcsg", then the script */
+    const CsgScene *scene;  /* the script's, once run: where its nodes were written */
     int mode;           /* MODE_*: render, pov or compare */
     CliCompare cmp;     /* compare's thresholds */
     bool cmp_given;     /* a threshold option was given */
@@ -467,13 +468,27 @@ static void on_lang_message(void *ctx, const LangMessage *m)
     cli_print_message(m, stdout, c->quiet);
 }
 
-static void on_render_message(void *ctx, RenderLevel level, const char *text)
+/* "FILE:LINE:COL: level: text" for a message about a node of the script, as the language's
+ * messages are placed; "WHERE: level: text" for one about the whole run. */
+static void print_message(const Cmd *c, const char *level, const CsgNode *at, const char *text)
+{
+    CsgPlace pl = csg_node_place(c->scene, at);
+    if (pl.file)
+        fprintf(stderr, "%s:%u:%u: %s: %s", pl.file, (unsigned)pl.line, (unsigned)pl.col, level,
+                text);
+    else
+        fprintf(stderr, "%s: %s: %s", c->where, level, text);
+}
+
+static void on_render_message(void *ctx, RenderLevel level, const CsgNode *where,
+                              const char *text)
 {
     const Cmd *c = ctx;
     static const char *const names[] = {"note", "warning", "error"};
     if (level == RENDER_WARNING && c->strict)
         level = RENDER_ERROR;  /* counted as a warning still: strict_stop ends the run */
-    fprintf(stderr, "%s: %s: %s\n", c->where, names[level], text);
+    print_message(c, names[level], where, text);
+    fputc('\n', stderr);
 }
 
 /* ---- progress ------------------------------------------------------------------------------ */
@@ -662,10 +677,11 @@ static int compare_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDia
 static bool mesh_warning(const Cmd *c, const CsgWorld *w)
 {
     size_t n;
-    const char *text = csg_world_warning(w, &n);
+    const CsgNode *at;
+    const char *text = csg_world_warning(w, &n, &at);
     if (!text)
         return false;
-    fprintf(stderr, "%s: %s: %s", c->file, c->strict ? "error" : "warning", text);
+    print_message(c, c->strict ? "error" : "warning", at, text);
     if (n > 1)
         fprintf(stderr, " (and %zu more such warnings)", n - 1);
     fputc('\n', stderr);
@@ -687,6 +703,7 @@ static int pipeline(Cmd *c)
     rc = run_script(c, &mem, &scene);
     double t1 = seconds();
     c->where = c->file;
+    c->scene = scene;
     if (rc)
         return rc;
     const char *err = NULL;
@@ -698,7 +715,8 @@ static int pipeline(Cmd *c)
         fprintf(stderr, "qcsg: error: out of memory building the scene\n");
         rc = LANG_EX_INTERNAL;
     } else if (err && c->mode != MODE_POV) {
-        fprintf(stderr, "%s: error: %s\n", c->file, err);
+        print_message(c, "error", csg_world_error_at(w), err);
+        fputc('\n', stderr);
         rc = LANG_EX_SCENE;
     } else if (mesh_warning(c, w)) {
         rc = LANG_EX_SCENE;  /* --strict */

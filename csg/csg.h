@@ -137,7 +137,8 @@ typedef struct CsgNode CsgNode;
 struct CsgNode {
     CsgKind kind;
     unsigned flags;        /* CSG_FLAG_* */
-    uint32_t line;         /* source line of the instantiation, for messages; 0 unknown */
+    uint32_t line, col;    /* source place of the instantiation, for messages; 0 unknown */
+    uint32_t file;         /* ... in the file CsgScene.files[file] */
     size_t count;          /* children */
     CsgNode **children;
     union {
@@ -202,7 +203,13 @@ typedef struct CsgScene {
     bool has_background;
     double background[3];
     size_t primitives;     /* solids in the tree (for statistics and limits) */
+    const char **files;    /* the source files as messages name them (CsgNode.file) */
+    size_t nfiles;
 } CsgScene;
+
+/* Where a node was written, for a message: its file (NULL if unknown), line and column. */
+typedef struct CsgPlace { const char *file; uint32_t line, col; } CsgPlace;
+CsgPlace csg_node_place(const CsgScene *s, const CsgNode *n);
 
 /* Returns a new empty scene whose arena charges mem, or NULL when out of memory. */
 CsgScene *csg_scene_new(CsgMem *mem);
@@ -271,8 +278,10 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err);
 void csg_world_free(CsgWorld *w);
 /* The first of the world's warnings (a mesh that is not closed, drawn as a surface; a solid
  * with a non-finite parameter, left out), text in the world, or NULL when there is none;
- * *count gets how many there are. */
-const char *csg_world_warning(const CsgWorld *w, size_t *count);
+ * *count gets how many there are, *where (if where is not NULL) the node it is about. */
+const char *csg_world_warning(const CsgWorld *w, size_t *count, const CsgNode **where);
+/* The node csg_world_build's error is about (a surface under an intersection), or NULL. */
+const CsgNode *csg_world_error_at(const CsgWorld *w);
 /* POV-Ray's bounding, for rendering as POV-Ray renders: a scene of at least three finite
  * objects and light sources together (its top-level unions split into their solids; planes
  * and other unbounded solids do not count) gets POV-Ray's bounding tree, which tests each

@@ -233,6 +233,8 @@ struct CsgWorld {
     char warning[256];                 /* the first warning (mesh.c, build_prim), if
                                           nwarnings */
     size_t nwarnings;
+    const CsgNode *warning_at;         /* the node the first warning is about */
+    const CsgNode *error_at;           /* ... and the build's error (msg) */
 };
 
 /* ---- prim.c ------------------------------------------------------------------------------ */

@@ -759,7 +759,7 @@ static int mesh_build(Job *j)
     const CsgNode *n = j->n;
     Mesh *me = j->mesh;
     me->what = n->u.poly.polygon ? "polygon3d" : n->u.poly.import ? "import" : "polyhedron";
-    me->line = n->line;
+    me->node = n;
     me->polygon = n->u.poly.polygon;
     me->rule = n->u.poly.rule;
     me->topology = n->u.poly.topology;
@@ -871,21 +871,22 @@ static int visit(CsgWorld *w, const WNode *n, WNodeKind op, const char **err)
             return 0;
         if (op != WN_UNION && !*err) {
             if (me->polygon)
-                snprintf(w->msg, sizeof w->msg, "%s at line %u is a surface, not a solid: it "
-                         "cannot be used in %s", me->what, (unsigned)me->line, op_name(op));
+                snprintf(w->msg, sizeof w->msg, "%s is a surface, not a solid: it cannot be "
+                         "used in %s", me->what, op_name(op));
             else
-                snprintf(w->msg, sizeof w->msg, "%s at line %u is not a closed solid (edge "
-                         "%u -> %u %s): it cannot be used in %s", me->what,
-                         (unsigned)me->line, (unsigned)me->bad_edge[0],
+                snprintf(w->msg, sizeof w->msg, "%s is not a closed solid (edge %u -> %u %s): "
+                         "it cannot be used in %s", me->what, (unsigned)me->bad_edge[0],
                          (unsigned)me->bad_edge[1], csg_topology_text(me->topology),
                          op_name(op));
+            w->error_at = me->node;
             *err = w->msg;
         }
-        if (!me->polygon && !w->nwarnings++)
-            snprintf(w->warning, sizeof w->warning, "%s at line %u is not a closed solid (edge "
-                     "%u -> %u %s): it is drawn as a surface", me->what, (unsigned)me->line,
-                     (unsigned)me->bad_edge[0], (unsigned)me->bad_edge[1],
-                     csg_topology_text(me->topology));
+        if (!me->polygon && !w->nwarnings++) {
+            snprintf(w->warning, sizeof w->warning, "%s is not a closed solid (edge %u -> %u "
+                     "%s): it is drawn as a surface", me->what, (unsigned)me->bad_edge[0],
+                     (unsigned)me->bad_edge[1], csg_topology_text(me->topology));
+            w->warning_at = me->node;
+        }
         MeshSurface *s = csg_arena_alloc(&w->arena, sizeof *s);
         if (!s)
             return -1;
@@ -908,8 +909,15 @@ int mesh_world_finish(CsgWorld *w, const char **err)
     return w->root ? visit(w, w->root, WN_UNION, err) : 0;
 }
 
-const char *csg_world_warning(const CsgWorld *w, size_t *count)
+const char *csg_world_warning(const CsgWorld *w, size_t *count, const CsgNode **where)
 {
     *count = w->nwarnings;
+    if (where)
+        *where = w->nwarnings ? w->warning_at : NULL;
     return w->nwarnings ? w->warning : NULL;
+}
+
+const CsgNode *csg_world_error_at(const CsgWorld *w)
+{
+    return w->error_at;
 }

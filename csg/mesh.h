@@ -40,7 +40,7 @@ typedef struct Mesh {
     CsgBox ray_box;         /* polygon: box, grown by CSG_EPS_BOX_PAD, for the ray's box test */
     /* for messages */
     const char *what;       /* "polyhedron", "import" or "polygon3d" */
-    uint32_t line;
+    const CsgNode *node;    /* where it was written */
     int topology;           /* CsgTopology */
     uint32_t bad_edge[2];
     double volume;          /* world units^3; NaN for a surface */

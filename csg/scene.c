@@ -12,6 +12,14 @@ static const char *const kind_names[CSG_KIND_COUNT] = {
     "plane", "quadric",
 };
 
+CsgPlace csg_node_place(const CsgScene *s, const CsgNode *n)
+{
+    CsgPlace pl = {NULL, n ? n->line : 0, n ? n->col : 0};
+    if (n && s && n->line && n->file < s->nfiles)
+        pl.file = s->files[n->file];
+    return pl;
+}
+
 const char *csg_kind_name(CsgKind k)
 {
     return (unsigned)k < CSG_KIND_COUNT ? kind_names[k] : "?";

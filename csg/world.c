@@ -215,9 +215,11 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
      * triangles at a non-finite corner, mesh_prim_from_node.) */
     if (n->kind != CSG_POLYHEDRON && !csg_node_finite(n)) {
         CsgWorld *wd = b->w;
-        if (!wd->nwarnings++)
-            snprintf(wd->warning, sizeof wd->warning, "%s at line %u has a parameter that is "
-                     "not a finite number: it is left out", csg_kind_name(n->kind), n->line);
+        if (!wd->nwarnings++) {
+            snprintf(wd->warning, sizeof wd->warning, "%s has a parameter that is not a "
+                     "finite number: it is left out", csg_kind_name(n->kind));
+            wd->warning_at = n;
+        }
         return NULL;
     }
     int ok = n->kind == CSG_POLYHEDRON ? mesh_prim_from_node(b->w, n, m, &tmp, &b->err)

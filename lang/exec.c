@@ -41,6 +41,8 @@ CsgNode *node_make(Lang *L, CsgKind k, NodeList *children, Span sp)
     if (!n)
         lang_oom(L, sp);
     n->line = sp.line;
+    n->col = sp.col;
+    n->file = sp.file;
     if (children && children->count) {
         n->children = csg_arena_alloc(&s->arena, children->count * sizeof *n->children);
         if (!n->children)

@@ -231,7 +231,20 @@ static int run(const char *name, char *text_in, size_t len, const LangOptions *o
             r->count = 1;
         }
         s->roots = r->count ? csg_arena_alloc(&s->arena, r->count * sizeof *s->roots) : NULL;
-        if (r->count && !s->roots) {
+        /* the files' names as messages give them, for messages about nodes after the run */
+        s->files = csg_arena_alloc(&s->arena, (L->nsources ? L->nsources : 1) * sizeof *s->files);
+        for (size_t i = 0; s->files && i < L->nsources; i++) {
+            size_t n = strlen(L->sources[i]->display) + 1;
+            char *copy = csg_arena_alloc(&s->arena, n);
+            if (!copy) {
+                s->files = NULL;
+                break;
+            }
+            memcpy(copy, L->sources[i]->display, n);
+            s->files[i] = copy;
+        }
+        s->nfiles = s->files ? L->nsources : 0;
+        if ((r->count && !s->roots) || !s->files) {
             diag_at(L, LANG_ERROR, (Span){0}, "out of memory");
             status = LANG_EX_SCENE;
         } else {

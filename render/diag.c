@@ -7,7 +7,8 @@
 
 enum { MSG_MAX = 512 };  /* a message longer than this is cut; none of ours is */
 
-static void send(RenderDiag *d, RenderLevel level, const char *fmt, va_list ap)
+static void send(RenderDiag *d, RenderLevel level, const CsgNode *where, const char *fmt,
+                 va_list ap)
 {
     char buf[MSG_MAX];
     vsnprintf(buf, sizeof buf, fmt, ap);
@@ -16,7 +17,7 @@ static void send(RenderDiag *d, RenderLevel level, const char *fmt, va_list ap)
     else if (level == RENDER_WARNING)
         d->warnings++;
     if (d->fn)
-        d->fn(d->ctx, level, buf);
+        d->fn(d->ctx, level, where, buf);
 }
 
 int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
@@ -24,7 +25,7 @@ int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     if (d)
-        send(d, RENDER_ERROR, fmt, ap);
+        send(d, RENDER_ERROR, NULL, fmt, ap);
     va_end(ap);
     return code;
 }
@@ -34,7 +35,16 @@ void rdiag_warn(RenderDiag *d, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     if (d)
-        send(d, RENDER_WARNING, fmt, ap);
+        send(d, RENDER_WARNING, NULL, fmt, ap);
+    va_end(ap);
+}
+
+void rdiag_warn_at(RenderDiag *d, const CsgNode *where, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (d)
+        send(d, RENDER_WARNING, where, fmt, ap);
     va_end(ap);
 }
 
@@ -43,6 +53,6 @@ void rdiag_note(RenderDiag *d, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     if (d)
-        send(d, RENDER_NOTE, fmt, ap);
+        send(d, RENDER_NOTE, NULL, fmt, ap);
     va_end(ap);
 }

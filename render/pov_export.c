@@ -140,15 +140,13 @@ static bool finite3(const double v[3])
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
 
-static void warn_once(Pov *p, unsigned bit, const char *fmt, const char *what, unsigned line)
+static void warn_once(Pov *p, unsigned bit, const char *fmt, const char *what,
+                      const CsgNode *at)
 {
     if (p->warned & bit)
         return;
     p->warned |= bit;
-    if (line)
-        rdiag_warn(p->d, "line %u: %s: %s", line, what, fmt);
-    else
-        rdiag_warn(p->d, "%s: %s", what, fmt);
+    rdiag_warn_at(p->d, at, "%s: %s", what, fmt);
 }
 
 /* ---- matrices ----------------------------------------------------------------------------- */
@@ -279,7 +277,7 @@ static bool resize_scale(Pov *p, const CsgNode *n, CsgMat4 *out)
             p->oom = true;
         else
             warn_once(p, WARN_RESIZE, "its children cannot be measured by the kernel; "
-                      "exported unscaled", "resize()", n->line);
+                      "exported unscaled", "resize()", n);
         csg_world_free(w);
         return false;
     }
@@ -345,7 +343,7 @@ static const double pov_defaults[] = {RENDER_DEF_AMBIENT, RENDER_DEF_DIFFUSE,
                                       RENDER_DEF_ROUGHNESS, 0.0, 0.0};
 
 /* pigment and finish of a primitive: the renderer's pigment() and finish_of() as SDL. */
-static void texture(Pov *p, const Ctx *c, unsigned line)
+static void texture(Pov *p, const Ctx *c, const CsgNode *at)
 {
     FILE *f = p->out;
     if (p->mask)
@@ -354,7 +352,7 @@ static void texture(Pov *p, const Ctx *c, unsigned line)
     if (m && csg_material_has_color(m)) {
         if (m->color[3] < 1)
             warn_once(p, WARN_ALPHA, "qcsg renders every solid opaque; exported opaque",
-                      "alpha below 1", line);
+                      "alpha below 1", at);
         /* color() is display sRGB, decoded as POV-Ray decodes srgb; material(color=) is
            linear, POV-Ray's rgb */
         fputs(m->is_color ? " pigment { srgb " : " pigment { rgb ", f);
@@ -405,7 +403,8 @@ static void texture(Pov *p, const Ctx *c, unsigned line)
  * written negated with `inverse` (the same coefficients after POV-Ray's inversion): POV-Ray
  * 3.7 computes wrong bounds for a plain quadric there (reference §13.1-2), not for an
  * inverted one. */
-static void quadric(Pov *p, const double q[10], const Ctx *c, unsigned line, int depth)
+static void quadric(Pov *p, const double q[10], const Ctx *c, const CsgNode *at,
+                    int depth)
 {
     FILE *f = p->out;
     double s = c->direct ? -1.0 : 1.0;
@@ -420,7 +419,7 @@ static void quadric(Pov *p, const double q[10], const Ctx *c, unsigned line, int
     num(f, s * q[9]);
     if (c->direct)
         fputs(" inverse", f);
-    texture(p, c, line);
+    texture(p, c, at);
     transform(f, &c->m);
     fputs(" }\n", f);
 }
@@ -428,7 +427,7 @@ static void quadric(Pov *p, const double q[10], const Ctx *c, unsigned line, int
 /* A quadric clipped by planes (a bounded paraboloid or hyperboloid), as the kernel holds it:
  * intersection { quadric, plane... } with the texture on each part. */
 static void clipped_quadric(Pov *p, const double q[10], double planes[][4], int np,
-                            const Ctx *c, unsigned line, int depth)
+                            const Ctx *c, const CsgNode *at, int depth)
 {
     FILE *f = p->out;
     Ctx in = *c;
@@ -436,14 +435,14 @@ static void clipped_quadric(Pov *p, const double q[10], double planes[][4], int 
     in.direct = true;
     indent(f, depth);
     fputs("intersection {\n", f);
-    quadric(p, q, &in, line, depth + 1);
+    quadric(p, q, &in, at, depth + 1);
     for (int k = 0; k < np; k++) {
         indent(f, depth + 1);
         fputs("plane { ", f);
         vec3(f, planes[k][0], planes[k][1], planes[k][2]);
         fputs(", ", f);
         num(f, planes[k][3]);
-        texture(p, c, line);
+        texture(p, c, at);
         fputs(" }\n", f);
     }
     if (!is_identity3(&c->m) || c->m.m[0][3] != 0 || c->m.m[1][3] != 0 || c->m.m[2][3] != 0) {
@@ -461,11 +460,11 @@ static void paraboloid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     /* x^2 + y^2 - (r^2/h) z <= 0 (csg/prim.c local_paraboloid) */
     double q[10] = {1, 1, 0, 0, 0, 0, 0, 0, -r * r / h / 2 * 2, 0};
     if (!n->u.paraboloid.bounded) {
-        quadric(p, q, c, n->line, depth);
+        quadric(p, q, c, n, depth);
         return;
     }
     double cap[1][4] = {{0, 0, 1, h}};
-    clipped_quadric(p, q, cap, 1, c, n->line, depth);
+    clipped_quadric(p, q, cap, 1, c, n, depth);
 }
 
 static void hyperboloid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
@@ -477,11 +476,11 @@ static void hyperboloid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     double q[10] = {1 / (r * r), 1 / (r * r), -1 / (cc * cc), 0, 0, 0, 0, 0,
                     zc / (cc * cc) * 2, -zc * zc / (cc * cc) + (two ? 1.0 : -1.0)};
     if (!(n->u.hyperboloid.bounded && isfinite(h))) {
-        quadric(p, q, c, n->line, depth);
+        quadric(p, q, c, n, depth);
         return;
     }
     double slab[2][4] = {{0, 0, -1, -(zc - h / 2)}, {0, 0, 1, zc + h / 2}};
-    clipped_quadric(p, q, slab, 2, c, n->line, depth);
+    clipped_quadric(p, q, slab, 2, c, n, depth);
 }
 
 static void plane(Pov *p, const CsgNode *n, const Ctx *c, int depth)
@@ -491,7 +490,7 @@ static void plane(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (!(len > 0)) {
         warn_once(p, WARN_ZERO_NORMAL, "has no direction; left out", "plane() normal",
-                  n->line);
+                  n);
         return;
     }
     /* the kernel divides (n, -d) by |n|; POV-Ray normalises n but not d */
@@ -500,7 +499,7 @@ static void plane(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     vec(f, v);
     fputs(", ", f);
     num(f, n->u.plane.d / len);
-    texture(p, c, n->line);
+    texture(p, c, n);
     transform(f, &c->m);
     fputs(" }\n", f);
 }
@@ -530,7 +529,7 @@ static void cylinder(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     }
     if (n->u.cylinder.open)
         fputs(" open", f);
-    texture(p, c, n->line);
+    texture(p, c, n);
     transform(f, &c->m);
     fputs(" }\n", f);
 }
@@ -573,7 +572,7 @@ static void index_list(FILE *f, int depth, const char *name, uint32_t (*v)[3],
 /* A multi-line object's texture, transform and closing brace. */
 static void object_end(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
-    texture(p, c, n->line);
+    texture(p, c, n);
     transform(p->out, &c->m);
     fputc('\n', p->out);
     indent(p->out, depth);
@@ -594,7 +593,7 @@ static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         return;
     if (n->u.poly.rule == CSG_RULE_NONZERO)
         warn_once(p, WARN_NONZERO, "POV-Ray's polygon fills by the even-odd rule; exported so "
-                  "(the same unless loops overlap or cross themselves)", "polygon3d()", n->line);
+                  "(the same unless loops overlap or cross themselves)", "polygon3d()", n);
     indent(f, depth);
     fprintf(f, "polygon { %zu", total);
     for (size_t k = 0; k < n->u.poly.nfaces; k++) {
@@ -657,7 +656,7 @@ static void solid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     if (!csg_node_finite(n)) {
         if (!p->world || n->kind == CSG_POLYHEDRON)
             warn_once(p, WARN_NONFINITE, "has a parameter that is not a finite number; left out",
-                      csg_kind_name(n->kind), n->line);
+                      csg_kind_name(n->kind), n);
         return;
     }
     Ctx e = *c;
@@ -700,11 +699,11 @@ static void solid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     case CSG_PARABOLOID: paraboloid(p, n, c, depth); return;
     case CSG_HYPERBOLOID: hyperboloid(p, n, c, depth); return;
     case CSG_PLANE: plane(p, n, c, depth); return;
-    case CSG_QUADRIC: quadric(p, n->u.quadric.coef, c, n->line, depth); return;
+    case CSG_QUADRIC: quadric(p, n->u.quadric.coef, c, n, depth); return;
     case CSG_POLYHEDRON: polyhedron(p, n, c, depth); return;
     default: return;
     }
-    texture(p, &e, n->line);
+    texture(p, &e, n);
     transform(f, &e.m);
     fputs(" }\n", f);
 }
@@ -1067,7 +1066,7 @@ static void light(Pov *p, const CsgLight *l, FILE *f)
         num(f, l->fade_power);
     } else if (l->kind == CSG_LIGHT_DIRECTIONAL && l->fade_power != 0) {
         warn_once(p, WARN_PAR_FADE, "qcsg does not fade directional lights; not exported",
-                  "fade on a directional light", 0);
+                  "fade on a directional light", NULL);
     }
     fputs(" }\n", f);
 }

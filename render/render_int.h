@@ -84,6 +84,9 @@ static inline double as_float(double x)
 int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void rdiag_warn(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* A warning about scene node where. */
+void rdiag_warn_at(RenderDiag *d, const CsgNode *where, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 /* A note: shown, not counted, so --strict lets it pass. */
 void rdiag_note(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 

@@ -83,8 +83,8 @@ run -- compare "$work/nonfinite.scad" -o "$work/nonfinite-solid" -W 16 -H 12
 check "compare with a non-finite solid exits 0" [ "$rc" = 0 ]
 check "compare with a non-finite solid warns once" \
     [ "$(grep -c 'not a finite number' "$work/err")" = 1 ]
-check "the warning names the solid and its line" \
-    has "$work/err" 'ellipsoid at line 1 has a parameter that is not a finite number'
+check "the warning names the solid and its place" \
+    has "$work/err" 'nonfinite.scad:1:31: warning: ellipsoid has a parameter that is not a finite number'
 
 # non-finite lights, background and colours fall back to their defaults in both renderers
 run -- compare tests/ext/nonfinite-scene.scad -o "$work/nonfinite" -W 16 -H 12

@@ -119,13 +119,13 @@ echo "difference() { sphere(2);
     polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3]]); }" >"$work/opensolid.scad"
 echo "intersection() { sphere(2); polygon3d($T); }" >"$work/polysolid.scad"
 echo "polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 2, 3]]);" >"$work/miswound.scad"
-expect 0 'warning: polyhedron at line 1 is not a closed solid (edge 1 -> 2 belongs to one face only): it is drawn as a surface' \
+expect 0 'open.scad:1:1: warning: polyhedron is not a closed solid (edge 1 -> 2 belongs to one face only): it is drawn as a surface' \
     "$work/open.png" -- render "$work/open.scad" -o "$work/open.png" -W 8 -H 8
-expect 65 'error: polyhedron at line 1 is not a closed solid' "!$work/open2.png" -- \
+expect 65 'open.scad:1:1: error: polyhedron is not a closed solid' "!$work/open2.png" -- \
     render "$work/open.scad" -o "$work/open2.png" -W 8 -H 8 --strict
-expect 65 'polyhedron at line 2 is not a closed solid (edge 1 -> 2 belongs to one face only): it cannot be used in difference()' \
+expect 65 'opensolid.scad:2:5: error: polyhedron is not a closed solid (edge 1 -> 2 belongs to one face only): it cannot be used in difference()' \
     "!$work/os.png" -- render "$work/opensolid.scad" -o "$work/os.png" -W 8 -H 8
-expect 65 'polygon3d at line 1 is a surface, not a solid: it cannot be used in intersection()' \
+expect 65 'polysolid.scad:1:29: error: polygon3d is a surface, not a solid: it cannot be used in intersection()' \
     "!$work/ps.png" -- render "$work/polysolid.scad" -o "$work/ps.png" -W 8 -H 8
 expect 0 '(edge 1 -> 2 is traversed the same way by two faces)' "$work/mw.png" -- \
     render "$work/miswound.scad" -o "$work/mw.png" -W 8 -H 8

@@ -834,9 +834,11 @@ Test(mesh, open_mesh_is_a_surface_and_no_solid)
     n->line = 12;
     CsgWorld *w = world_of(n);
     size_t nw;
-    const char *msg = csg_world_warning(w, &nw);
+    const CsgNode *at = NULL;
+    const char *msg = csg_world_warning(w, &nw, &at);
     cr_assert_eq(nw, 1);
-    cr_assert(msg && strstr(msg, "line 12") && strstr(msg, "edge 3 -> 0"), "%s", msg);
+    cr_assert(msg && strstr(msg, "edge 3 -> 0"), "%s", msg);
+    cr_assert_eq(at, n, "the warning names its node");
     CsgScratch s;
     csg_scratch_init(&s, &mem);
     CsgRay r = {{-2, 0.5, 0.5}, {1, 0, 0}};
@@ -860,8 +862,9 @@ Test(mesh, open_mesh_is_a_surface_and_no_solid)
     const char *err = NULL;
     w = csg_world_build(scene, &mem, &err);
     cr_assert(w);
-    cr_assert(err && strstr(err, "line 3") && strstr(err, "edge 3 -> 0") &&
-              strstr(err, "difference()"), "%s", err ? err : "(none)");
+    cr_assert(err && strstr(err, "edge 3 -> 0") && strstr(err, "difference()"), "%s",
+              err ? err : "(none)");
+    cr_assert_eq(csg_world_error_at(w), m, "the error names its node");
     csg_world_free(w);
 }
 
@@ -878,7 +881,7 @@ Test(mesh, surface_is_nearer_than_the_solid_behind_it)
     CsgWorld *w = csg_world_build(scene, &mem, &err);
     cr_assert(w && !err);
     size_t nw;
-    cr_assert_null(csg_world_warning(w, &nw), "a polygon is meant to be a surface");
+    cr_assert_null(csg_world_warning(w, &nw, NULL), "a polygon is meant to be a surface");
     CsgScratch s;
     csg_scratch_init(&s, &mem);
     CsgRay r = {{0, 0, 10}, {0, 0, -1}};

@@ -23,11 +23,12 @@ typedef struct Out {
     char last_warning[512];
 } Out;
 
-static void on_msg(void *ctx, RenderLevel level, const char *text)
+static void on_msg(void *ctx, RenderLevel level, const CsgNode *where, const char *text)
 {
     Out *o = ctx;
     if (level == RENDER_WARNING)
-        snprintf(o->last_warning, sizeof o->last_warning, "%s", text);
+        snprintf(o->last_warning, sizeof o->last_warning, "%u: %s", where ? where->line : 0u,
+                 text);
 }
 
 /* Runs script, resolves the default view for w x h and exports; o->sdl holds the SDL. */
@@ -301,10 +302,12 @@ Test(pov, non_convex_faces_are_ear_clipped_not_fanned)
 Test(pov, alpha_warns_once)
 {
     Out o = {0};
-    export_script("light(position=[0,0,9]); color([1,0,0,0.5]) cube(1); "
+    export_script("light(position=[0,0,9]);\ncolor([1,0,0,0.5]) cube(1);\n"
                   "color([0,1,0,0.2]) sphere(1);", 32, 32, false, &o);
     cr_assert_eq(o.warnings, 1);
-    cr_assert(strstr(o.last_warning, "alpha"), "%s", o.last_warning);
+    /* about the first such solid, the cube of line 2 */
+    cr_assert(strncmp(o.last_warning, "2: ", 3) == 0 && strstr(o.last_warning, "alpha"), "%s",
+              o.last_warning);
     free(o.sdl);
 }
 
