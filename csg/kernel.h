@@ -237,6 +237,11 @@ struct CsgWorld {
     const CsgNode *error_at;           /* ... and the build's error (msg) */
 };
 
+/* Counts a warning of the world's build; the first is kept (text and the node it is about),
+ * for csg_world_warning. */
+void world_warn(CsgWorld *w, const CsgNode *at, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 /* ---- prim.c ------------------------------------------------------------------------------ */
 
 /* Fills p from a solid scene node under the world matrix m.  Returns false when the solid is

@@ -834,11 +834,39 @@ int csg_mesh_triangles(const CsgNode *n, CsgMem *mem, CsgMeshTris *out)
         else
             rc = crease_normals(&j, cn);
     }
+    /* a corner that is not finite: the triangle is left out, as the world leaves it out */
+    size_t kept = 0, ncn = j.t.count;
+    for (size_t t = 0; !rc && t < j.t.count; t++) {
+        bool finite = true;
+        for (int k = 0; k < 3; k++)
+            for (int a = 0; a < 3; a++)
+                finite &= isfinite(j.wp[3 * (size_t)j.t.v[t][k] + (size_t)a]) != 0;
+        if (!finite)
+            continue;
+        memmove(j.t.v[kept], j.t.v[t], sizeof *j.t.v);
+        if (cn)
+            memmove(cn[kept], cn[t], sizeof *cn);
+        kept++;
+    }
+    if (!rc)
+        j.t.count = kept;
     csg_mem_free(mem, j.wp, wb);
     if (rc) {
-        csg_mem_free(mem, cn, cn ? j.t.count * sizeof *cn : 0);
+        csg_mem_free(mem, cn, cn ? ncn * sizeof *cn : 0);
         csg_mem_free(mem, j.t.v, j.t.cap * sizeof *j.t.v);
         return -1;
+    }
+    if (cn && kept < ncn) {  /* the normals' block keeps the size it was allocated with */
+        double (*c2)[3][3] = kept ? csg_mem_realloc(mem, NULL, 0, kept * sizeof *c2) : NULL;
+        if (kept && !c2) {
+            csg_mem_free(mem, cn, ncn * sizeof *cn);
+            csg_mem_free(mem, j.t.v, j.t.cap * sizeof *j.t.v);
+            return -1;
+        }
+        if (kept)
+            memcpy(c2, cn, kept * sizeof *c2);
+        csg_mem_free(mem, cn, ncn * sizeof *cn);
+        cn = c2;
     }
     out->v = j.t.v;
     out->count = j.t.count;
@@ -881,12 +909,10 @@ static int visit(CsgWorld *w, const WNode *n, WNodeKind op, const char **err)
             w->error_at = me->node;
             *err = w->msg;
         }
-        if (!me->polygon && !w->nwarnings++) {
-            snprintf(w->warning, sizeof w->warning, "%s is not a closed solid (edge %u -> %u "
-                     "%s): it is drawn as a surface", me->what, (unsigned)me->bad_edge[0],
-                     (unsigned)me->bad_edge[1], csg_topology_text(me->topology));
-            w->warning_at = me->node;
-        }
+        if (!me->polygon)
+            world_warn(w, me->node, "%s is not a closed solid (edge %u -> %u %s): it is drawn "
+                       "as a surface", me->what, (unsigned)me->bad_edge[0],
+                       (unsigned)me->bad_edge[1], csg_topology_text(me->topology));
         MeshSurface *s = csg_arena_alloc(&w->arena, sizeof *s);
         if (!s)
             return -1;

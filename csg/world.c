@@ -5,6 +5,7 @@
 #include "mesh.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -208,19 +209,30 @@ static const CsgMaterial *merge_material(Build *b, const CsgMaterial *outer,
     return m;
 }
 
+void world_warn(CsgWorld *w, const CsgNode *at, const char *fmt, ...)
+{
+    if (w->nwarnings++)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(w->warning, sizeof w->warning, fmt, ap);
+    va_end(ap);
+    w->warning_at = at;
+}
+
 static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)
 {
     CsgPrim tmp;
-    /* as the POV-Ray export leaves it out; reported once.  (A mesh instead drops just the
-     * triangles at a non-finite corner, mesh_prim_from_node.) */
-    if (n->kind != CSG_POLYHEDRON && !csg_node_finite(n)) {
-        CsgWorld *wd = b->w;
-        if (!wd->nwarnings++) {
-            snprintf(wd->warning, sizeof wd->warning, "%s has a parameter that is not a "
-                     "finite number: it is left out", csg_kind_name(n->kind));
-            wd->warning_at = n;
-        }
-        return NULL;
+    /* as the POV-Ray export leaves it out.  (A mesh instead drops just the triangles at a
+     * non-finite corner, mesh_prim_from_node, and so does the export.) */
+    bool mesh = n->kind == CSG_POLYHEDRON && !n->u.poly.polygon;
+    const char *what = n->kind == CSG_POLYHEDRON && !mesh ? "polygon3d" : csg_kind_name(n->kind);
+    if (!csg_node_finite(n)) {
+        world_warn(b->w, n, mesh ? "%s has a point that is not a finite number: the triangles "
+                   "at it are left out" : "%s has a parameter that is not a finite number: it "
+                   "is left out", what);
+        if (!mesh)
+            return NULL;
     }
     int ok = n->kind == CSG_POLYHEDRON ? mesh_prim_from_node(b->w, n, m, &tmp, &b->err)
                                        : prim_from_node(n, m, &tmp, &b->err);

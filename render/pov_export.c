@@ -545,7 +545,10 @@ static void vector_list(FILE *f, int depth, const char *name, const double *v, s
         fputs(k % 4 ? ", " : ",\n", f);
         if (k % 4 == 0)
             indent(f, depth + 2);
-        vec(f, v + 3 * k);
+        /* a point that is not finite is in no exported triangle (csg_mesh_triangles): a
+           zero keeps the indices and POV-Ray's parser content */
+        const double *q = v + 3 * k, zero[3] = {0, 0, 0};
+        vec(f, isfinite(q[0]) && isfinite(q[1]) && isfinite(q[2]) ? q : zero);
     }
     fputs(" }\n", f);
 }
@@ -653,10 +656,14 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 static void solid(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
     FILE *f = p->out;
-    if (!csg_node_finite(n)) {
-        if (!p->world || n->kind == CSG_POLYHEDRON)
+    if (n->kind == CSG_POLYHEDRON && !n->u.poly.polygon && !csg_node_finite(n)) {
+        if (!p->world)  /* the world warns of it, as of the others */
+            warn_once(p, WARN_NONFINITE, "has a point that is not a finite number; the "
+                      "triangles at it are left out", csg_kind_name(n->kind), n);
+    } else if (!csg_node_finite(n)) {
+        if (!p->world)
             warn_once(p, WARN_NONFINITE, "has a parameter that is not a finite number; left out",
-                      csg_kind_name(n->kind), n);
+                      n->kind == CSG_POLYHEDRON ? "polygon3d" : csg_kind_name(n->kind), n);
         return;
     }
     Ctx e = *c;

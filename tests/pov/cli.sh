@@ -86,6 +86,16 @@ check "compare with a non-finite solid warns once" \
 check "the warning names the solid and its place" \
     has "$work/err" 'nonfinite.scad:1:31: warning: ellipsoid has a parameter that is not a finite number'
 
+# a polyhedron with a point that is not finite loses the triangles at it, in both renderers
+printf '%s\n' 'light(position = [3, -4, 5]);' \
+    'polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0 / 0, 1, 1]],' \
+    '           [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2], [1, 4, 2]]);' >"$work/nanmesh.scad"
+run -- compare "$work/nanmesh.scad" -o "$work/nanmesh" -W 40 -H 30
+check "compare with a non-finite polyhedron point is bit-identical" [ "$rc" = 0 ]
+check "the warning names the polyhedron, its place and what is left out" \
+    has "$work/err" 'nanmesh.scad:2:1: warning: polyhedron has a point that is not a finite number: the triangles at it are left out'
+check "the export writes no nan" [ "$(grep -v '^//' "$work/nanmesh/scene.pov" | grep -ci 'nan')" = 0 ]
+
 # non-finite lights, background and colours fall back to their defaults in both renderers
 run -- compare tests/ext/nonfinite-scene.scad -o "$work/nonfinite" -W 16 -H 12
 check "compare with non-finite scene values exits 0" [ "$rc" = 0 ]
