@@ -213,7 +213,7 @@ static void reflect(Tracer *t, const CsgRay *r, const Hit *h, int level, double 
     memcpy(rr.o, h->p, sizeof rr.o);
     for (int i = 0; i < 3; i++)
         rr.d[i] = r->d[i] + nd * h->n[i];
-    v3_norm(rr.d, rr.d);
+    v3_norm_pov(rr.d, rr.d);  /* VNormalizeEq: by the reciprocal */
     t->reflected_rays++;
     float rc[3];
     trace(t, &rr, level, weight * (double)k, rc, NULL);  /* POV-Ray weighs by max(min, max) = k */
