@@ -86,6 +86,7 @@ typedef struct Parser {
     int nesting;
     Open *open;               /* innermost last; an included file has its own */
     size_t nopen, capopen;
+    Expr *primary;            /* parsed already: the next primary() returns it (body_element) */
 } Parser;
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -339,6 +340,7 @@ static void enter(Parser *p)
 
 static Expr *expr(Parser *p);
 static Expr *element(Parser *p);
+static Expr *body_element(Parser *p);
 
 /* Skips a run of commas; true if there was one.  OpenSCAD's lists take empty slots: several
  * commas between items count as one, and so do commas before the first item of arguments
@@ -478,7 +480,7 @@ static Expr *vector(Parser *p)
     size_t cap = 0;
     PUSH(p, e->u.vec.items, e->u.vec.count, cap, first);
     while (commas(p) && !check(p, TOK_RBRACKET) && !p->L->stop_parsing) {
-        Expr *x = element(p);
+        Expr *x = body_element(p);
         PUSH(p, e->u.vec.items, e->u.vec.count, cap, x);
     }
     for (size_t i = 0; i < e->u.vec.count; i++)
@@ -522,7 +524,7 @@ static Expr *lc_for(Parser *p, Span sp)
         e->u.let.args = init;
     }
     expect_close(p, TOK_RPAREN, open, e->kind == EX_LC_CFOR ? "',' or ')'" : "',', ';' or ')'");
-    Expr *body = element(p);
+    Expr *body = body_element(p);
     if (e->kind == EX_LC_CFOR)
         e->u.cfor.body = body;
     else
@@ -549,19 +551,74 @@ static Expr *element(Parser *p)
         } else {
             e->u.tern.cond = new_expr(p, EX_UNDEF, sp);
         }
-        e->u.tern.then = element(p);
+        e->u.tern.then = body_element(p);
         if (match(p, TOK_ELSE))
-            e->u.tern.els = element(p);
+            e->u.tern.els = body_element(p);
     } else if (match(p, TOK_LET)) {
         e = new_expr(p, EX_LC_LET, sp);
         e->u.let.args = paren_args(p, "let");
-        e->u.let.body = element(p);
+        e->u.let.body = body_element(p);
     } else {
         advance(p);  /* each */
         e = new_expr(p, EX_LC_EACH, sp);
-        e->u.op.a = element(p);
+        e->u.op.a = body_element(p);
     }
     p->nesting--;
+    return e;
+}
+
+/* The kind of the token after the current one (a lexing error is skipped: advance reports
+ * it when it gets there). */
+static TokKind peek_kind(const Parser *p)
+{
+    Lexer copy = p->lx;
+    Token t;
+    do
+        t = lex_next(&copy);
+    while (t.kind == TOK_ERROR);
+    return t.kind;
+}
+
+static bool lc_keyword(TokKind k)
+{
+    return k == TOK_FOR || k == TOK_IF || k == TOK_LET || k == TOK_EACH;
+}
+
+/* An element where OpenSCAD also takes a comprehension in one pair of parentheses: a vector
+ * element after the first, and the body of for, if, else, let and each (`[for (i = v)
+ * (each [i, i])]`).  `(let (...) x)` stays an expression, which operators may follow; it is
+ * a comprehension when its body is one. */
+static Expr *body_element(Parser *p)
+{
+    if (!check(p, TOK_LPAREN))
+        return element(p);
+    TokKind k = peek_kind(p);
+    if (!lc_keyword(k))
+        return element(p);
+    Span open = p->cur.span;
+    advance(p);
+    open_push(p, TOK_RPAREN, open);
+    Expr *e;
+    if (k == TOK_LET) {
+        Span sp = p->cur.span;
+        advance(p);
+        enter(p);
+        ArgList args = paren_args(p, "let");
+        bool lc = lc_keyword(p->cur.kind) && !check(p, TOK_LET);
+        lc = lc || (check(p, TOK_LPAREN) && lc_keyword(peek_kind(p)));
+        e = new_expr(p, lc ? EX_LC_LET : EX_LET, sp);
+        e->u.let.args = args;
+        e->u.let.body = lc ? body_element(p) : expr(p);
+        e->span = span_to(sp, p->prev.span);
+        p->nesting--;
+        expect_close(p, TOK_RPAREN, open, NULL);
+        if (lc)
+            return e;
+        p->primary = e;  /* a parenthesised expression: operators may follow */
+        return expr(p);
+    }
+    e = element(p);
+    expect_close(p, TOK_RPAREN, open, NULL);
     return e;
 }
 
@@ -569,6 +626,11 @@ static Expr *primary(Parser *p)
 {
     Token t = p->cur;
     Expr *e;
+    if (p->primary) {
+        e = p->primary;
+        p->primary = NULL;
+        return e;
+    }
     switch (t.kind) {
     case TOK_NUMBER:
         advance(p);
@@ -687,7 +749,7 @@ static Expr *power(Parser *p)
 static Expr *unary(Parser *p)
 {
     Token t = p->cur;
-    if (match(p, TOK_MINUS) || match(p, TOK_PLUS) || match(p, TOK_BANG)) {
+    if (!p->primary && (match(p, TOK_MINUS) || match(p, TOK_PLUS) || match(p, TOK_BANG))) {
         enter(p);
         Expr *a = unary(p);
         p->nesting--;
@@ -727,10 +789,20 @@ static Expr *level(Parser *p, int lv)
 
 static Expr *expr(Parser *p)
 {
-    Span sp = p->cur.span;
+    Span sp = p->primary ? p->primary->span : p->cur.span;
     enter(p);
     Expr *e;
-    if (match(p, TOK_FUNCTION)) {
+    if (p->primary) {
+        e = level(p, 0);  /* a pending primary: the rest of an expression it starts */
+        if (match(p, TOK_QUESTION)) {
+            Expr *t = new_expr(p, EX_TERNARY, e->span);
+            t->u.tern.cond = e;
+            t->u.tern.then = expr(p);
+            expect(p, TOK_COLON, "':' of the conditional 'a ? b : c'");
+            t->u.tern.els = expr(p);
+            e = t;
+        }
+    } else if (match(p, TOK_FUNCTION)) {
         e = new_expr(p, EX_FUNC, sp);
         Span open = p->cur.span;
         if (match(p, TOK_LPAREN)) {
