@@ -10,6 +10,8 @@ typedef struct Atom {
     const char *name;
     uint32_t len, hash;
     bool dollar;          /* a $-variable: dynamically scoped */
+    bool lexical;         /* $children: scoped by where the code is written, as OpenSCAD
+                             2021.01 has it (a child block sees its writer's count) */
     struct Atom *next;    /* hash chain */
 } Atom;
 

@@ -92,9 +92,14 @@ void env_set(Lang *L, Env *e, const Atom *name, Value v)
         *index_slot(e, idx, name) = (uint32_t)e->count;
 }
 
+Binding *env_local(Env *e, const Atom *name)
+{
+    return find_here(e, name);
+}
+
 Binding *env_lookup(Env *e, const Atom *name)
 {
-    if (name->dollar) {
+    if (name->dollar && !name->lexical) {
         for (; e; e = e->dyn) {
             Binding *b = find_here(e, name);
             if (b)

@@ -195,8 +195,11 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, bool
     L->depth++;
     bind_params(L, &m->params, &a, me, "module", in->name);
     callargs_fini(L, &a);
-    env_set(L, me, L->a->children, val_num((double)child_count(in->children)));
-    env_set(L, me, L->a->parent_modules, val_num((double)module_depth(L, env)));
+    /* unless a parameter or an argument gave them, as OpenSCAD keeps those */
+    if (!env_local(me, L->a->children))
+        env_set(L, me, L->a->children, val_num((double)child_count(in->children)));
+    if (!env_local(me, L->a->parent_modules))
+        env_set(L, me, L->a->parent_modules, val_num((double)module_depth(L, env)));
     NodeList local = {0};
     exec_block(L, m->body, me, &local);
     emit_group(L, &local, in->span, out);

@@ -231,6 +231,8 @@ size_t env_vars_bytes(size_t cap);
 void env_set(Lang *L, Env *e, const Atom *name, Value v);   /* takes the reference to v */
 /* The binding of name along the lexical ($: dynamic) chain, or NULL. */
 Binding *env_lookup(Env *e, const Atom *name);
+/* The binding of name in e itself, or NULL. */
+Binding *env_local(Env *e, const Atom *name);
 /* Finds function or module `name` visible from e; *def_env receives its defining scope,
  * borrowed.  For a definition in a used file it is instead a new scope for this one call
  * (*fresh true): owned by the caller, and the dynamic parent of the callee's scope. */
