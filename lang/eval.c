@@ -820,40 +820,67 @@ void callargs_fini(Lang *L, CallArgs *a)
     a->vals = NULL;
 }
 
-/* Is name bound in env itself (not in an enclosing scope)? */
-static bool bound_here(const Env *env, const Atom *name)
+/* Binds call arguments to parameters in env as OpenSCAD 2021.01 does: every parameter's
+ * default first, in order (evaluated even where an argument is given, so a default's echo
+ * runs on every call, and a parameter named twice takes its last default); then the
+ * arguments in the call's order, each over what is there: a positional one takes the next
+ * parameter (m(a = 1, 2) gives a = 2, silently), a named one its own and warns when an
+ * earlier argument gave that name (m(1, a = 2) gives 2, warning).  Defaults are evaluated
+ * as OpenSCAD evaluates them: normal names in the defining scope, $-names in the caller's,
+ * so neither the other parameters nor the call's own $-arguments are seen. */
+/* Can evaluating x neither warn nor echo, nor fail?  (Literals, and vectors of them: a
+ * default that an argument overrides need not run then, which is the same output.) */
+static bool silent_expr(const Expr *x)
 {
-    for (size_t i = 0; i < env->count; i++)
-        if (env->vars[i].name == name)
+    switch (x->kind) {
+    case EX_NUM: case EX_STR: case EX_BOOL: case EX_UNDEF: return true;
+    case EX_VEC:
+        if (x->u.vec.has_lc)
+            return false;
+        for (size_t i = 0; i < x->u.vec.count; i++)
+            if (!silent_expr(x->u.vec.items[i]))
+                return false;
+        return true;
+    default: return false;
+    }
+}
+
+/* Is parameter k given by an argument of a (by position, or by its name)? */
+static bool param_given(const ParamList *p, const CallArgs *a, size_t k)
+{
+    size_t pos = 0;
+    for (size_t i = 0; i < a->count; i++)
+        if (a->names[i] ? a->names[i] == p->items[k].name : pos++ == k)
             return true;
     return false;
 }
 
-/* Binds call arguments to parameters in env: positional ones in order, then named ones
- * (the last of a repeated name wins, with a warning).  Defaults of the parameters left
- * over are evaluated as OpenSCAD does: normal names in the defining scope, $-names in the
- * caller's, so neither the other parameters nor the call's own $-arguments are seen. */
 void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char *what,
                  const Atom *fname)
 {
     (void)what;
     (void)fname;
+    Env *defaults = NULL;
+    for (size_t k = 0; k < p->count; k++) {
+        const Param *q = &p->items[k];
+        if (q->def && silent_expr(q->def) && param_given(p, a, k))
+            continue;  /* the argument's value, set below; evaluating it would show nothing */
+        if (q->def && !defaults)
+            defaults = env_new(L, env->parent, env->dyn, NULL);
+        env_set(L, env, q->name, q->def ? eval_expr(L, q->def, defaults) : val_undef());
+    }
+    env_release(L, defaults);
     size_t pos = 0;
     bool too_many = false;
     for (size_t i = 0; i < a->count; i++) {
-        if (a->names[i])
-            continue;
-        if (pos < p->count)
-            env_set(L, env, p->items[pos++].name, val_retain(a->vals[i]));
-        else
-            too_many = true;
-    }
-    if (too_many)
-        warn(L, a->call, "Too many unnamed arguments supplied");
-    for (size_t i = 0; i < a->count; i++) {
         const Atom *n = a->names[i];
-        if (!n)
+        if (!n) {
+            if (pos < p->count)
+                env_set(L, env, p->items[pos++].name, val_retain(a->vals[i]));
+            else
+                too_many = true;
             continue;
+        }
         size_t k = 0;
         while (k < p->count && p->items[k].name != n)
             k++;
@@ -861,20 +888,17 @@ void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char 
             warn(L, a->spans[i], "variable %s not specified as parameter", n->name);
             continue;
         }
-        if (bound_here(env, n))
+        /* given before: by name, or by position (the positional ones so far took the first
+           parameters, so a named one among those was given) */
+        bool again = k < p->count && k < pos;
+        for (size_t j = 0; j < i && !again; j++)
+            again = a->names[j] == n;
+        if (again)
             warn(L, a->call, "argument %s supplied more than once", n->name);
         env_set(L, env, n, val_retain(a->vals[i]));
     }
-    Env *defaults = NULL;
-    for (size_t k = 0; k < p->count; k++) {
-        const Param *q = &p->items[k];
-        if (bound_here(env, q->name))
-            continue;
-        if (q->def && !defaults)
-            defaults = env_new(L, env->parent, env->dyn, NULL);
-        env_set(L, env, q->name, q->def ? eval_expr(L, q->def, defaults) : val_undef());
-    }
-    env_release(L, defaults);
+    if (too_many)
+        warn(L, a->call, "Too many unnamed arguments supplied");
 }
 
 /* Stack and depth guard for every nested call. */
