@@ -183,6 +183,18 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, bool
                                                  : &here - L->stack_base);
     if (L->depth >= L->max_depth || used > L->stack_budget)
         lang_raise(L, in->span, "Recursion detected calling module '%s'", in->name->name);
+    /* the child block's assignments run once, here, before the arguments and in the
+       caller's scope, as OpenSCAD runs them; children() then sees their values */
+    Env *ce = env_retain(env);
+    const Block *cb = in->children;
+    if (cb && cb->nassigns) {
+        env_release(L, ce);
+        ce = env_new(L, env, env, cb);
+        for (size_t i = 0; i < cb->nassigns; i++) {
+            L->here = cb->assigns[i].expr->span;
+            env_set(L, ce, cb->assigns[i].name, eval_expr(L, cb->assigns[i].expr, ce));
+        }
+    }
     CallArgs a;
     callargs_eval(L, &in->args, env, in->span, &a);
     Env *me = env_new(L, def, fresh ? def : env, m->body);
@@ -191,7 +203,7 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, bool
     me->is_module = true;
     me->module_name = in->name;
     me->children = in->children;
-    me->children_env = env_retain(env);
+    me->children_env = ce;
     L->depth++;
     bind_params(L, &m->params, &a, me, "module", in->name);
     callargs_fini(L, &a);
@@ -273,6 +285,21 @@ static bool children_range(Lang *L, ChildSel *s, const Range *r, Span sp)
     return true;
 }
 
+/* The scope module scope m's child block runs in from env: the block's assignments (run at
+ * the call, call_module) bound in it again, so the children see them as the block's own,
+ * $-variables included. */
+static Env *child_scope(Lang *L, Env *m, Env *env)
+{
+    const Block *cb = m->children;
+    Env *ce = env_new(L, m->children_env, env, cb);
+    for (size_t i = 0; i < cb->nassigns; i++) {
+        Binding *b = env_local(m->children_env, cb->assigns[i].name);
+        if (b)
+            env_set(L, ce, cb->assigns[i].name, val_retain(b->v));
+    }
+    return ce;
+}
+
 /* children(), children(i), children([i, j]), children(range).  A single index gives the
  * child itself; the other forms a group, as OpenSCAD's tree shows; a bad argument gives
  * nothing.  Only the first argument counts, whatever its name.  Returns false when the
@@ -287,10 +314,7 @@ static bool exec_children_call(Lang *L, const Inst *in, Env *env, NodeList *out)
     const Block *cb = m->children;
     CallArgs a;
     callargs_eval(L, &in->args, env, in->span, &a);
-    Env *ce = cb ? env_new(L, m->children_env, env, cb) : NULL;
-    if (cb)
-        for (size_t i = 0; i < cb->nassigns; i++)
-            env_set(L, ce, cb->assigns[i].name, eval_expr(L, cb->assigns[i].expr, ce));
+    Env *ce = cb ? child_scope(L, m, env) : NULL;
     NodeList local = {0};
     ChildSel sel = {cb, ce, &local};
     Value v = a.count ? a.vals[0] : val_undef();
@@ -335,9 +359,7 @@ bool children_nodes(Lang *L, Env *env, double index, NodeList *out)
     const Block *cb = m->children;
     if (!cb)
         return true;
-    Env *ce = env_new(L, m->children_env, env, cb);
-    for (size_t i = 0; i < cb->nassigns; i++)
-        env_set(L, ce, cb->assigns[i].name, eval_expr(L, cb->assigns[i].expr, ce));
+    Env *ce = child_scope(L, m, env);
     ChildSel sel = {cb, ce, out};
     if (index < 0)
         for (size_t i = 0; i < cb->ninsts; i++)
