@@ -66,7 +66,6 @@
 #define CSG_POV_MAX_DISTANCE 1e7
 
 /* Infinity as a double (math.h gives a float, which -Wdouble-promotion rejects). */
-
 #define CSG_INF ((double)INFINITY)
 
 #endif

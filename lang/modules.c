@@ -834,11 +834,11 @@ static void m_material(Lang *L, const Inst *in, Env *env, NodeList *out)
         if (a.v[k].type == VAL_NUM && isfinite(a.v[k].u.n) && a.v[k].u.n >= 0.0) {
             *fields[k] = a.v[k].u.n;
             mat.set |= 1u << k;
-            /* POV-Ray takes it too (the highlight's exponent 1/0: no highlight), warning */
+            /* POV-Ray takes it too (an exponent of 0: the highlight everywhere), warning */
             if (k == 7 && a.v[k].u.n == 0.0)
-                warn(L, a.sp[k], "material(roughness=0) gives no specular highlight, and "
-                     "POV-Ray warns \"Zero roughness used\"; a small roughness such as 0.001 "
-                     "makes the sharpest highlight");
+                warn(L, a.sp[k], "material(roughness=0) spreads the specular highlight over "
+                     "the whole lit side, and POV-Ray warns \"Zero roughness used\"; a small "
+                     "roughness such as 0.001 makes the sharpest highlight");
         } else {
             warn(L, a.sp[k], "material(%s=...) expects a non-negative number", names[k]);
         }

@@ -149,7 +149,6 @@ typedef struct Sample {
 
 /* ---- functions shared inside render/ ------------------------------------------------------- */
 
-/* render_camera_ray, inline for the tile loop (camera.c's definition calls it). */
 /* The screen y0 (0.5 at the top edge, -0.5 at the bottom) of a sample y pixels from the top
  * (a pixel centre is j + 0.5), rounded as POV-Ray computes it: ((H - 1) - (y - 1)) / H - 0.5.
  * The same value as 0.5 - y / H, but about half of the rows differ in the last bit. */
@@ -157,6 +156,7 @@ static inline double screen_y0(double y, int height)
 {
     return ((height - 1) - (y - 1.0)) / height - 0.5;
 }
+/* render_camera_ray, inline for the tile loop (camera.c's definition calls it). */
 static inline void camera_ray(const RenderCamera *c, double x0, double y0, CsgRay *out)
 {
     if (c->orthographic) {
