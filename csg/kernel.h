@@ -98,7 +98,8 @@ struct CsgPrim {
                                           face; the box is `box` */
     bool pov_bb;                       /* PK_BOX where POV-Ray would first test the box's
                                           own bounding box (a top-level object, or what
-                                          bounds one): pbb, lo x, y, z then hi, as floats */
+                                          bounds one): pbb, lower corner then size, as
+                                          POV-Ray keeps them, in floats */
     float pbb[6];
     uint8_t pax[PRIM_MAX_PLANES];      /* PK_AXIS: the axis plane k is normal to */
     double pc[PRIM_MAX_PLANES];        /* PK_AXIS: plane k is x[pax[k]] = pc[k] */

@@ -820,42 +820,66 @@ static float round_float(double x)
 }
 
 /* POV-Ray's bounding box of a box at its top level, as it keeps it: the lower corner and the
- * size, each rounded to a float, the upper corner their float sum. */
+ * size, each rounded to a float. */
 void prim_mark_pov_bbox(CsgPrim *p)
 {
     if (p->kind != PK_BOX)
         return;
     p->pov_bb = true;
     for (int i = 0; i < 3; i++) {
-        float lo = round_float(p->box.lo[i]);
-        float size = round_float(p->box.hi[i] - p->box.lo[i]);
-        p->pbb[i] = lo;
-        p->pbb[3 + i] = lo + size;
+        p->pbb[i] = round_float(p->box.lo[i]);
+        p->pbb[3 + i] = round_float(p->box.hi[i] - p->box.lo[i]);
     }
 }
 
-/* POV-Ray 3.7's test of a ray against an object's bounding box, in single precision: the
- * origin and 1 / d rounded to floats, the slab times in float, x and y combined, then z.
- * It misses some rays through the box's edges that the box itself hits. */
+/* One axis of POV-Ray's bounding-tree test (its leaf's Check_And_Enqueue): the origin and
+ * 1 / d as floats, the near-or-far time (lo - o) / d in float, the other one that plus
+ * size / d, added in double. */
+static void pov_slab(float lo, float size, float o, float den, bool pos, double *tn,
+                     double *tf)
+{
+    double a = (double)((lo - o) * den), b = a + (double)(size * den);
+    *tn = pos ? a : b;
+    *tf = pos ? b : a;
+}
+
+/* POV-Ray 3.7's bounding tree's test of a top-level object's leaf before the object, as a
+ * box meets it (Check_And_Enqueue): x first, then y and z each narrowing [dmin, dmax] and
+ * leaving as soon as it is empty or behind the ray (EPSILON 1e-10; an axis the ray runs
+ * across, d = 0, only checks the origin's slab).  It misses some rays through the box's
+ * edges that the box itself hits.  (The object's own single-precision test after it,
+ * Intersect_BBox, made more pixels differ from POV-Ray's when added here, not fewer.) */
 static bool pov_bbox_hit(const float bb[6], const KRay *kr)
 {
-    float tlo[3], thi[3];
+    const float *lo = bb, *size = bb + 3;
+    double dmin = -2e10, dmax = 2e10;  /* BOUND_HUGE */
     for (int i = 0; i < 3; i++) {
-        float o = round_float(kr->r.o[i]), inv = round_float(kr->inv[i]);
-        int neg = inv < 0.0f;
-        tlo[i] = (bb[3 * neg + i] - o) * inv;
-        thi[i] = (bb[3 * (1 - neg) + i] - o) * inv;
+        float o = round_float(kr->r.o[i]);
+        double d = kr->r.d[i];
+        if (d == 0) {
+            if (o < lo[i] || o > size[i] + lo[i])
+                return false;
+            continue;
+        }
+        double tn, tf;
+        pov_slab(lo[i], size[i], o, round_float(kr->inv[i]), d > 0, &tn, &tf);
+        if (i == 0) {
+            if (tf < 1e-10 || tn > tf)
+                return false;
+            dmin = tn;
+            dmax = tf;
+        } else if (tf < dmax) {
+            if (tf < 1e-10 || (tn > dmin ? tn > tf : dmin > tf))
+                return false;
+            dmin = tn > dmin ? tn : dmin;
+            dmax = tf;
+        } else if (tn > dmin) {
+            if (tn > dmax)
+                return false;
+            dmin = tn;
+        }
     }
-    float tmin = tlo[0], tmax = thi[0];
-    for (int i = 1; i < 3; i++) {
-        if (tmin > thi[i] || tlo[i] > tmax)
-            return false;
-        if (tlo[i] > tmin)
-            tmin = tlo[i];
-        if (thi[i] < tmax)
-            tmax = thi[i];
-    }
-    return tmin < INFINITY && tmax > CSG_POV_BBOX_MIN;
+    return true;
 }
 
 /* An axis-aligned box: the slab test, remembering which face gave the entry and the exit.

@@ -47,13 +47,9 @@
  * CLOSE_TOLERANCE), so edge pixels shade as POV-Ray shades them.  Units of t. */
 #define CSG_EPS_BOX_EDGE 1e-6
 
-/* POV-Ray tests a top-level object's bounding box in single precision before the object
- * itself, and a box is its own bounding box, so that test decides rays through a box's
- * edges (CsgPrim.pov_bb).  It passes a ray only if the box ends past this (MIN_ISECT_DEPTH,
- * as a float), in units of t along the unit ray. */
-#define CSG_POV_BBOX_MIN 1e-4f
 /* POV-Ray's Bounding_Threshold: the count of finite objects and lights from which it builds
- * its bounding tree (csg_world_pov_bounding); found by rendering with POV-Ray 3.7.0.10. */
+ * its bounding tree, whose single-precision box tests decide rays through a box's edges
+ * (csg_world_pov_bounding, CsgPrim.pov_bb); found by rendering with POV-Ray 3.7.0.10. */
 #define CSG_POV_BOUNDING_THRESHOLD 3
 
 /* POV-Ray's polygon (its frame, its plane test): a squared length below this is no
