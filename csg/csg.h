@@ -383,6 +383,12 @@ double csg_world_volume(const CsgWorld *w, uint64_t samples, uint64_t seed, doub
  * well) with the first bad edge, in face order, in edge[0] -> edge[1] (point indices); -1
  * when out of memory.  Heap scratch is charged to mem. */
 int csg_mesh_check(const CsgNode *n, CsgMem *mem, uint32_t edge[2]);
+/* A polygon3d's loops as POV-Ray's polygon takes them, as point indices into out (room for
+ * 2 * (the node's index count) + 1): each loop split where it comes back to its first point
+ * (POV-Ray ends a sub-polygon there), every part of three or more points written closed by
+ * its first point, shorter parts dropped.  The even-odd filling is the same: the edges are.
+ * Returns the count. */
+size_t csg_polygon_pov_loops(const CsgNode *n, uint32_t *out);
 /* A phrase for a finding ("belongs to one face only"): static storage. */
 const char *csg_topology_text(int topology);
 

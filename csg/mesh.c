@@ -599,14 +599,37 @@ static void pov_unit(double a[3])
         a[i] *= k;
 }
 
+size_t csg_polygon_pov_loops(const CsgNode *n, uint32_t *out)
+{
+    const double *pts = n->u.poly.points;
+    size_t k = 0;
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
+        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[f];
+        uint32_t len = n->u.poly.face_start[f + 1] - n->u.poly.face_start[f];
+        for (uint32_t a = 0; a < len;) {
+            uint32_t b = a + 1;  /* the part [a, b): up to the next return to its first point */
+            while (b < len && !same_point(pts, ix[b], ix[a]))
+                b++;
+            if (b - a >= 3) {
+                for (uint32_t i = a; i < b; i++)
+                    out[k++] = ix[i];
+                out[k++] = ix[a];
+            }
+            a = b;
+        }
+    }
+    return k;
+}
+
 /* An even-odd polygon3d as POV-Ray's polygon sees it, so that rays through its edges agree:
- * the exported points (each loop of three or more closed by its first point), POV-Ray's
+ * the exported points (csg_polygon_pov_loops), POV-Ray's
  * frame from them (o the first point; u the first point away from it, v the next point off
  * that line; then w = u x v, u = v x w, v = w x u, each made unit), the points in 2D on u and
  * v, and the map into that frame.  Points are the node's own where the world matrix only
  * translates (the export writes them with a translate, which POV-Ray composes), else the
- * world points.  Leaves me->pov false, and the plain test on, where POV-Ray would call the
- * polygon degenerate (collinear, or a point off the plane by more than 1e-10). */
+ * world points where the matrix keeps the axes.  Leaves me->pov false, and the plain test
+ * on, under other matrices and where POV-Ray would call the polygon degenerate (collinear,
+ * or a point off the plane by more than 1e-10). */
 static int pov_polygon_frame(Job *j)
 {
     const CsgNode *n = j->n;
@@ -618,27 +641,32 @@ static int pov_polygon_frame(Job *j)
         for (int c = 0; c < 3; c++)
             local &= a[r][c] == (r == c ? 1.0 : 0.0);
     moved = local && (a[0][3] != 0 || a[1][3] != 0 || a[2][3] != 0);
-    const double *src = local ? n->u.poly.points : j->wp;
-    uint32_t total = 0;
-    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
-        uint32_t len = n->u.poly.face_start[f + 1] - n->u.poly.face_start[f];
-        total += len >= 3 ? len + 1 : 0;
-    }
-    if (total < 3)
+    /* from the world points only where the matrix keeps the axes (scales, quarter turns,
+       mirrors): under other rotations POV-Ray's composed frame rounds too differently, and
+       the plain test below agrees with it more often */
+    int nonzero = 0;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            nonzero += a[r][c] != 0;
+    if (!local && nonzero != 3)
         return 0;
-    double (*pt)[3] = csg_mem_realloc(j->mem, NULL, 0, total * sizeof *pt);
-    me->pov_uv = csg_arena_alloc(&j->w->arena, total * sizeof *me->pov_uv);
-    if (!pt || !me->pov_uv) {
-        csg_mem_free(j->mem, pt, pt ? total * sizeof *pt : 0);
+    const double *src = local ? n->u.poly.points : j->wp;
+    size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
+    size_t cap = 2 * nidx + 1;
+    uint32_t *ix = csg_mem_realloc(j->mem, NULL, 0, cap * sizeof *ix);
+    if (!ix)
         return -1;
+    uint32_t total = (uint32_t)csg_polygon_pov_loops(n, ix);
+    double (*pt)[3] = total >= 3 ? csg_mem_realloc(j->mem, NULL, 0, total * sizeof *pt) : NULL;
+    me->pov_uv = total >= 3 ? csg_arena_alloc(&j->w->arena, total * sizeof *me->pov_uv) : NULL;
+    if (total < 3 || !pt || !me->pov_uv) {
+        csg_mem_free(j->mem, pt, pt ? total * sizeof *pt : 0);
+        csg_mem_free(j->mem, ix, cap * sizeof *ix);
+        return total < 3 ? 0 : -1;
     }
-    uint32_t k = 0;
-    for (size_t f = 0; f < n->u.poly.nfaces; f++) {
-        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[f];
-        uint32_t len = n->u.poly.face_start[f + 1] - n->u.poly.face_start[f];
-        for (uint32_t i = 0; len >= 3 && i <= len; i++)
-            memcpy(pt[k++], src + 3 * (size_t)ix[i % len], sizeof *pt);
-    }
+    for (uint32_t k = 0; k < total; k++)
+        memcpy(pt[k], src + 3 * (size_t)ix[k], sizeof *pt);
+    csg_mem_free(j->mem, ix, cap * sizeof *ix);
     const double *o = pt[0];
     double u[3], v[3], w[3];
     uint32_t i = 1;
@@ -751,7 +779,10 @@ static int build_polygon(Job *j)
         me->ray_box.lo[i] -= pad;
         me->ray_box.hi[i] += pad;
     }
-    return me->rule == CSG_RULE_EVENODD ? pov_polygon_frame(j) : 0;
+    int rc = me->rule == CSG_RULE_EVENODD ? pov_polygon_frame(j) : 0;
+    if (!me->pov)
+        me->ray_box = me->box;  /* the plain test: its own box, as before */
+    return rc;
 }
 
 static int mesh_build(Job *j)

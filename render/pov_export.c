@@ -583,34 +583,37 @@ static void object_end(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 }
 
 /* polygon3d as POV-Ray's polygon: each loop written out and closed by repeating its first
- * point.  POV-Ray fills by the even-odd rule, as polygon3d does by default. */
+ * point, split where it returns to it (csg_polygon_pov_loops, which the renderer's test of
+ * the polygon shares).  POV-Ray fills by the even-odd rule, as polygon3d does by default. */
 static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
     FILE *f = p->out;
-    size_t total = 0;
-    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
-        size_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
-        total += len >= 3 ? len + 1 : 0;
-    }
-    if (total == 0)
+    size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
+    uint32_t *ix = csg_mem_realloc(p->mem, NULL, 0, (2 * nidx + 1) * sizeof *ix);
+    if (!ix) {
+        p->oom = true;
         return;
+    }
+    size_t total = csg_polygon_pov_loops(n, ix);
+    if (total == 0) {
+        csg_mem_free(p->mem, ix, (2 * nidx + 1) * sizeof *ix);
+        return;
+    }
     if (n->u.poly.rule == CSG_RULE_NONZERO)
         warn_once(p, WARN_NONZERO, "POV-Ray's polygon fills by the even-odd rule; exported so "
                   "(the same unless loops overlap or cross themselves)", "polygon3d()", n);
     indent(f, depth);
     fprintf(f, "polygon { %zu", total);
-    for (size_t k = 0; k < n->u.poly.nfaces; k++) {
-        const uint32_t *ix = n->u.poly.indices + n->u.poly.face_start[k];
-        size_t len = n->u.poly.face_start[k + 1] - n->u.poly.face_start[k];
-        if (len < 3)
-            continue;
-        fputs(",\n", f);
-        indent(f, depth + 1);
-        for (size_t j = 0; j <= len; j++) {
-            fputs(j ? ", " : "", f);
-            vec(f, n->u.poly.points + 3 * ix[j % len]);
-        }
+    for (size_t k = 0, first = 0; k < total; k++) {
+        bool start = k == first;  /* each part on a line of its own */
+        fputs(start ? ",\n" : ", ", f);
+        if (start)
+            indent(f, depth + 1);
+        vec(f, n->u.poly.points + 3 * (size_t)ix[k]);
+        if (k > first && ix[k] == ix[first])
+            first = k + 1;  /* its closing point: the next part starts after it */
     }
+    csg_mem_free(p->mem, ix, (2 * nidx + 1) * sizeof *ix);
     fputc('\n', f);
     indent(f, depth + 1);
     object_end(p, n, c, depth);
