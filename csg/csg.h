@@ -389,6 +389,10 @@ int csg_mesh_check(const CsgNode *n, CsgMem *mem, uint32_t edge[2]);
  * its first point, shorter parts dropped.  The even-odd filling is the same: the edges are.
  * Returns the count. */
 size_t csg_polygon_pov_loops(const CsgNode *n, uint32_t *out);
+/* Would POV-Ray call polygon3d n, exported, degenerate and draw nothing (its points collinear,
+ * or one off their plane by more than 1e-10) where qcsg draws it (on their mean plane)?
+ * *out gets the answer; false when out of memory. */
+bool csg_polygon_pov_degenerate(const CsgNode *n, CsgMem *mem, bool *out);
 /* A phrase for a finding ("belongs to one face only"): static storage. */
 const char *csg_topology_text(int topology);
 
@@ -398,6 +402,8 @@ const char *csg_topology_text(int topology);
  * for flat shading.  For exporters: their triangles and normals are then exactly qcsg's. */
 typedef struct CsgMeshTris {
     size_t count, cap;
+    size_t dropped;        /* triangles left out for a corner that is not finite: the mesh is
+                              then open, a surface */
     uint32_t (*v)[3];
     double (*normals)[3][3];
     CsgMem *mem;

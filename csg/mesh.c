@@ -477,8 +477,12 @@ static int finish_triangles(Job *j, double (*cn)[3][3])
         for (int k = 0; k < 3; k++)
             for (int a = 0; a < 3; a++)
                 finite &= isfinite(j->wp[3 * (size_t)j->t.v[t][k] + (size_t)a]) != 0;
-        if (!finite)
-            continue;  /* a corner at nan or infinity (a bad point, a huge scale): no area */
+        if (!finite) {
+            /* a corner at nan or infinity (a bad point, a huge scale): left out, and the mesh
+               around the hole is open, a surface, as the export writes it */
+            me->surface = me->holed = true;
+            continue;
+        }
         for (int k = 0; k < 3; k++) {
             const double *q = j->wp + 3 * (size_t)j->t.v[t][k];
             memcpy(tris[kept].p[k], q, sizeof tris[kept].p[k]);
@@ -621,6 +625,78 @@ size_t csg_polygon_pov_loops(const CsgNode *n, uint32_t *out)
     return k;
 }
 
+/* POV-Ray's frame of a polygon's plane from its points pt (o the first point; u the first
+ * point away from it, v the next one off that line; then w = u x v, u = v x w, v = w x u,
+ * each made unit) and the points in 2D on u and v (uv may be NULL).  False where POV-Ray
+ * calls the polygon degenerate and draws nothing: its points collinear, or one off the plane
+ * by more than 1e-10. */
+static bool pov_frame(double (*pt)[3], uint32_t total, double u[3], double v[3],
+                      double w[3], double (*uv)[2])
+{
+    const double *o = pt[0];
+    uint32_t i = 1;
+    for (; i < total; i++) {
+        for (int c = 0; c < 3; c++)
+            u[c] = pt[i][c] - o[c];
+        if (sumsq3(u) > CSG_POV_POLY_EPS)
+            break;
+    }
+    bool ok = i < total;
+    for (i++; ok && i < total; i++) {
+        for (int c = 0; c < 3; c++)
+            v[c] = pt[i][c] - o[c];
+        cross3(u, v, w);
+        if (sumsq3(v) > CSG_POV_POLY_EPS && sumsq3(w) > CSG_POV_POLY_EPS)
+            break;
+    }
+    if (!ok || i >= total)
+        return false;
+    cross3(v, w, u);
+    cross3(w, u, v);
+    pov_unit(u);
+    pov_unit(v);
+    pov_unit(w);
+    for (i = 0; i < total; i++) {
+        double x = pt[i][0] - o[0], y = pt[i][1] - o[1], z = pt[i][2] - o[2];
+        if (fabs(x * w[0] + y * w[1] + z * w[2]) > CSG_POV_POLY_EPS)
+            return false;
+        if (uv) {
+            uv[i][0] = x * u[0] + y * u[1] + z * u[2];
+            uv[i][1] = x * v[0] + y * v[1] + z * v[2];
+        }
+    }
+    return true;
+}
+
+bool csg_polygon_pov_degenerate(const CsgNode *n, CsgMem *mem, bool *out)
+{
+    size_t nidx = n->u.poly.nfaces ? n->u.poly.face_start[n->u.poly.nfaces] : 0;
+    uint32_t *ix = csg_mem_realloc(mem, NULL, 0, (2 * nidx + 1) * sizeof *ix);
+    if (!ix)
+        return false;
+    uint32_t total = (uint32_t)csg_polygon_pov_loops(n, ix);
+    double (*pt)[3] = total ? csg_mem_realloc(mem, NULL, 0, total * sizeof *pt) : NULL;
+    if (total && !pt) {
+        csg_mem_free(mem, ix, (2 * nidx + 1) * sizeof *ix);
+        return false;
+    }
+    for (uint32_t k = 0; k < total; k++)
+        memcpy(pt[k], n->u.poly.points + 3 * (size_t)ix[k], sizeof *pt);
+    double u[3], v[3], w[3], nn[3] = {0, 0, 0};
+    for (size_t f = 0; f < n->u.poly.nfaces; f++) {  /* qcsg's plane, as build_polygon's */
+        uint32_t a = n->u.poly.face_start[f], e = n->u.poly.face_start[f + 1];
+        double ln[3];
+        newell(n->u.poly.points, n->u.poly.indices + a, e - a, ln);
+        for (int c = 0; c < 3; c++)
+            nn[c] += ln[c];
+    }
+    bool drawn = nn[0] != 0 || nn[1] != 0 || nn[2] != 0;
+    *out = drawn && total >= 3 && !pov_frame(pt, total, u, v, w, NULL);
+    csg_mem_free(mem, pt, total * sizeof *pt);
+    csg_mem_free(mem, ix, (2 * nidx + 1) * sizeof *ix);
+    return true;
+}
+
 /* An even-odd polygon3d as POV-Ray's polygon sees it, so that rays through its edges agree:
  * the exported points (csg_polygon_pov_loops), POV-Ray's
  * frame from them (o the first point; u the first point away from it, v the next point off
@@ -669,35 +745,7 @@ static int pov_polygon_frame(Job *j)
     csg_mem_free(j->mem, ix, cap * sizeof *ix);
     const double *o = pt[0];
     double u[3], v[3], w[3];
-    uint32_t i = 1;
-    for (; i < total; i++) {
-        for (int c = 0; c < 3; c++)
-            u[c] = pt[i][c] - o[c];
-        if (sumsq3(u) > CSG_POV_POLY_EPS)
-            break;
-    }
-    bool ok = i < total;
-    for (i++; ok && i < total; i++) {
-        for (int c = 0; c < 3; c++)
-            v[c] = pt[i][c] - o[c];
-        cross3(u, v, w);
-        if (sumsq3(v) > CSG_POV_POLY_EPS && sumsq3(w) > CSG_POV_POLY_EPS)
-            break;
-    }
-    ok = ok && i < total;
-    if (ok) {
-        cross3(v, w, u);
-        cross3(w, u, v);
-        pov_unit(u);
-        pov_unit(v);
-        pov_unit(w);
-        for (i = 0; i < total && ok; i++) {
-            double x = pt[i][0] - o[0], y = pt[i][1] - o[1], z = pt[i][2] - o[2];
-            ok = !(fabs(x * w[0] + y * w[1] + z * w[2]) > CSG_POV_POLY_EPS);
-            me->pov_uv[i][0] = x * u[0] + y * u[1] + z * u[2];
-            me->pov_uv[i][1] = x * v[0] + y * v[1] + z * v[2];
-        }
-    }
+    bool ok = pov_frame(pt, total, u, v, w, me->pov_uv);
     if (ok) {
         /* rows 0..2: the frame's axes as columns; row 3: the first point moved to the origin,
            then the translation composed after it, each row by row as POV-Ray multiplies */
@@ -879,8 +927,10 @@ int csg_mesh_triangles(const CsgNode *n, CsgMem *mem, CsgMeshTris *out)
             memmove(cn[kept], cn[t], sizeof *cn);
         kept++;
     }
-    if (!rc)
+    if (!rc) {
+        out->dropped = j.t.count - kept;
         j.t.count = kept;
+    }
     csg_mem_free(mem, j.wp, wb);
     if (rc) {
         csg_mem_free(mem, cn, cn ? ncn * sizeof *cn : 0);
@@ -929,7 +979,11 @@ static int visit(CsgWorld *w, const WNode *n, WNodeKind op, const char **err)
         if (!me->surface)
             return 0;
         if (op != WN_UNION && !*err) {
-            if (me->polygon)
+            if (me->holed)
+                snprintf(w->msg, sizeof w->msg, "%s has a point that is not a finite number: "
+                         "without the triangles at it, it is no closed solid and cannot be "
+                         "used in %s", me->what, op_name(op));
+            else if (me->polygon)
                 snprintf(w->msg, sizeof w->msg, "%s is a surface, not a solid: it cannot be "
                          "used in %s", me->what, op_name(op));
             else
@@ -940,7 +994,7 @@ static int visit(CsgWorld *w, const WNode *n, WNodeKind op, const char **err)
             w->error_at = me->node;
             *err = w->msg;
         }
-        if (!me->polygon)
+        if (!me->polygon && !me->holed)  /* a hole: build_prim has warned of it */
             world_warn(w, me->node, "%s is not a closed solid (edge %u -> %u %s): it is drawn "
                        "as a surface", me->what, (unsigned)me->bad_edge[0],
                        (unsigned)me->bad_edge[1], csg_topology_text(me->topology));

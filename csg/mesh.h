@@ -21,6 +21,7 @@ typedef struct Mesh {
     double nt[3][3];
     const Bvh *bvh;         /* over tris, NULL for a polygon */
     bool surface;           /* no inside: an open mesh, or a polygon */
+    bool holed;             /* triangles left out at a point that is not finite: a surface */
     /* polygon3d: loops of world points on the plane n.p = d, tested in 2D on axes ax, ay */
     bool polygon;
     uint8_t rule;           /* CSG_RULE_* */

@@ -59,7 +59,7 @@ typedef struct Pov {
 
 enum {
     WARN_ALPHA = 1, WARN_NONFINITE = 4, WARN_PAR_FADE = 8, WARN_RESIZE = 16,
-    WARN_ZERO_NORMAL = 32, WARN_NONZERO = 256
+    WARN_ZERO_NORMAL = 32, WARN_NONZERO = 256, WARN_FLAT = 512
 };
 
 /* ---- numbers ------------------------------------------------------------------------------ */
@@ -602,6 +602,12 @@ static void polygon_surface(Pov *p, const CsgNode *n, const Ctx *c, int depth)
     if (n->u.poly.rule == CSG_RULE_NONZERO)
         warn_once(p, WARN_NONZERO, "POV-Ray's polygon fills by the even-odd rule; exported so "
                   "(the same unless loops overlap or cross themselves)", "polygon3d()", n);
+    bool flat_off = false;
+    if (!csg_polygon_pov_degenerate(n, p->mem, &flat_off))
+        p->oom = true;
+    if (flat_off)
+        warn_once(p, WARN_FLAT, "its points are not in one plane within 1e-10, so POV-Ray "
+                  "draws nothing of it; qcsg draws it on their mean plane", "polygon3d()", n);
     indent(f, depth);
     fprintf(f, "polygon { %zu", total);
     for (size_t k = 0, first = 0; k < total; k++) {
@@ -641,6 +647,7 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         csg_mesh_triangles_free(&mt);
         return;
     }
+    size_t dropped = mt.dropped;
     indent(f, depth);
     fprintf(f, "mesh2 {\n");
     vector_list(f, depth, "vertex_vectors", n->u.poly.points, n->u.poly.npoints);
@@ -651,7 +658,7 @@ static void polyhedron(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         index_list(f, depth, "normal_indices", NULL, mt.count, true);
     csg_mesh_triangles_free(&mt);
     indent(f, depth + 1);
-    if (topo == CSG_TOPO_CLOSED)
+    if (topo == CSG_TOPO_CLOSED && !dropped)  /* with a hole, a surface, as qcsg has it */
         fputs("inside_vector <0, 0, 1>", f);
     object_end(p, n, c, depth);
 }

@@ -96,6 +96,40 @@ check "the warning names the polyhedron, its place and what is left out" \
     has "$work/err" 'nanmesh.scad:2:1: warning: polyhedron has a point that is not a finite number: the triangles at it are left out'
 check "the export writes no nan" [ "$(grep -v '^//' "$work/nanmesh/scene.pov" | grep -ci 'nan')" = 0 ]
 
+# ... and in a difference, where it needs an inside, the hole is an error naming the point
+printf '%s\n' 'difference() { cube(1.5, center = true);' \
+    '  polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0 / 0]],' \
+    '             [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]]); }' >"$work/nanhole.scad"
+run -- render "$work/nanhole.scad" -o "$work/nanhole.png" -W 16 -H 12
+check "a holed polyhedron in a difference is an error" [ "$rc" = 65 ]
+check "the error names the point and the operation" \
+    has "$work/err" 'nanhole.scad:2:3: error: polyhedron has a point that is not a finite number: without the triangles at it, it is no closed solid and cannot be used in difference()'
+
+# a polygon3d with a point that is not finite is left out of both, with a placed warning;
+# a collinear one is drawn by neither; one off its plane by more than 1e-10, drawn by qcsg
+# only, warns in the export
+printf '%s\n' 'light(position = [3, -4, 5]); cube(0.5);' \
+    'polygon3d([[0, 0, 0], [1, 0, 0], [1 / 0, 0, 1]]);' \
+    'polygon3d([[0, 0, 0], [1, 0, 0], [2, 0, 0]]);' >"$work/polybad.scad"
+run -- compare "$work/polybad.scad" -o "$work/polybad" -W 16 -H 12
+check "compare with a non-finite and a collinear polygon3d is bit-identical" [ "$rc" = 0 ]
+check "the non-finite polygon3d is named at its place" \
+    has "$work/err" 'polybad.scad:2:1: warning: polygon3d has a parameter that is not a finite number: it is left out'
+printf '%s\n' 'polygon3d([[0, 0, 0], [1, 0, 0], [1, 0.001, 1], [0, 0, 1]]);' >"$work/nonflat.scad"
+run -- pov "$work/nonflat.scad" -o "$work/nonflat.pov"
+check "a polygon3d off its plane warns in the export" \
+    has "$work/err" 'nonflat.scad:1:1: warning: polygon3d(): its points are not in one plane within 1e-10, so POV-Ray draws nothing of it'
+
+# a warning about a node in a used library is placed in that file
+mkdir -p "$work/uselib"
+printf '%s\n' 'module open() {' \
+    '  polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);' \
+    '}' >"$work/uselib/lib.scad"
+printf '%s\n' 'use <lib.scad>' 'open();' >"$work/uselib/main.scad"
+run -- pov "$work/uselib/main.scad" -o "$work/uselib/main.pov"
+check "the warning names the used file, line and column" \
+    has "$work/err" 'lib.scad:2:3: warning: polyhedron is not a closed solid'
+
 # non-finite lights, background and colours fall back to their defaults in both renderers
 run -- compare tests/ext/nonfinite-scene.scad -o "$work/nonfinite" -W 16 -H 12
 check "compare with non-finite scene values exits 0" [ "$rc" = 0 ]
