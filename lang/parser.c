@@ -792,17 +792,8 @@ static Expr *expr(Parser *p)
     Span sp = p->primary ? p->primary->span : p->cur.span;
     enter(p);
     Expr *e;
-    if (p->primary) {
-        e = level(p, 0);  /* a pending primary: the rest of an expression it starts */
-        if (match(p, TOK_QUESTION)) {
-            Expr *t = new_expr(p, EX_TERNARY, e->span);
-            t->u.tern.cond = e;
-            t->u.tern.then = expr(p);
-            expect(p, TOK_COLON, "':' of the conditional 'a ? b : c'");
-            t->u.tern.els = expr(p);
-            e = t;
-        }
-    } else if (match(p, TOK_FUNCTION)) {
+    /* a pending primary (body_element) starts an expression of operators: the last branch */
+    if (!p->primary && match(p, TOK_FUNCTION)) {
         e = new_expr(p, EX_FUNC, sp);
         Span open = p->cur.span;
         if (match(p, TOK_LPAREN)) {
@@ -814,7 +805,8 @@ static Expr *expr(Parser *p)
             error_expected(p, "'(' after 'function'");
         }
         e->u.func.body = expr(p);
-    } else if (match(p, TOK_LET) || match(p, TOK_ASSERT) || match(p, TOK_ECHO)) {
+    } else if (!p->primary &&
+               (match(p, TOK_LET) || match(p, TOK_ASSERT) || match(p, TOK_ECHO))) {
         TokKind k = p->prev.kind;
         e = new_expr(p, k == TOK_LET ? EX_LET : k == TOK_ASSERT ? EX_ASSERT : EX_ECHO, sp);
         e->u.let.args = paren_args(p, k == TOK_LET ? "let" : k == TOK_ASSERT ? "assert" : "echo");
