@@ -28,6 +28,7 @@ typedef struct Ctx {
     bool has_mat;
     bool flip;          /* under an odd number of subtractions: cut faces (scheme cut colour) */
     bool direct;        /* a direct operand of a POV-Ray intersection (or a difference's base) */
+    const CsgNode *color_at;  /* the material() or color() that gave the colour, or NULL */
 } Ctx;
 
 /* A subtree used more than once, under one inherited context. */
@@ -352,7 +353,7 @@ static void texture(Pov *p, const Ctx *c, const CsgNode *at)
     if (m && csg_material_has_color(m)) {
         if (m->color[3] < 1)
             warn_once(p, WARN_ALPHA, "qcsg renders every solid opaque; exported opaque",
-                      "alpha below 1", at);
+                      "alpha below 1", c->color_at ? c->color_at : at);
         /* color() is display sRGB, decoded as POV-Ray decodes srgb; material(color=) is
            linear, POV-Ray's rgb */
         fputs(m->is_color ? " pigment { srgb " : " pigment { rgb ", f);
@@ -912,6 +913,8 @@ static void child_ctx(Pov *p, const CsgNode *n, const Ctx *c, Ctx *out)
         csg_mat4_mul(&c->world, &sm, &out->world);
     } else if (n->kind == CSG_MATERIAL) {
         merge(&out->mat, &out->has_mat, n->u.material);
+        if (n->u.material->set & CSG_MAT_COLOR)
+            out->color_at = n;
     }
 }
 

@@ -302,10 +302,10 @@ Test(pov, non_convex_faces_are_ear_clipped_not_fanned)
 Test(pov, alpha_warns_once)
 {
     Out o = {0};
-    export_script("light(position=[0,0,9]);\ncolor([1,0,0,0.5]) cube(1);\n"
+    export_script("light(position=[0,0,9]);\ncolor([1,0,0,0.5])\n  cube(1);\n"
                   "color([0,1,0,0.2]) sphere(1);", 32, 32, false, &o);
     cr_assert_eq(o.warnings, 1);
-    /* about the first such solid, the cube of line 2 */
+    /* placed at the colour that has it, the first color() (line 2), not at its cube (line 3) */
     cr_assert(strncmp(o.last_warning, "2: ", 3) == 0 && strstr(o.last_warning, "alpha"), "%s",
               o.last_warning);
     free(o.sdl);
