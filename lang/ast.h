@@ -41,6 +41,8 @@ typedef struct ArgList { size_t count; Arg *items; } ArgList;
 typedef struct Param {
     const Atom *name;
     Expr *def;
+    bool silent;          /* def can neither warn, echo nor fail (literals): an argument that
+                             overrides it may skip evaluating it (bind_params) */
     Span span;
 } Param;
 typedef struct ParamList { size_t count; Param *items; } ParamList;

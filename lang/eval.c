@@ -828,23 +828,6 @@ void callargs_fini(Lang *L, CallArgs *a)
  * earlier argument gave that name (m(1, a = 2) gives 2, warning).  Defaults are evaluated
  * as OpenSCAD evaluates them: normal names in the defining scope, $-names in the caller's,
  * so neither the other parameters nor the call's own $-arguments are seen. */
-/* Can evaluating x neither warn nor echo, nor fail?  (Literals, and vectors of them: a
- * default that an argument overrides need not run then, which is the same output.) */
-static bool silent_expr(const Expr *x)
-{
-    switch (x->kind) {
-    case EX_NUM: case EX_STR: case EX_BOOL: case EX_UNDEF: return true;
-    case EX_VEC:
-        if (x->u.vec.has_lc)
-            return false;
-        for (size_t i = 0; i < x->u.vec.count; i++)
-            if (!silent_expr(x->u.vec.items[i]))
-                return false;
-        return true;
-    default: return false;
-    }
-}
-
 /* Is parameter k given by an argument of a (by position, or by its name)? */
 static bool param_given(const ParamList *p, const CallArgs *a, size_t k)
 {
@@ -863,7 +846,7 @@ void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char 
     Env *defaults = NULL;
     for (size_t k = 0; k < p->count; k++) {
         const Param *q = &p->items[k];
-        if (q->def && silent_expr(q->def) && param_given(p, a, k))
+        if (q->def && q->silent && param_given(p, a, k))
             continue;  /* the argument's value, set below; evaluating it would show nothing */
         if (q->def && !defaults)
             defaults = env_new(L, env->parent, env->dyn, NULL);

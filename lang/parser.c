@@ -392,6 +392,22 @@ static ArgList args(Parser *p, bool allow_semi_end)
 
 /* params = { "," } [ param { "," { "," } param } { "," } ] ; then the caller expects ")",
  * and *what is how to name what else could have come. */
+/* Can evaluating x neither warn nor echo, nor fail?  Literals and vectors of them. */
+static bool silent_expr(const Expr *x)
+{
+    switch (x->kind) {
+    case EX_NUM: case EX_STR: case EX_BOOL: case EX_UNDEF: return true;
+    case EX_VEC:
+        if (x->u.vec.has_lc)
+            return false;
+        for (size_t i = 0; i < x->u.vec.count; i++)
+            if (!silent_expr(x->u.vec.items[i]))
+                return false;
+        return true;
+    default: return false;
+    }
+}
+
 static ParamList params(Parser *p, const char **what)
 {
     *what = "a parameter name or ')'";
@@ -403,8 +419,10 @@ static ParamList params(Parser *p, const char **what)
         q.span = p->cur.span;
         q.name = intern_tok(p, &p->cur);
         advance(p);
-        if (match(p, TOK_ASSIGN))
+        if (match(p, TOK_ASSIGN)) {
             q.def = expr(p);
+            q.silent = silent_expr(q.def);
+        }
         PUSH(p, l.items, l.count, cap, q);
         if (!commas(p)) {
             *what = "',' or ')'";

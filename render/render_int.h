@@ -57,8 +57,8 @@ static inline void v3_norm(const double a[3], double out[3])
 }
 
 /* Unit vector along a as POV-Ray's VNormalize makes it, for the rays POV-Ray builds itself
- * (camera and reflected rays): scaled by the reciprocal of the length.  Dividing differs in the last bit
- * now and then, which decides rays through an edge (reference: render/tracepixel.cpp). */
+ * (camera and reflected rays): scaled by the reciprocal of the length.  Dividing differs in
+ * the last bit now and then, which decides rays through an edge. */
 static inline void v3_norm_pov(const double a[3], double out[3])
 {
     double l = v3_len(a);
