@@ -51,6 +51,8 @@ typedef struct { double m[4][4]; } CsgMat4;
 void csg_mat4_identity(CsgMat4 *out);
 /* out = a * b; out may alias a or b. */
 void csg_mat4_mul(const CsgMat4 *a, const CsgMat4 *b, CsgMat4 *out);
+/* Is m a translation (its 3x3 part exactly the identity)? */
+bool csg_mat4_moves_only(const CsgMat4 *m);
 
 /* ---- The scene model --------------------------------------------------------------------- */
 

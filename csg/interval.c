@@ -1,7 +1,10 @@
 /* interval.c - booleans on ray-interval lists (Roth 1982): union, intersection and
  * difference of sorted, disjoint lists, by merging.  The coincident-face rule: after each
  * operation, intervals and gaps shorter than CSG_EPS_SLIVER (relative) are removed, so flush
- * faces neither leave slivers of solid nor hairline cracks. */
+ * faces neither leave slivers of solid nor hairline cracks.  A union only merges: an operand's
+ * sliver that it does not merge into another interval stays, as POV-Ray's union shows a box
+ * that a ray grazes along an edge (a sliver a difference or intersection made is gone
+ * already). */
 #include "kernel.h"
 
 #include <math.h>
@@ -45,6 +48,11 @@ size_t spans_union(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
             x = &a->items[i++];
         else
             x = &b->items[j++];
+        if ((x->in.t == x->out.t || (x->in.t < x->out.t && tiny(x->in.t, x->out.t))) &&
+            (n == 0 || x->in.t > out[n - 1].out.t)) {
+            out[n++] = *x;  /* a solid grazed (a box along an edge): POV-Ray's union shows it */
+            continue;
+        }
         n = emit(out, n, &x->in, 0, &x->out, 0);
     }
     return n;

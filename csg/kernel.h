@@ -89,13 +89,30 @@ static inline void kray_init(KRay *k, const CsgRay *r)
  * numbers instead.  A sphere under a similarity transform stays a sphere; a box whose faces
  * are the world's axis planes is a slab test; a quadric with no cross terms between axis
  * planes (a cylinder or cone standing along an axis) skips the general form's products. */
-typedef enum PrimKind { PK_GENERIC, PK_SPHERE, PK_BOX, PK_AXIS } PrimKind;
+/* A box whose transform POV-Ray keeps as a matrix (anything but a translation) is tested
+ * as POV-Ray tests it, PK_TBOX: the ray taken into the box's own frame by POV-Ray's inverse
+ * of that matrix, the slab test there, the normals transformed as it transforms them
+ * (prim_pov_box), so that rays through its edges and its shading agree with POV-Ray's. */
+typedef enum PrimKind { PK_GENERIC, PK_SPHERE, PK_BOX, PK_AXIS, PK_TBOX } PrimKind;
+
+/* PK_TBOX's numbers (POV-Ray's layout: row vectors, p' = p M, row 3 the translation). */
+typedef struct PovBox {
+    double inv[4][4];      /* POV-Ray's inverse of the matrix (its MInvers) */
+    double lo[3], hi[3];   /* the corners in the box's own frame */
+    double normal[6][3];   /* plane k's outward normal as POV-Ray transforms it (the inverse
+                              transpose), not yet normalised */
+} PovBox;
 
 struct CsgPrim {
     PrimKind kind;
     double center[3], r2;              /* PK_SPHERE: world centre and squared radius */
-    uint8_t face[3][2];                /* PK_BOX: surface (plane + 1) of each axis's lo, hi
-                                          face; the box is `box` */
+    uint8_t face[3][2];                /* PK_BOX, PK_TBOX: surface (plane + 1) of each axis's
+                                          lo, hi face; PK_BOX's box is `box`, PK_TBOX's is
+                                          pbox's in its own frame */
+    const PovBox *pbox;                /* PK_TBOX */
+    bool touch_in;                     /* PK_BOX, PK_TBOX: a ray that only touches an edge
+                                          meets the face it enters by, not the one it leaves
+                                          by (mark_touch in world.c) */
     bool pov_bb;                       /* PK_BOX where POV-Ray would first test the box's
                                           own bounding box (a top-level object, or what
                                           bounds one): pbb, lower corner then size, as
@@ -282,8 +299,13 @@ static inline int prim_query_inline(const CsgPrim *p, const KRay *r, CsgStats *s
     return prim_query(p, r, st, out);
 }
 bool prim_inside(const CsgPrim *p, const double x[3]);
-/* Marks a PK_BOX primitive as bounding a POV-Ray top-level object (CsgPrim.pov_bb). */
+/* Marks a PK_BOX or PK_TBOX primitive as bounding a POV-Ray top-level object
+ * (CsgPrim.pov_bb). */
 void prim_mark_pov_bbox(CsgPrim *p);
+
+/* Makes p, the cube n under m (not a translation), PK_TBOX with its numbers in *b, which
+ * must live as long as p. */
+void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
 

@@ -823,6 +823,10 @@ static float round_float(double x)
  * size, each rounded to a float. */
 void prim_mark_pov_bbox(CsgPrim *p)
 {
+    if (p->kind == PK_TBOX) {  /* its pbb is prim_pov_box's */
+        p->pov_bb = true;
+        return;
+    }
     if (p->kind != PK_BOX)
         return;
     p->pov_bb = true;
@@ -830,6 +834,90 @@ void prim_mark_pov_bbox(CsgPrim *p)
         p->pbb[i] = round_float(p->box.lo[i]);
         p->pbb[3 + i] = round_float(p->box.hi[i] - p->box.lo[i]);
     }
+}
+
+/* POV-Ray's inverse of a 4x4 matrix m (MInvers; m is not changed): each entry a signed
+ * cofactor over the determinant expanded along the first row.  The cofactor of (i, j), with
+ * the rows a < b < c and the columns p < q < s that are left, is summed as POV-Ray sums it:
+ * a_p b_q c_s + a_q b_s c_p + a_s b_p c_q - c_p b_q a_s - c_q b_s a_p - c_s b_p a_q. */
+static void pov_inverse(double m[4][4], double r[4][4])
+{
+    double d[4][4];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            int rw[3], cl[3], nr = 0, nc = 0;
+            for (int k = 0; k < 4; k++) {
+                if (k != i)
+                    rw[nr++] = k;
+                if (k != j)
+                    cl[nc++] = k;
+            }
+            const double *a = m[rw[0]], *b = m[rw[1]], *c = m[rw[2]];
+            int P = cl[0], Q = cl[1], S = cl[2];
+            d[i][j] = a[P] * b[Q] * c[S] + a[Q] * b[S] * c[P] + a[S] * b[P] * c[Q] -
+                      c[P] * b[Q] * a[S] - c[Q] * b[S] * a[P] - c[S] * b[P] * a[Q];
+        }
+    double D = m[0][0] * d[0][0] - m[0][1] * d[0][1] + m[0][2] * d[0][2] - m[0][3] * d[0][3];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            r[i][j] = ((i + j) % 2 ? -d[j][i] : d[j][i]) / D;
+}
+
+void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b)
+{
+    /* the matrix as the export writes it and POV-Ray reads it: row i the image of axis i,
+     * row 3 the translation */
+    double M[4][4];
+    for (int i = 0; i < 4; i++) {
+        for (int j = 0; j < 3; j++)
+            M[i][j] = m->m[j][i];
+        M[i][3] = i == 3 ? 1.0 : 0.0;
+    }
+    pov_inverse(M, b->inv);
+    const double *s = n->u.cube.size;
+    for (int i = 0; i < 3; i++) {  /* local_cube's corners, the export's */
+        b->lo[i] = n->u.cube.center ? -s[i] / 2 : 0.0;
+        b->hi[i] = b->lo[i] + s[i];
+    }
+    /* local_cube's planes: 2i the lo face of axis i (normal -e_i), 2i + 1 the hi face.  Each
+     * normal as POV-Ray's MTransNormal takes it: row j of the inverse against it. */
+    for (int k = 0; k < 6; k++) {
+        double v[3] = {0.0, 0.0, 0.0};
+        v[k / 2] = k % 2 ? 1.0 : -1.0;
+        for (int j = 0; j < 3; j++)
+            b->normal[k][j] = v[0] * b->inv[j][0] + v[1] * b->inv[j][1] + v[2] * b->inv[j][2];
+    }
+    for (int i = 0; i < 3; i++) {
+        p->face[i][0] = (uint8_t)(2 * i + 1);
+        p->face[i][1] = (uint8_t)(2 * i + 2);
+    }
+    /* its bounds as POV-Ray keeps them (Compute_BBox, Recompute_BBox): the local box in
+     * floats, its eight corners from those through the matrix (MTransPoint), their extent
+     * clipped to half of BOUND_HUGE, then in floats again */
+    float ll[3], sz[3];
+    for (int i = 0; i < 3; i++) {
+        ll[i] = round_float(b->lo[i]);
+        sz[i] = round_float(b->hi[i] - b->lo[i]);
+    }
+    double lo[3] = {2e10, 2e10, 2e10}, hi[3] = {-2e10, -2e10, -2e10};
+    for (int c = 0; c < 8; c++) {
+        double x[3];
+        for (int i = 0; i < 3; i++)
+            x[i] = (double)ll[i] + (c >> i & 1 ? (double)sz[i] : 0.0);
+        for (int i = 0; i < 3; i++) {
+            double w = x[0] * M[0][i] + x[1] * M[1][i] + x[2] * M[2][i] + M[3][i];
+            lo[i] = w < lo[i] ? w : lo[i];
+            hi[i] = w > hi[i] ? w : hi[i];
+        }
+    }
+    for (int i = 0; i < 3; i++) {
+        lo[i] = lo[i] < -1e10 ? -1e10 : lo[i];
+        hi[i] = hi[i] > 1e10 ? 1e10 : hi[i];
+        p->pbb[i] = round_float(lo[i]);
+        p->pbb[3 + i] = round_float(hi[i] - lo[i]);
+    }
+    p->pbox = b;
+    p->kind = PK_TBOX;
 }
 
 /* One axis of POV-Ray's bounding-tree test (its leaf's Check_And_Enqueue): the origin and
@@ -882,49 +970,103 @@ static bool pov_bbox_hit(const float bb[6], const KRay *kr)
     return true;
 }
 
-/* An axis-aligned box: the slab test, remembering which face gave the entry and the exit.
- * A ray with a zero direction component takes the general path, which handles it. */
-/* The slab test of an axis-aligned box as POV-Ray 3.7 makes it, so that rays through an
- * edge or a corner agree with it: the times are divisions, the axes are taken x, y, z, and
- * where a later axis's time lies within CSG_EPS_BOX_EDGE of the one so far it does not move
- * it, but takes the face over if the ray runs more along its axis than along the face's.
- * A ray that only touches an edge (entry time = exit time) hits it, as in POV-Ray, on the
- * face it leaves by. */
+/* The slab test of the box [lo, hi] along o + t d as POV-Ray 3.7 makes it, so that rays
+ * through an edge or a corner agree with it: the times are divisions, the axes are taken
+ * x, y, z, and where a later axis's time lies within CSG_EPS_BOX_EDGE of the one so far it
+ * does not move it, but takes the face over if the ray runs more along its axis than along
+ * the face's.  neg[i]: d[i] < 0; an axis in `skip` is one the ray runs along (its origin is
+ * known inside that slab) and bounds nothing.  False for a miss, else the entry and exit
+ * times and their axes. */
+static inline bool box_slabs(const double lo[3], const double hi[3], const double o[3],
+                             const double d[3], const bool neg[3], unsigned skip, double *tn,
+                             double *tf, int *an, int *af)
+{
+    double n = -CSG_INF, f = CSG_INF;
+    int sn = -1, sf = -1;  /* the axes of the faces so far */
+    for (int i = 0; i < 3; i++) {
+        if (skip >> i & 1)
+            continue;
+        double a = ((neg[i] ? hi : lo)[i] - o[i]) / d[i];
+        double b = ((neg[i] ? lo : hi)[i] - o[i]) / d[i];
+        double along = fabs(d[i]);
+        if (sf < 0 || b <= f - CSG_EPS_BOX_EDGE) {
+            f = b;
+            sf = i;
+        } else if (b <= f + CSG_EPS_BOX_EDGE && along > fabs(d[sf])) {
+            sf = i;
+        }
+        if (sn < 0 || a >= n + CSG_EPS_BOX_EDGE) {
+            n = a;
+            sn = i;
+        } else if (a >= n - CSG_EPS_BOX_EDGE && along > fabs(d[sn])) {
+            sn = i;
+        }
+    }
+    *tn = n;
+    *tf = f;
+    *an = sn;
+    *af = sf;
+    return sf >= 0 && n <= f;
+}
+
+/* A box's interval from box_slabs' answer: surfaces from face[][] by the sides the ray
+ * meets.  A ray that only touches an edge (entry time = exit time) hits it, as in POV-Ray,
+ * on the face it leaves by, or under an odd number of differences and intersections on
+ * the one it enters by (CsgPrim.touch_in). */
+static inline int box_interval(const CsgPrim *p, const bool neg[3], double tn, double tf,
+                               int an, int af, CsgInterval out[2])
+{
+    int sf = neg[af] ? p->face[af][0] : p->face[af][1];
+    int sn = tn == tf && !p->touch_in ? sf : neg[an] ? p->face[an][1] : p->face[an][0];
+    out[0].in = (CsgEnd){tn, p, (uint8_t)sn, 0, 0};
+    out[0].out = (CsgEnd){tf, p, (uint8_t)sf, 0, 0};
+    return 1;
+}
+
+/* An axis-aligned box: box_slabs in world space.  A ray with a zero direction component
+ * takes the general path, which handles it. */
 static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 {
     if (p->pov_bb && !pov_bbox_hit(p->pbb, kr))
         return 0;
     if (kr->axial)
         return spans_local(p, kr->r.o, kr, out);
-    const double *o = kr->r.o, *d = kr->r.d;
-    double tn = -CSG_INF, tf = CSG_INF;
-    int an = -1, af = -1;  /* the axes of the faces so far */
+    double tn, tf;
+    int an, af;
+    if (!box_slabs(p->box.lo, p->box.hi, kr->r.o, kr->r.d, kr->neg, 0, &tn, &tf, &an, &af))
+        return 0;
+    return box_interval(p, kr->neg, tn, tf, an, af, out);
+}
+
+/* A box under a matrix (PK_TBOX), as POV-Ray's box meets a ray: the origin and direction
+ * taken into the box's frame by POV-Ray's inverse (MInvTransPoint, MInvTransDirection: x,
+ * y, z, then the translation, summed in that order), then box_slabs there.  A direction
+ * component within POV-Ray's EPSILON of 0 runs along its slab: the ray misses unless its
+ * origin lies in it.  The times are the world ray's (the map is affine). */
+static int tbox_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
+{
+    if (p->pov_bb && !pov_bbox_hit(p->pbb, kr))
+        return 0;
+    const PovBox *b = p->pbox;
+    const double *wo = kr->r.o, *wd = kr->r.d;
+    double o[3], d[3];
+    bool neg[3];
+    unsigned skip = 0;
     for (int i = 0; i < 3; i++) {
-        bool neg = kr->neg[i];
-        double a = ((neg ? p->box.hi : p->box.lo)[i] - o[i]) / d[i];
-        double b = ((neg ? p->box.lo : p->box.hi)[i] - o[i]) / d[i];
-        double along = fabs(d[i]);
-        if (af < 0 || b <= tf - CSG_EPS_BOX_EDGE) {
-            tf = b;
-            af = i;
-        } else if (b <= tf + CSG_EPS_BOX_EDGE && along > fabs(d[af])) {
-            af = i;
-        }
-        if (an < 0 || a >= tn + CSG_EPS_BOX_EDGE) {
-            tn = a;
-            an = i;
-        } else if (a >= tn - CSG_EPS_BOX_EDGE && along > fabs(d[an])) {
-            an = i;
+        o[i] = wo[0] * b->inv[0][i] + wo[1] * b->inv[1][i] + wo[2] * b->inv[2][i] + b->inv[3][i];
+        d[i] = wd[0] * b->inv[0][i] + wd[1] * b->inv[1][i] + wd[2] * b->inv[2][i];
+        neg[i] = d[i] < 0;
+        if (fabs(d[i]) <= CSG_POV_EPSILON) {
+            if (o[i] < b->lo[i] || o[i] > b->hi[i])
+                return 0;
+            skip |= 1u << i;
         }
     }
-    if (!(tn <= tf))
+    double tn, tf;
+    int an, af;
+    if (!box_slabs(b->lo, b->hi, o, d, neg, skip, &tn, &tf, &an, &af))
         return 0;
-    int sf = kr->neg[af] ? p->face[af][0] : p->face[af][1];
-    /* a touch: POV-Ray's nearest of its two equal hits is the exit's face */
-    int sn = tn == tf ? sf : kr->neg[an] ? p->face[an][1] : p->face[an][0];
-    out[0].in = (CsgEnd){tn, p, (uint8_t)sn, 0, 0};
-    out[0].out = (CsgEnd){tf, p, (uint8_t)sf, 0, 0};
-    return 1;
+    return box_interval(p, neg, tn, tf, an, af, out);
 }
 
 /* For a bounded primitive the ray is first moved to the middle of its crossing of the box:
@@ -957,6 +1099,8 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
         return sphere_spans(p, r, out);
     if (p->kind == PK_BOX)
         return box_spans(p, r, out);
+    if (p->kind == PK_TBOX)
+        return tbox_spans(p, r, out);
     if (p->bounded)
         return rebased_spans(p, r, t0, t1, out);
     return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
@@ -980,9 +1124,11 @@ int prim_axis_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval o
 
 int prim_query(const CsgPrim *p, const KRay *r, CsgStats *st, CsgInterval out[2])
 {
-    if (p->kind == PK_SPHERE || p->kind == PK_BOX) {
+    if (p->kind == PK_SPHERE || p->kind == PK_BOX || p->kind == PK_TBOX) {
         st->prim_tests++;
-        return p->kind == PK_SPHERE ? sphere_spans(p, r, out) : box_spans(p, r, out);
+        return p->kind == PK_SPHERE ? sphere_spans(p, r, out)
+               : p->kind == PK_BOX  ? box_spans(p, r, out)
+                                    : tbox_spans(p, r, out);
     }
     if (p->kind == PK_AXIS && p->bounded)
         return prim_axis_query(p, r, st, out);
@@ -1159,6 +1305,9 @@ void csg_end_normal(const CsgEnd *e, const double x[3], double n[3])
     if (e->surface == 0) {
         for (int i = 0; i < 3; i++)
             n[i] = p->Q[i][0] * x[0] + p->Q[i][1] * x[1] + p->Q[i][2] * x[2] + p->Q[i][3];
+    } else if (p->pbox) {
+        for (int i = 0; i < 3; i++)
+            n[i] = p->pbox->normal[e->surface - 1][i];
     } else {
         for (int i = 0; i < 3; i++)
             n[i] = p->plane[e->surface - 1][i];

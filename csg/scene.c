@@ -80,6 +80,15 @@ void csg_mat4_mul(const CsgMat4 *a, const CsgMat4 *b, CsgMat4 *out)
     *out = r;
 }
 
+bool csg_mat4_moves_only(const CsgMat4 *m)
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (m->m[i][j] != (i == j ? 1.0 : 0.0))
+                return false;
+    return true;
+}
+
 static bool finite3(const double v[3])
 {
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);

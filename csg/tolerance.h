@@ -58,6 +58,10 @@
  * both 1e-10, and its polygon's own DEPTH_TOLERANCE, 1e-8 (t in the polygon's frame). */
 #define CSG_POV_POLY_EPS 1e-10
 #define CSG_POV_POLY_DEPTH 1e-8
+/* POV-Ray's EPSILON (1e-10): a box's direction component in its own frame within it of 0
+ * runs along that slab (PK_TBOX, as POV-Ray's box decides it).  Unitless, as the direction
+ * is not normalised there. */
+#define CSG_POV_EPSILON 1e-10
 /* POV-Ray's MAX_DISTANCE: no hit farther along a unit ray. */
 #define CSG_POV_MAX_DISTANCE 1e7
 

@@ -245,6 +245,12 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
         return NULL;
     *p = tmp;
     p->material = mat;
+    if (n->kind == CSG_CUBE && !csg_mat4_moves_only(m)) {  /* as POV-Ray's box under a matrix */
+        PovBox *pb = balloc(b, sizeof *pb);
+        if (!pb)
+            return NULL;
+        prim_pov_box(n, m, p, pb);
+    }
     CsgWorld *wd = b->w;
     if (wd->nprims == wd->capprims) {
         size_t ncap = wd->capprims ? wd->capprims * 2 : 64;
@@ -443,6 +449,23 @@ void csg_world_pov_bounding(CsgWorld *w, size_t nlights)
             mark_pov_object(w, kids[i]);
 }
 
+/* POV-Ray's difference and intersection gather their operands' hits on a stack of their own
+ * and pass them on in reverse order, where a union passes them straight on; of two equal
+ * hits the first one passed on wins.  So a box that a ray only touches at an edge shows the
+ * face the ray enters by under an odd number of differences and intersections, the face
+ * it leaves by under an even number (CsgPrim.touch_in). */
+static void mark_touch(CsgWorld *w, const WNode *n, bool odd)
+{
+    if (n->kind == WN_PRIM) {
+        w->prims[n->prim->id]->touch_in = odd;
+        return;
+    }
+    if (n->kind == WN_DIFFERENCE || n->kind == WN_INTERSECTION)
+        odd = !odd;
+    for (uint32_t i = 0; i < n->count; i++)
+        mark_touch(w, n->kids[i], odd);
+}
+
 CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
 {
     CsgWorld *w = csg_mem_realloc(mem, NULL, 0, sizeof *w);
@@ -464,8 +487,11 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
     if (roots && k)
         w->root = k == 1 ? roots[0] : op_node(&b, WN_UNION, roots, k);
     csg_mem_free(mem, roots, (s->count ? s->count : 1) * sizeof *roots);
-    if (w->root)
+    if (w->root) {
         finish(&b, w->root);
+        if (!b.oom)
+            mark_touch(w, w->root, false);
+    }
     split_apart(&b, w);
     if (!b.oom && mesh_world_finish(w, &b.err))
         b.oom = true;

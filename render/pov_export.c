@@ -163,22 +163,13 @@ static bool singular(const CsgMat4 *m)
     return !(fabs(det) > 0) || !isfinite(det);
 }
 
-static bool is_identity3(const CsgMat4 *m)
-{
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            if (m->m[i][j] != (i == j ? 1.0 : 0.0))
-                return false;
-    return true;
-}
-
 /* One transform item for m (column vectors, p' = M p): nothing for the identity, `translate`
  * for a pure translation (POV-Ray then moves spheres and boxes exactly, without a matrix),
  * else one `matrix` with the images of the axes, then the translation (reference §3). */
 static void transform(FILE *f, const CsgMat4 *m)
 {
     const double (*a)[4] = m->m;
-    if (is_identity3(m)) {
+    if (csg_mat4_moves_only(m)) {
         if (a[0][3] != 0 || a[1][3] != 0 || a[2][3] != 0) {
             fputs(" translate ", f);
             vec3(f, a[0][3], a[1][3], a[2][3]);
@@ -446,7 +437,7 @@ static void clipped_quadric(Pov *p, const double q[10], double planes[][4], int 
         texture(p, c, at);
         fputs(" }\n", f);
     }
-    if (!is_identity3(&c->m) || c->m.m[0][3] != 0 || c->m.m[1][3] != 0 || c->m.m[2][3] != 0) {
+    if (!csg_mat4_moves_only(&c->m) || c->m.m[0][3] != 0 || c->m.m[1][3] != 0 || c->m.m[2][3] != 0) {
         indent(f, depth + 1);
         transform(f, &c->m);
         fputc('\n', f);
