@@ -248,7 +248,8 @@ typedef struct CsgEnd {
     uint32_t tri;          /* a mesh's triangle (meshes only) */
 } CsgEnd;
 
-/* The part of the ray inside a solid from in.t to out.t (in.t < out.t). */
+/* The part of the ray inside a solid from in.t to out.t (in.t < out.t, or in.t = out.t for
+ * a graze: a box the ray only touches at an edge, which POV-Ray shows). */
 typedef struct CsgInterval { CsgEnd in, out; } CsgInterval;
 
 /* Sorted, disjoint intervals: items[i].out.t < items[i+1].in.t. */

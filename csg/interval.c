@@ -1,10 +1,8 @@
 /* interval.c - booleans on ray-interval lists (Roth 1982): union, intersection and
  * difference of sorted, disjoint lists, by merging.  The coincident-face rule: after each
  * operation, intervals and gaps shorter than CSG_EPS_SLIVER (relative) are removed, so flush
- * faces neither leave slivers of solid nor hairline cracks.  A union only merges: an operand's
- * sliver that it does not merge into another interval stays, as POV-Ray's union shows a box
- * that a ray grazes along an edge (a sliver a difference or intersection made is gone
- * already). */
+ * faces neither leave slivers of solid nor hairline cracks.  An operand's own sliver (a graze:
+ * a box a ray only touches at an edge) is kept where POV-Ray shows it, see graze(). */
 #include "kernel.h"
 
 #include <math.h>
@@ -15,6 +13,24 @@ static inline bool tiny(double t0, double t1)
      * differences are infinite or NaN) need ruling out only when it holds */
     double s = fabs(t0) > 1.0 ? fabs(t0) : 1.0;
     return t1 - t0 <= CSG_EPS_SLIVER * s && !isinf(t0) && !isinf(t1);
+}
+
+/* Is x a graze: a primitive's interval of no length or a sliver's (a box a ray only touches
+ * at an edge)?  Booleans produce none (emit drops them), so such an interval is an operand's
+ * own, and POV-Ray shows it where the other operands allow: a union keeps it, an
+ * intersection where the other operand holds it, a difference where no cutter meets it. */
+static inline bool graze(const CsgInterval *x)
+{
+    return x->in.t == x->out.t || (x->in.t < x->out.t && tiny(x->in.t, x->out.t));
+}
+
+/* Appends graze x to out[0..n) unless the last interval there reaches it.  Returns the new
+ * count. */
+static inline size_t keep_graze(CsgInterval *out, size_t n, const CsgInterval *x)
+{
+    if (n == 0 || x->in.t > out[n - 1].out.t)
+        out[n++] = *x;
+    return n;
 }
 
 /* Appends [*in, *outend] (flipped as asked) to out[0..n), merging with the last interval
@@ -48,12 +64,7 @@ size_t spans_union(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
             x = &a->items[i++];
         else
             x = &b->items[j++];
-        if ((x->in.t == x->out.t || (x->in.t < x->out.t && tiny(x->in.t, x->out.t))) &&
-            (n == 0 || x->in.t > out[n - 1].out.t)) {
-            out[n++] = *x;  /* a solid grazed (a box along an edge): POV-Ray's union shows it */
-            continue;
-        }
-        n = emit(out, n, &x->in, 0, &x->out, 0);
+        n = graze(x) ? keep_graze(out, n, x) : emit(out, n, &x->in, 0, &x->out, 0);
     }
     return n;
 }
@@ -65,7 +76,12 @@ size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out
         const CsgInterval *x = &a->items[i], *y = &b->items[j];
         const CsgEnd *lo = x->in.t >= y->in.t ? &x->in : &y->in;
         const CsgEnd *hi = x->out.t <= y->out.t ? &x->out : &y->out;
-        n = emit(out, n, lo, 0, hi, 0);
+        if (graze(x) && y->in.t <= x->in.t && x->out.t <= y->out.t)  /* y holds it */
+            n = keep_graze(out, n, x);
+        else if (graze(y) && x->in.t <= y->in.t && y->out.t <= x->out.t)
+            n = keep_graze(out, n, y);
+        else
+            n = emit(out, n, lo, 0, hi, 0);
         if (x->out.t <= y->out.t)
             i++;
         else
@@ -81,6 +97,11 @@ static size_t minus_one(const CsgSpans *a, const CsgInterval *y, CsgInterval *ou
     size_t n = 0, i = 0;
     for (; i < a->count; i++) {
         const CsgEnd *in = &a->items[i].in, *end = &a->items[i].out;
+        if (graze(&a->items[i])) {  /* kept unless y meets it */
+            if (y->in.t > end->t || y->out.t < in->t)
+                n = keep_graze(out, n, &a->items[i]);
+            continue;
+        }
         if (y->out.t <= in->t)
             break;  /* y lies behind this interval and every later one */
         int fin = 0;
@@ -96,7 +117,8 @@ static size_t minus_one(const CsgSpans *a, const CsgInterval *y, CsgInterval *ou
             n = emit(out, n, in, fin, end, 0);
     }
     for (; i < a->count; i++)
-        n = emit(out, n, &a->items[i].in, 0, &a->items[i].out, 0);
+        n = graze(&a->items[i]) ? keep_graze(out, n, &a->items[i])
+                                : emit(out, n, &a->items[i].in, 0, &a->items[i].out, 0);
     return n;
 }
 
@@ -110,6 +132,14 @@ size_t spans_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
     for (size_t i = 0; i < a->count; i++) {
         const CsgEnd *in = &a->items[i].in, *end = &a->items[i].out;
         int fin = 0;
+        if (graze(&a->items[i])) {  /* kept unless a cutter meets it */
+            size_t k = j;
+            while (k < b->count && b->items[k].out.t < in->t)
+                k++;
+            if (k == b->count || b->items[k].in.t > end->t)
+                n = keep_graze(out, n, &a->items[i]);
+            continue;
+        }
         while (j < b->count && b->items[j].out.t <= in->t)
             j++;
         for (size_t k = j; k < b->count && b->items[k].in.t < end->t; k++) {

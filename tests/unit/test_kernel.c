@@ -364,7 +364,9 @@ Test(kernel, random_trees_are_consistent)
             cr_assert_eq(csg_world_spans(w, &r, &s, NULL, &sp), 0);
             for (size_t i = 0; i < sp.count; i++) {
                 const CsgInterval *iv = &sp.items[i];
-                cr_assert(iv->in.t < iv->out.t, "ordered");
+                cr_assert(iv->in.t < iv->out.t ||
+                              (iv->in.t == iv->out.t && iv->in.prim == iv->out.prim),
+                          "ordered (ends equal only for a graze of one primitive)");
                 if (i + 1 < sp.count)
                     cr_assert(iv->out.t < sp.items[i + 1].in.t, "disjoint");
                 if (isinf(iv->in.t) || isinf(iv->out.t))

@@ -768,3 +768,57 @@ Test(quadric, difference_by_one_interval_matches_the_reference)
     }
     cr_assert_gt(cut, 10000);
 }
+
+/* An interval [t0, t1] of no primitive (surfaces 1 and 2). */
+static CsgInterval iv_at(double t0, double t1)
+{
+    CsgInterval iv = {{t0, NULL, 1, 0, 0}, {t1, NULL, 2, 0, 0}};
+    return iv;
+}
+
+/* A graze (a box a ray only touches at an edge: an interval of no length, or a primitive's
+ * sliver) is kept by the booleans where POV-Ray shows the hit: a union keeps it unless it
+ * merges it into another interval, an intersection where the other operand holds it (ends
+ * included), a difference where no cutter meets it (ends included), by one cutter or more.
+ * The slivers a boolean makes itself are still dropped. */
+Test(quadric, grazes_survive_where_povray_shows_them)
+{
+    CsgInterval out[8];
+    CsgInterval g = iv_at(2, 2), s = iv_at(2, 2 + 1e-12);
+    CsgInterval behind = iv_at(3, 5), around = iv_at(1, 4);
+    CsgSpans G = {1, &g}, S = {1, &s}, B = {1, &behind}, A = {1, &around};
+    /* union */
+    cr_assert_eq(spans_union(&G, &B, out), 2);
+    cr_assert(out[0].in.t == 2 && out[0].out.t == 2 && out[1].in.t == 3);
+    cr_assert_eq(spans_union(&B, &S, out), 2, "a sliver too, whichever operand");
+    cr_assert(out[0].in.t == 2 && out[0].out.t == 2 + 1e-12);
+    cr_assert_eq(spans_union(&G, &A, out), 1, "merged into an interval holding it");
+    cr_assert(out[0].in.t == 1 && out[0].out.t == 4);
+    /* intersection */
+    cr_assert_eq(spans_intersection(&G, &A, out), 1);
+    cr_assert(out[0].in.t == 2 && out[0].out.t == 2 && out[0].in.surface == 1);
+    cr_assert_eq(spans_intersection(&A, &S, out), 1);
+    cr_assert_eq(spans_intersection(&G, &B, out), 0, "outside the other operand");
+    CsgInterval edge = iv_at(2, 3);
+    CsgSpans E = {1, &edge};
+    cr_assert_eq(spans_intersection(&E, &G, out), 1, "on its end");
+    CsgInterval x = iv_at(0, 2 + 1e-12), y = iv_at(2, 3);
+    CsgSpans X = {1, &x}, Y = {1, &y};
+    cr_assert_eq(spans_intersection(&X, &Y, out), 0, "a sliver the intersection makes");
+    /* difference, by one cutter (minus_one) and by two (the general loop) */
+    CsgInterval two[2] = {iv_at(-1, 0), iv_at(3, 5)}, hit[2] = {iv_at(-1, 0), iv_at(2, 5)};
+    CsgSpans T = {2, two}, H = {2, hit};
+    cr_assert_eq(spans_difference(&G, &B, out), 1, "no cutter meets it");
+    cr_assert(out[0].in.t == 2 && out[0].out.t == 2);
+    cr_assert_eq(spans_difference(&G, &T, out), 1);
+    cr_assert_eq(spans_difference(&G, &A, out), 0, "inside a cutter");
+    cr_assert_eq(spans_difference(&G, &E, out), 0, "on a cutter's end");
+    cr_assert_eq(spans_difference(&S, &H, out), 0);
+    CsgInterval ab[2] = {iv_at(2, 2), iv_at(2.5, 6)};
+    CsgSpans AB = {2, ab};
+    cr_assert_eq(spans_difference(&AB, &B, out), 3, "and the solid after it cut");
+    cr_assert(out[0].out.t == 2 && out[1].in.t == 2.5 && out[1].out.t == 3 && out[2].in.t == 5);
+    cr_assert_eq(spans_difference(&X, &Y, out), 1);
+    cr_assert_eq(spans_difference(&E, &X, out), 1, "a sliver the difference makes is dropped");
+    cr_assert(out[0].in.t == 2 + 1e-12 && out[0].out.t == 3);
+}
