@@ -470,9 +470,8 @@ static void on_lang_message(void *ctx, const LangMessage *m)
 
 /* "FILE:LINE:COL: level: text" for a message about a node of the script, as the language's
  * messages are placed; "WHERE: level: text" for one about the whole run. */
-static void print_message(const Cmd *c, const char *level, const CsgNode *at, const char *text)
+static void print_message(const Cmd *c, const char *level, CsgPlace pl, const char *text)
 {
-    CsgPlace pl = csg_node_place(c->scene, at);
     if (pl.file)
         fprintf(stderr, "%s:%u:%u: %s: %s", pl.file, (unsigned)pl.line, (unsigned)pl.col, level,
                 text);
@@ -480,8 +479,7 @@ static void print_message(const Cmd *c, const char *level, const CsgNode *at, co
         fprintf(stderr, "%s: %s: %s", c->where, level, text);
 }
 
-static void on_render_message(void *ctx, RenderLevel level, const CsgNode *where,
-                              const char *text)
+static void on_render_message(void *ctx, RenderLevel level, CsgPlace where, const char *text)
 {
     const Cmd *c = ctx;
     static const char *const names[] = {"note", "warning", "error"};
@@ -676,16 +674,15 @@ static int compare_scene(Cmd *c, const CsgScene *s, const CsgWorld *w, RenderDia
  * makes them fatal. */
 static bool mesh_warning(const Cmd *c, const CsgWorld *w)
 {
-    size_t n;
+    size_t n, i = 0;
     const CsgNode *at;
-    const char *text = csg_world_warning(w, &n, &at);
-    if (!text)
-        return false;
-    print_message(c, c->strict ? "error" : "warning", at, text);
-    if (n > 1)
-        fprintf(stderr, " (and %zu more such warnings)", n - 1);
-    fputc('\n', stderr);
-    return c->strict;
+    for (const char *text; (text = csg_world_warning(w, i, &n, &at)); i++) {
+        print_message(c, c->strict ? "error" : "warning", csg_node_place(c->scene, at), text);
+        if (n > 1)
+            fprintf(stderr, " (and %zu more such warnings)", n - 1);
+        fputc('\n', stderr);
+    }
+    return i > 0 && c->strict;
 }
 
 static int pipeline(Cmd *c)
@@ -715,7 +712,7 @@ static int pipeline(Cmd *c)
         fprintf(stderr, "qcsg: error: out of memory building the scene\n");
         rc = LANG_EX_INTERNAL;
     } else if (err && c->mode != MODE_POV) {
-        print_message(c, "error", csg_world_error_at(w), err);
+        print_message(c, "error", csg_node_place(c->scene, csg_world_error_at(w)), err);
         fputc('\n', stderr);
         rc = LANG_EX_SCENE;
     } else if (mesh_warning(c, w)) {

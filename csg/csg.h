@@ -191,6 +191,8 @@ typedef struct CsgLight {
     bool shadowless;
     double fade_distance;  /* 0: no fading */
     double fade_power;
+    uint32_t line, col;    /* source place of the light() call, as CsgNode's; 0 unknown */
+    uint32_t file;
 } CsgLight;
 
 /* The evaluated scene.  Every pointer in it points into arena. */
@@ -212,6 +214,8 @@ typedef struct CsgScene {
 /* Where a node was written, for a message: its file (NULL if unknown), line and column. */
 typedef struct CsgPlace { const char *file; uint32_t line, col; } CsgPlace;
 CsgPlace csg_node_place(const CsgScene *s, const CsgNode *n);
+/* The same for a light of s (NULL, or one of the renderer's defaults: no place). */
+CsgPlace csg_light_place(const CsgScene *s, const CsgLight *l);
 
 /* Returns a new empty scene whose arena charges mem, or NULL when out of memory. */
 CsgScene *csg_scene_new(CsgMem *mem);
@@ -279,10 +283,12 @@ typedef struct CsgWorld CsgWorld;
  * scene (materials), which must outlive it. */
 CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err);
 void csg_world_free(CsgWorld *w);
-/* The first of the world's warnings (a mesh that is not closed, drawn as a surface; a solid
- * with a non-finite parameter, left out), text in the world, or NULL when there is none;
- * *count gets how many there are, *where (if where is not NULL) the node it is about. */
-const char *csg_world_warning(const CsgWorld *w, size_t *count, const CsgNode **where);
+/* The world's warnings (a mesh that is not closed, drawn as a surface; a solid with a
+ * non-finite parameter, left out) by kind, in the order each kind first came: for kind i,
+ * the first warning's text (in the world), or NULL past the last kind; *count gets how many
+ * of that kind there are, *where (if where is not NULL) the node the first is about. */
+const char *csg_world_warning(const CsgWorld *w, size_t i, size_t *count,
+                              const CsgNode **where);
 /* The node csg_world_build's error is about (a surface under an intersection), or NULL. */
 const CsgNode *csg_world_error_at(const CsgWorld *w);
 /* POV-Ray's bounding, for rendering as POV-Ray renders: a scene of at least three finite

@@ -181,6 +181,15 @@ typedef struct Bvh {
     uint32_t nwide;    /* 0 when no item is bounded */
 } Bvh;
 
+/* The warnings of one kind (world_warn): the first one's text and node, and how many. */
+enum { WORLD_WARN_KINDS = 4 };
+typedef struct WorldWarning {
+    const char *fmt;
+    char text[256];
+    const CsgNode *at;
+    size_t count;
+} WorldWarning;
+
 typedef struct WNode WNode;
 struct WNode {
     WNodeKind kind;
@@ -248,15 +257,13 @@ struct CsgWorld {
     CsgPrim **prims;
     struct MeshSurface *surfaces;      /* open meshes and polygons, drawn apart (mesh.h) */
     char msg[256];                     /* an error built at run time (mesh.c) */
-    char warning[256];                 /* the first warning (mesh.c, build_prim), if
-                                          nwarnings */
-    size_t nwarnings;
-    const CsgNode *warning_at;         /* the node the first warning is about */
-    const CsgNode *error_at;           /* ... and the build's error (msg) */
+    WorldWarning warnings[WORLD_WARN_KINDS]; /* by kind, in the order they first came */
+    size_t nkinds;
+    const CsgNode *error_at;           /* the node the build's error (msg) is about */
 };
 
-/* Counts a warning of the world's build; the first is kept (text and the node it is about),
- * for csg_world_warning. */
+/* Counts a warning of the world's build under its kind (fmt: each call site's own); the
+ * first of each kind is kept (text and the node it is about), for csg_world_warning. */
 void world_warn(CsgWorld *w, const CsgNode *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 

@@ -1020,12 +1020,14 @@ int mesh_world_finish(CsgWorld *w, const char **err)
     return w->root ? visit(w, w->root, WN_UNION, err) : 0;
 }
 
-const char *csg_world_warning(const CsgWorld *w, size_t *count, const CsgNode **where)
+const char *csg_world_warning(const CsgWorld *w, size_t i, size_t *count,
+                              const CsgNode **where)
 {
-    *count = w->nwarnings;
+    const WorldWarning *e = i < w->nkinds ? &w->warnings[i] : NULL;
+    *count = e ? e->count : 0;
     if (where)
-        *where = w->nwarnings ? w->warning_at : NULL;
-    return w->nwarnings ? w->warning : NULL;
+        *where = e ? e->at : NULL;
+    return e ? e->text : NULL;
 }
 
 const CsgNode *csg_world_error_at(const CsgWorld *w)

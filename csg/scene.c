@@ -12,12 +12,22 @@ static const char *const kind_names[CSG_KIND_COUNT] = {
     "plane", "quadric",
 };
 
+static CsgPlace place_of(const CsgScene *s, uint32_t file, uint32_t line, uint32_t col)
+{
+    CsgPlace pl = {NULL, line, col};
+    if (s && line && file < s->nfiles)
+        pl.file = s->files[file];
+    return pl;
+}
+
 CsgPlace csg_node_place(const CsgScene *s, const CsgNode *n)
 {
-    CsgPlace pl = {NULL, n ? n->line : 0, n ? n->col : 0};
-    if (n && s && n->line && n->file < s->nfiles)
-        pl.file = s->files[n->file];
-    return pl;
+    return n ? place_of(s, n->file, n->line, n->col) : place_of(s, 0, 0, 0);
+}
+
+CsgPlace csg_light_place(const CsgScene *s, const CsgLight *l)
+{
+    return l ? place_of(s, l->file, l->line, l->col) : place_of(s, 0, 0, 0);
 }
 
 const char *csg_kind_name(CsgKind k)

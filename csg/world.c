@@ -211,13 +211,21 @@ static const CsgMaterial *merge_material(Build *b, const CsgMaterial *outer,
 
 void world_warn(CsgWorld *w, const CsgNode *at, const char *fmt, ...)
 {
-    if (w->nwarnings++)
+    size_t k = 0;
+    while (k < w->nkinds && w->warnings[k].fmt != fmt)
+        k++;
+    if (k == WORLD_WARN_KINDS)  /* more kinds than there are: with the last (never) */
+        k--;
+    WorldWarning *e = &w->warnings[k];
+    if (e->count++)
         return;
+    w->nkinds++;
+    e->fmt = fmt;
+    e->at = at;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(w->warning, sizeof w->warning, fmt, ap);
+    vsnprintf(e->text, sizeof e->text, fmt, ap);
     va_end(ap);
-    w->warning_at = at;
 }
 
 static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const CsgMaterial *mat)

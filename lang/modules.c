@@ -1112,6 +1112,9 @@ static void m_light(Lang *L, const Inst *in, Env *env, NodeList *out)
     l.shadowless = a.given[3] && val_truthy(a.v[3]);
     l.fade_distance = num_or(&a, 4, 0.0);
     l.fade_power = num_or(&a, 5, 0.0);
+    l.line = in->span.line;
+    l.col = in->span.col;
+    l.file = in->span.file;
     if (!finite_or_warn(L, a.sp[4], "light(fade_distance=...)", &l.fade_distance, 1))
         l.fade_distance = 0;
     if (!finite_or_warn(L, a.sp[5], "light(fade_power=...)", &l.fade_power, 1))

@@ -7,7 +7,9 @@
 
 enum { MSG_MAX = 512 };  /* a message longer than this is cut; none of ours is */
 
-static void send(RenderDiag *d, RenderLevel level, const CsgNode *where, const char *fmt,
+static const CsgPlace nowhere = {NULL, 0, 0};
+
+static void send(RenderDiag *d, RenderLevel level, CsgPlace where, const char *fmt,
                  va_list ap)
 {
     char buf[MSG_MAX];
@@ -25,7 +27,7 @@ int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     if (d)
-        send(d, RENDER_ERROR, NULL, fmt, ap);
+        send(d, RENDER_ERROR, nowhere, fmt, ap);
     va_end(ap);
     return code;
 }
@@ -35,11 +37,11 @@ void rdiag_warn(RenderDiag *d, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     if (d)
-        send(d, RENDER_WARNING, NULL, fmt, ap);
+        send(d, RENDER_WARNING, nowhere, fmt, ap);
     va_end(ap);
 }
 
-void rdiag_warn_at(RenderDiag *d, const CsgNode *where, const char *fmt, ...)
+void rdiag_warn_at(RenderDiag *d, CsgPlace where, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -53,6 +55,6 @@ void rdiag_note(RenderDiag *d, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     if (d)
-        send(d, RENDER_NOTE, NULL, fmt, ap);
+        send(d, RENDER_NOTE, nowhere, fmt, ap);
     va_end(ap);
 }

@@ -141,13 +141,20 @@ static bool finite3(const double v[3])
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
 
-static void warn_once(Pov *p, unsigned bit, const char *fmt, const char *what,
-                      const CsgNode *at)
+/* Warns "what: fmt" once per export for each kind (bit), placed at the script's place at. */
+static void warn_once_at(Pov *p, unsigned bit, const char *fmt, const char *what, CsgPlace at)
 {
     if (p->warned & bit)
         return;
     p->warned |= bit;
     rdiag_warn_at(p->d, at, "%s: %s", what, fmt);
+}
+
+/* warn_once_at, placed at node at (NULL: nowhere). */
+static void warn_once(Pov *p, unsigned bit, const char *fmt, const char *what,
+                      const CsgNode *at)
+{
+    warn_once_at(p, bit, fmt, what, csg_node_place(p->s, at));
 }
 
 /* ---- matrices ----------------------------------------------------------------------------- */
@@ -1076,8 +1083,8 @@ static void light(Pov *p, const CsgLight *l, FILE *f)
         fputs(" fade_power ", f);
         num(f, l->fade_power);
     } else if (l->kind == CSG_LIGHT_DIRECTIONAL && l->fade_power != 0) {
-        warn_once(p, WARN_PAR_FADE, "qcsg does not fade directional lights; not exported",
-                  "fade on a directional light", NULL);
+        warn_once_at(p, WARN_PAR_FADE, "qcsg does not fade directional lights; not exported",
+                     "fade on a directional light", csg_light_place(p->s, l));
     }
     fputs(" }\n", f);
 }

@@ -424,8 +424,8 @@ static void check_scene(const Setup *s, const CsgWorld *w, RenderDiag *d)
     for (size_t i = 0; i < s->nlights; i++) {
         const Light *l = &s->lights[i];
         if (!l->parallel && !l->shadowless && csg_world_enclosed(w, l->pos))
-            rdiag_warn(d, "light %zu at [%g, %g, %g] is inside a solid: it casts light only "
-                       "inside it", i + 1, l->pos[0], l->pos[1], l->pos[2]);
+            rdiag_warn_at(d, l->at, "light %zu at [%g, %g, %g] is inside a solid: it casts "
+                          "light only inside it", i + 1, l->pos[0], l->pos[1], l->pos[2]);
     }
 }
 

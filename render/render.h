@@ -21,9 +21,9 @@ enum { RENDER_OK = 0, RENDER_EX_USAGE = 64, RENDER_EX_SCENE = 65, RENDER_EX_INTE
 typedef enum RenderLevel { RENDER_NOTE, RENDER_WARNING, RENDER_ERROR } RenderLevel;
 
 /* text is valid only during the call; it has no level prefix and no trailing newline.
- * where is the scene node the message is about (csg_node_place gives its file, line and
- * column), or NULL for one about the whole scene or the options. */
-typedef void (*RenderMessageFn)(void *ctx, RenderLevel level, const CsgNode *where,
+ * where is the place in the script of what the message is about (a solid, a colour, a
+ * light), or has no file for a message about the whole scene or the options. */
+typedef void (*RenderMessageFn)(void *ctx, RenderLevel level, CsgPlace where,
                                 const char *text);
 
 /* Where the renderer's messages go.  fn may be NULL (messages are only counted). */

@@ -84,8 +84,8 @@ static inline double as_float(double x)
 int rdiag_error(RenderDiag *d, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void rdiag_warn(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-/* A warning about scene node where. */
-void rdiag_warn_at(RenderDiag *d, const CsgNode *where, const char *fmt, ...)
+/* A warning about what is at place where of the script (csg_node_place, csg_light_place). */
+void rdiag_warn_at(RenderDiag *d, CsgPlace where, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* A note: shown, not counted, so --strict lets it pass. */
 void rdiag_note(RenderDiag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -106,6 +106,7 @@ typedef struct Light {
     double dir[3];          /* parallel light: unit vector towards the light */
     double color[3];
     double fade_distance, fade_power;
+    CsgPlace at;            /* its light() call, for messages (none for a default light) */
 } Light;
 
 /* Everything a ray needs, read-only while tracing (shared by every thread). */

@@ -132,8 +132,10 @@ void setup_scene(const CsgScene *s, const CsgWorld *w, const RenderCamera *c, Li
     }
     pov_finish(&out->finish);
     if (s->nlights) {
-        for (size_t i = 0; i < s->nlights; i++)
+        for (size_t i = 0; i < s->nlights; i++) {
             light_of(&s->lights[i], &lights[i]);
+            lights[i].at = csg_light_place(s, &s->lights[i]);
+        }
         out->nlights = s->nlights;
     } else {
         CsgLight def[2];

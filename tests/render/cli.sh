@@ -58,7 +58,9 @@ expect 65 'too large to frame' "!$work/huge.png" -- render "$work/huge.scad" -o 
 expect 65 'same point' "!$work/eye.png" -- render "$work/eye.scad" -o "$work/eye.png" -W 8 -H 8
 expect 0 'looks along its up' "$work/sky.png" -- render "$work/sky.scad" -o "$work/sky.png" -W 8 -H 8
 expect 0 'camera is inside a solid' "$work/in.png" -- render "$work/inside.scad" -o "$work/in.png" -W 8 -H 8
-expect 0 'light 1' "$work/in2.png" -- render "$work/inside.scad" -o "$work/in2.png" -W 8 -H 8
+# placed at its light() call, as the language's warnings are
+expect 0 'inside.scad:1:48: warning: light 1 at [0, 0, 0.5] is inside a solid' "$work/in2.png" \
+    -- render "$work/inside.scad" -o "$work/in2.png" -W 8 -H 8
 # a light inside an open tube lights the world through its ends: no warning
 echo 'light(position = [0, 0, 0]); cylinder(h = 2, r = 1, center = true, open = true);' \
     >"$work/opentube.scad"
@@ -129,5 +131,18 @@ expect 65 'polysolid.scad:1:29: error: polygon3d is a surface, not a solid: it c
     "!$work/ps.png" -- render "$work/polysolid.scad" -o "$work/ps.png" -W 8 -H 8
 expect 0 '(edge 1 -> 2 is traversed the same way by two faces)' "$work/mw.png" -- \
     render "$work/miswound.scad" -o "$work/mw.png" -W 8 -H 8
+# warnings of two kinds: each kind's first, with its own count of the others
+echo "polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);
+translate([3, 0, 0]) polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);
+sphere(0 / 0); translate([0, 3, 0]) polyhedron($T, [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);" \
+    >"$work/kinds.scad"
+expect 0 'kinds.scad:1:1: warning: polyhedron is not a closed solid (edge 1 -> 2 belongs to one face only): it is drawn as a surface (and 2 more such warnings)' \
+    "$work/kinds.png" -- render "$work/kinds.scad" -o "$work/kinds.png" -W 8 -H 8
+if grep -qF 'kinds.scad:3:1: warning: sphere has a parameter that is not a finite number: it is left out' "$work/err" &&
+    ! grep -q 'finite number: it is left out (and' "$work/err"; then
+    pass=$((pass + 1))
+else
+    echo "FAIL: warnings of two kinds"; sed 's/^/    /' "$work/err"; fail=$((fail + 1))
+fi
 echo "render cli tests: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -835,7 +835,7 @@ Test(mesh, open_mesh_is_a_surface_and_no_solid)
     CsgWorld *w = world_of(n);
     size_t nw;
     const CsgNode *at = NULL;
-    const char *msg = csg_world_warning(w, &nw, &at);
+    const char *msg = csg_world_warning(w, 0, &nw, &at);
     cr_assert_eq(nw, 1);
     cr_assert(msg && strstr(msg, "edge 3 -> 0"), "%s", msg);
     cr_assert_eq(at, n, "the warning names its node");
@@ -881,7 +881,7 @@ Test(mesh, surface_is_nearer_than_the_solid_behind_it)
     CsgWorld *w = csg_world_build(scene, &mem, &err);
     cr_assert(w && !err);
     size_t nw;
-    cr_assert_null(csg_world_warning(w, &nw, NULL), "a polygon is meant to be a surface");
+    cr_assert_null(csg_world_warning(w, 0, &nw, NULL), "a polygon is meant to be a surface");
     CsgScratch s;
     csg_scratch_init(&s, &mem);
     CsgRay r = {{0, 0, 10}, {0, 0, -1}};

@@ -23,12 +23,11 @@ typedef struct Out {
     char last_warning[512];
 } Out;
 
-static void on_msg(void *ctx, RenderLevel level, const CsgNode *where, const char *text)
+static void on_msg(void *ctx, RenderLevel level, CsgPlace where, const char *text)
 {
     Out *o = ctx;
     if (level == RENDER_WARNING)
-        snprintf(o->last_warning, sizeof o->last_warning, "%u: %s", where ? where->line : 0u,
-                 text);
+        snprintf(o->last_warning, sizeof o->last_warning, "%u: %s", where.line, text);
 }
 
 /* Runs script, resolves the default view for w x h and exports; o->sdl holds the SDL. */
@@ -307,6 +306,17 @@ Test(pov, alpha_warns_once)
     cr_assert_eq(o.warnings, 1);
     /* placed at the colour that has it, the first color() (line 2), not at its cube (line 3) */
     cr_assert(strncmp(o.last_warning, "2: ", 3) == 0 && strstr(o.last_warning, "alpha"), "%s",
+              o.last_warning);
+    free(o.sdl);
+}
+
+Test(pov, light_warnings_are_placed_at_the_light)
+{
+    Out o = {0};
+    export_script("sphere(1);\nlight(position=[0,0,9]);\n\n  light(direction=[1,1,1], "
+                  "fade_power=2);", 32, 32, false, &o);
+    cr_assert_eq(o.warnings, 1);
+    cr_assert(strncmp(o.last_warning, "4: ", 3) == 0 && strstr(o.last_warning, "fade"), "%s",
               o.last_warning);
     free(o.sdl);
 }
