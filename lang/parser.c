@@ -7,9 +7,9 @@
  * input can exhaust the stack.
  *
  * Grammar (EBNF; terminals quoted):
- *   file        = { statement } EOF
+ *   file        = { statement | "use" PATH } EOF
  *   statement   = ";" | "{" { statement } "}" | assignment | moddef | funcdef
- *               | "include" PATH | "use" PATH | instantiation
+ *               | "include" PATH | instantiation
  *   assignment  = name "=" expr ";"
  *   moddef      = "module" name "(" params ")" statement
  *   funcdef     = "function" name "(" params ")" "=" expr ";"
@@ -84,6 +84,8 @@ typedef struct Parser {
     uint32_t file;
     int include_depth;
     int nesting;
+    int depth;                /* statements nested around the current one (0: the file's top
+                                 level, and an included file's where it is included at it) */
     Open *open;               /* innermost last; an included file has its own */
     size_t nopen, capopen;
     Expr *primary;            /* parsed already: the next primary() returns it (body_element) */
@@ -928,6 +930,15 @@ static Block *child(Parser *p, bool *empty, const char *what)
         *empty = true;
         return NULL;
     }
+    if (check(p, TOK_IDENT) && peek_kind(p) == TOK_ASSIGN) {  /* as OpenSCAD: a syntax error */
+        char msg[200];
+        snprintf(msg, sizeof msg, "expected %s, found an assignment to '%.*s' (an assignment "
+                 "goes in braces: { %.*s = ...; })", what, (int)p->cur.len, p->cur.text,
+                 (int)p->cur.len, p->cur.text);
+        error_at(p, p->cur.span, "%s", msg);
+        *empty = true;
+        return NULL;
+    }
     if (match(p, TOK_LBRACE))
         brace_body(p, &rb, p->prev.span);
     else
@@ -1057,6 +1068,7 @@ static void include_file(Parser *p, RawBlock *rb, const Token *t)
     sub.file = f;
     sub.include_depth = p->include_depth + 1;
     sub.nesting = p->nesting;
+    sub.depth = p->depth - 1;  /* the include statement itself is no block */
     lex_init(&sub.lx, text, len, f, &L->parse);
     parse_statements(&sub, rb);
 }
@@ -1090,7 +1102,7 @@ static void moddef(Parser *p, RawBlock *rb)
 {
     ModDef *m = palloc(p, sizeof *m);
     m->span = p->cur.span;
-    if (!is_modname(p->cur.kind)) {
+    if (!check(p, TOK_IDENT)) {  /* a call may name echo, for, ... a definition may not */
         error_expected(p, "a module name after 'module'");
         return;
     }
@@ -1134,6 +1146,7 @@ static void statement(Parser *p, RawBlock *rb)
     Token t = p->cur;
     size_t nopen = p->nopen;
     enter(p);
+    p->depth++;
     switch (t.kind) {
     case TOK_SEMI:
         advance(p);
@@ -1156,6 +1169,11 @@ static void statement(Parser *p, RawBlock *rb)
         break;
     case TOK_USE: {
         advance(p);
+        if (p->depth > 1) {  /* as OpenSCAD: a syntax error */
+            error_at(p, t.span, "%s", "'use' goes at the top level of a file, not inside a "
+                     "block or a module");
+            break;
+        }
         UseRef u = {0};
         u.span = t.span;
         u.path = source_find(p->L, p->file, t.text);
@@ -1192,6 +1210,7 @@ static void statement(Parser *p, RawBlock *rb)
         break;
     }
     p->nesting--;
+    p->depth--;
     /* after an error, a statement that still reached its own ';' needs no skipping, unless
        that ';' may have been one inside a C-style for */
     bool in_for = false;
