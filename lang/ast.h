@@ -109,6 +109,8 @@ typedef struct ModDef {
     ParamList params;
     Block *body;
     Span span;
+    const Atom **literal_params;  /* parameters the body assigns a literal to, in its order */
+    size_t nliteral_params;       /* (OpenSCAD warns of each at every call) */
 } ModDef;
 
 /* Modifier bits of an instantiation. */

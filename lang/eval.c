@@ -656,25 +656,24 @@ static bool named_before(const ArgList *args, size_t i)
     return false;
 }
 
-/* let's bindings: sequential, but a name bound twice keeps its first value, with
- * OpenSCAD's warning showing the value it ignores. */
-static void bind_let(Lang *L, const ArgList *args, Env *env)
+void bind_let(Lang *L, const ArgList *args, Env *env)
 {
     for (size_t i = 0; i < args->count; i++) {
         const Arg *a = &args->items[i];
         Value v = eval_expr(L, a->expr, env);
-        if (a->name && named_before(args, i)) {
+        if (!a->name || named_before(args, i)) {
             Buf b;
             buf_init(&b, L);
             val_print(&b, v, true);
-            warn(L, a->span, "Ignoring duplicate variable assignment %s = %s", a->name->name,
-                 b.p);
+            if (a->name)
+                warn(L, a->span, "Ignoring duplicate variable assignment %s = %s",
+                     a->name->name, b.p);
+            else
+                warn(L, a->span, "Assignment without variable name %s", b.p);
             buf_fini(&b);
             val_release(L, v);
-        } else if (a->name) {
-            env_set(L, env, a->name, v);
         } else {
-            val_release(L, v);
+            env_set(L, env, a->name, v);
         }
     }
 }

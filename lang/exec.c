@@ -207,6 +207,9 @@ static void call_module(Lang *L, const Inst *in, const ModDef *m, Env *def, bool
     L->depth++;
     bind_params(L, &m->params, &a, me, "module", in->name);
     callargs_fini(L, &a);
+    for (size_t i = 0; i < m->nliteral_params; i++)
+        warn(L, m->span, "Module %s: Parameter %s is overwritten with a literal", m->name->name,
+             m->literal_params[i]->name);
     /* unless a parameter or an argument gave them, as OpenSCAD keeps those */
     if (!env_local(me, L->a->children))
         env_set(L, me, L->a->children, val_num((double)child_count(in->children)));
@@ -422,31 +425,6 @@ static void exec_for(Lang *L, const Inst *in, Env *env, NodeList *out, bool inte
 
 /* ---- the instantiation switch ---------------------------------------------------------- */
 
-/* let()'s bindings: sequential; a name bound twice keeps its first value, with
- * OpenSCAD's warning (the expression form does the same in eval.c). */
-static void let_bindings(Lang *L, const ArgList *args, Env *le)
-{
-    for (size_t i = 0; i < args->count; i++) {
-        const Arg *g = &args->items[i];
-        Value v = eval_expr(L, g->expr, le);
-        bool dup = false;
-        for (size_t k = 0; k < i && g->name; k++)
-            dup |= args->items[k].name == g->name;
-        if (dup) {
-            Buf b;
-            buf_init(&b, L);
-            val_print(&b, v, true);
-            warn(L, g->span, "Ignoring duplicate variable assignment %s = %s", g->name->name,
-                 b.p);
-            buf_fini(&b);
-        }
-        if (g->name && !dup)
-            env_set(L, le, g->name, v);
-        else
-            val_release(L, v);
-    }
-}
-
 static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out, bool *own)
 {
     const Atoms *a = L->a;
@@ -461,7 +439,7 @@ static bool control_module(Lang *L, const Inst *in, Env *env, NodeList *out, boo
     } else if (n == a->let || n == a->assign) {
         Env *le = env_new(L, env, env, NULL);
         if (n == a->let) {
-            let_bindings(L, &in->args, le);
+            bind_let(L, &in->args, le);
         } else {  /* deprecated assign(): each named value from the enclosing scope */
             diag_at(L, LANG_DEPRECATED, in->span, "The assign() module will be removed in "
                     "future releases. Use a regular assignment instead.");

@@ -245,6 +245,10 @@ static inline void env_release(Lang *L, Env *e) { if (e) obj_release(L, &e->o); 
 
 /* Evaluates e in env; returns an owned value.  Runtime errors unwind. */
 Value eval_expr(Lang *L, const Expr *e, Env *env);
+/* let's bindings (the expression, the comprehension element and the module) into env:
+ * sequential; a name bound twice keeps its first value, and a value without a name is
+ * dropped, each with OpenSCAD's warning showing the value. */
+void bind_let(Lang *L, const ArgList *args, Env *env);
 /* Evaluated arguments of a call. */
 typedef struct CallArgs {
     size_t count;

@@ -37,13 +37,16 @@ static void args_get_pos(Lang *L, const Inst *in, Env *env, const char *const *n
     while (names[np])
         np++;
     size_t pos = 0;
+    bool extra = false;
     for (size_t i = 0; i < a->call.count; i++) {
         const Atom *n = a->call.names[i];
         size_t k = np;
         if (!n) {
             k = pos++;
             if (k >= np || k >= npos) {
-                warn(L, in->span, "Too many unnamed arguments supplied");
+                if (!extra)  /* one warning however many: OpenSCAD's */
+                    warn(L, in->span, "Too many unnamed arguments supplied");
+                extra = true;
                 continue;
             }
         } else if (n->dollar) {

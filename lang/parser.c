@@ -410,6 +410,19 @@ static bool silent_expr(const Expr *x)
     }
 }
 
+/* A literal as OpenSCAD counts one: a number, string, boolean or undef, a vector or range of
+ * literals, or '-', '+' or '!' of one. */
+static bool literal_expr(const Expr *x)
+{
+    switch (x->kind) {
+    case EX_UNARY: return literal_expr(x->u.op.a);
+    case EX_RANGE:
+        return literal_expr(x->u.range.begin) && literal_expr(x->u.range.end) &&
+               (!x->u.range.step || literal_expr(x->u.range.step));
+    default: return silent_expr(x);
+    }
+}
+
 static ParamList params(Parser *p, const char **what)
 {
     *what = "a parameter name or ')'";
@@ -1125,6 +1138,17 @@ static void moddef(Parser *p, RawBlock *rb)
     else
         statement(p, &body);
     m->body = finish_block(p, &body);
+    for (size_t i = 0; m->body && i < m->body->nassigns; i++) {
+        const Assign *a = &m->body->assigns[i];
+        bool param = false;
+        for (size_t k = 0; k < m->params.count && !param; k++)
+            param = m->params.items[k].name == a->name;
+        if (!param || !literal_expr(a->expr))
+            continue;
+        if (!m->literal_params)
+            m->literal_params = palloc(p, m->body->nassigns * sizeof *m->literal_params);
+        m->literal_params[m->nliteral_params++] = a->name;
+    }
     PUSH(p, rb->mods, rb->nmods, rb->capmods, m);
 }
 
