@@ -99,6 +99,7 @@ typedef struct Lang {
     AtomTable atoms;
     Source **sources;
     size_t nsources, capsources;
+    uint32_t main_file;     /* the script run (its source's index) */
     size_t nerrors, nwarnings;
     bool stop_parsing;      /* 20 syntax errors reached */
     /* evaluation */

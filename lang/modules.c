@@ -7,6 +7,7 @@
 #include <math.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 bool color_parse(const char *s, double rgba[4]);
 
@@ -343,18 +344,67 @@ static void mesh_shading(Lang *L, const Args *a, int kn, int kc, CsgNode *n)
     }
 }
 
-/* The script's folder joined to a relative name, in the parse arena. */
-static const char *beside_script(Lang *L, Span sp, const char *name)
+/* The folder a relative import() name is found in, as OpenSCAD 2021.01 finds it: that of the
+ * file the call is written in, or, as an included file is pasted text, of the file that
+ * includes it, up to the main script or a used file.  Joined to name, in the parse arena. */
+static const char *import_path(Lang *L, Span sp, const char *name)
 {
-    const char *dir = L->sources[sp.file]->dir;
-    if (name[0] == '/' || !strcmp(dir, "."))
+    const Source *s = L->sources[sp.file];
+    while (s->included_from)
+        s = L->sources[s->included_from - 1];
+    if (name[0] == '/' || !strcmp(s->dir, "."))
         return name;
-    size_t n = strlen(dir) + strlen(name) + 2;
+    size_t n = strlen(s->dir) + strlen(name) + 2;
     char *p = csg_arena_alloc(&L->parse, n);
     if (!p)
         lang_oom(L, sp);
-    snprintf(p, n, "%s/%s", dir, name);
+    snprintf(p, n, "%s/%s", s->dir, name);
     return p;
+}
+
+/* The segments of path after folder cwd (for a relative path; NULL: none), lexically
+ * normalised ("." dropped, "x/.." folded) into seg[0..*n) (pointers into buf). */
+static void path_segments(const char *cwd, const char *path, char *buf, size_t len,
+                          const char **seg, size_t *n, size_t max)
+{
+    snprintf(buf, len, "%s/%s", path[0] == '/' || !cwd ? "" : cwd, path);
+    *n = 0;
+    char *save = NULL;
+    for (char *t = strtok_r(buf, "/", &save); t; t = strtok_r(NULL, "/", &save)) {
+        if (!strcmp(t, "."))
+            continue;
+        if (!strcmp(t, "..") && *n > 0 && strcmp(seg[*n - 1], ".."))
+            (*n)--;
+        else if (*n < max)
+            seg[(*n)++] = t;
+    }
+}
+
+/* path as OpenSCAD writes an import's file in the tree: relative to the main script's
+ * folder, normalised ("sub/t.stl" for a file beside a used sub/lib.scad). */
+static char *tree_path(Lang *L, Span sp, const char *path)
+{
+    enum { SEGS = 256 };
+    char cwd[4096], a[4096], b[4096];
+    const char *dir = L->sources[L->main_file]->dir, *sa[SEGS], *sb[SEGS];
+    bool mixed = (path[0] == '/') != (dir[0] == '/');
+    const char *base = mixed && getcwd(cwd, sizeof cwd) ? cwd : NULL;
+    size_t na, nb, k = 0, used = 0;
+    path_segments(base, dir, a, sizeof a, sa, &na, SEGS);
+    path_segments(base, path, b, sizeof b, sb, &nb, SEGS);
+    while (k < na && k < nb && !strcmp(sa[k], sb[k]))
+        k++;
+    char out[4096];
+    out[0] = 0;
+    for (size_t i = k; i < na && used + 4 < sizeof out; i++)
+        used += (size_t)snprintf(out + used, sizeof out - used, "../");
+    for (size_t i = k; i < nb && used < sizeof out; i++)
+        used += (size_t)snprintf(out + used, sizeof out - used, "%s%s", sb[i],
+                                 i + 1 < nb ? "/" : "");
+    char *r = csg_arena_strndup(&L->scene->arena, out, strlen(out));
+    if (!r)
+        lang_oom(L, sp);
+    return r;
 }
 
 /* import(file, layer, convexity, origin, scale): an STL or OFF mesh, as a polyhedron. */
@@ -377,7 +427,8 @@ static void m_import(Lang *L, const Inst *in, Env *env, NodeList *out)
     char *file = csg_arena_strndup(ar, f.u.s->s, f.u.s->len);
     if (!im || !file)
         lang_oom(L, in->span);
-    im->file = file;
+    const char *path = import_path(L, in->span, file);
+    im->file = tree_path(L, in->span, path);
     im->layer = a.v[1].type == VAL_STR ? csg_arena_strndup(ar, a.v[1].u.s->s, a.v[1].u.s->len)
                                        : "";
     if (!im->layer)
@@ -389,13 +440,20 @@ static void m_import(Lang *L, const Inst *in, Env *env, NodeList *out)
     im->frag = frag(L, a.dyn, in->span);
     n->u.poly.convexity = num_or(&a, 2, 1.0);
     n->u.poly.import = im;
-    const char *path = beside_script(L, in->span, file);
     struct stat st;
     if (stat(path, &st) == 0)
         im->timestamp = (int64_t)st.st_mtime;
     char msg[300];
     if (!import_mesh(L, path, n, msg, sizeof msg)) {
         args_fini(L, &a);
+        /* a library's own file, which OpenSCAD does not look for beside an included file */
+        const char *dir = L->sources[in->span.file]->dir;
+        char near[4096];
+        snprintf(near, sizeof near, "%s/%s", dir, file);
+        if (file[0] != '/' && L->sources[in->span.file]->included_from && stat(near, &st) == 0)
+            lang_raise(L, in->span, "import(\"%s\"): %s (an included file's import() takes "
+                       "names from the folder of the script including it, as OpenSCAD's does: "
+                       "'%s' is not looked at)", file, msg, near);
         lang_raise(L, in->span, "import(\"%s\"): %s", file, msg);
     }
     mesh_shading(L, &a, -1, 11, n);

@@ -205,6 +205,7 @@ static int run(const char *name, char *text_in, size_t len, const LangOptions *o
         init_atoms(L, &atoms);
         L->a = &atoms;
         job.main = source_add(L, name, name, text, len);
+        L->main_file = job.main;
         text = NULL;
         L->scene = csg_scene_new(mem);
         if (!L->scene)

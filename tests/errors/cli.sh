@@ -188,5 +188,29 @@ if [ -w /dev/full ]; then
     ok check-full-message grep -qF "cannot write to standard output" err
 fi
 
+# import() in a library, as OpenSCAD 2021.01 resolves and writes it: a used file's names from
+# its own folder, an included file's from the folder of the script including it; the tree
+# names the file from the main script's folder, normalised
+mkdir -p imp/sub/deep
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' \
+    >imp/sub/t.stl
+echo 'module part() import("t.stl");' >imp/sub/lib.scad
+echo 'include <deep/inner.scad>' >imp/sub/outer.scad
+echo 'module part2() import("t.stl");' >imp/sub/deep/inner.scad
+printf 'use <sub/./deep/../lib.scad>\npart();\n' >imp/used.scad
+printf 'use <sub/outer.scad>\npart2();\n' >imp/usedinc.scad
+printf 'include <sub/lib.scad>\npart();\n' >imp/included.scad
+expect import-used 0 "" -- imp/used.scad -o imp/used.csg
+ok import-used-path grep -qF 'import(file = "sub/t.stl"' imp/used.csg
+expect import-used-include 0 "" -- imp/usedinc.scad -o imp/usedinc.csg
+ok import-used-include-path grep -qF 'import(file = "sub/t.stl"' imp/usedinc.csg
+(cd imp/sub && timeout 60 "$QCSG" ../used.scad -o ../fromsub.csg 2>/dev/null)
+ok import-path-from-main grep -qF 'import(file = "sub/t.stl"' imp/fromsub.csg
+expect import-included 65 "import(\"t.stl\"): cannot read 'imp/t.stl': No such file or directory (an included file's import() takes names from the folder of the script including it, as OpenSCAD's does: 'imp/sub/t.stl' is not looked at)" \
+    -- imp/included.scad -o imp/included.csg
+cp imp/sub/t.stl imp/t.stl
+expect import-included-main 0 "" -- imp/included.scad -o imp/included.csg
+ok import-included-path grep -qF 'import(file = "t.stl"' imp/included.csg
+
 echo "cli tests: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
