@@ -1073,7 +1073,7 @@ static void include_file(Parser *p, RawBlock *rb, const Token *t)
         warn(L, t->span, "Can't open include file '%s'.", t->text);
         return;
     }
-    uint32_t f = source_add(L, path, t->text, text, len);
+    uint32_t f = source_add(L, path, path, text, len);
     L->sources[f]->included_from = p->file + 1;
     L->sources[f]->included_at = t->span;
     Parser sub = {0};
