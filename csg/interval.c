@@ -24,6 +24,14 @@ static inline bool graze(const CsgInterval *x)
     return x->in.t == x->out.t || (x->in.t < x->out.t && tiny(x->in.t, x->out.t));
 }
 
+/* Does y hold x with more than a sliver to spare at both ends (a graze on y's boundary, as
+ * where two solids only touch, is no volume: the coincident-face rule drops it)? */
+static inline bool holds(const CsgInterval *y, const CsgInterval *x)
+{
+    return y->in.t < x->in.t && !tiny(y->in.t, x->in.t) && x->out.t < y->out.t &&
+           !tiny(x->out.t, y->out.t);
+}
+
 /* Appends graze x to out[0..n) unless the last interval there reaches it.  Returns the new
  * count. */
 static inline size_t keep_graze(CsgInterval *out, size_t n, const CsgInterval *x)
@@ -64,7 +72,13 @@ size_t spans_union(const CsgSpans *a, const CsgSpans *b, CsgInterval *out)
             x = &a->items[i++];
         else
             x = &b->items[j++];
-        n = graze(x) ? keep_graze(out, n, x) : emit(out, n, &x->in, 0, &x->out, 0);
+        if (graze(x)) {
+            n = keep_graze(out, n, x);
+            continue;
+        }
+        if (n > 0 && out[n - 1].in.t == x->in.t && graze(&out[n - 1]))
+            n--;  /* a solid entered where a graze is: its entry, not the touch */
+        n = emit(out, n, &x->in, 0, &x->out, 0);
     }
     return n;
 }
@@ -76,9 +90,9 @@ size_t spans_intersection(const CsgSpans *a, const CsgSpans *b, CsgInterval *out
         const CsgInterval *x = &a->items[i], *y = &b->items[j];
         const CsgEnd *lo = x->in.t >= y->in.t ? &x->in : &y->in;
         const CsgEnd *hi = x->out.t <= y->out.t ? &x->out : &y->out;
-        if (graze(x) && y->in.t <= x->in.t && x->out.t <= y->out.t)  /* y holds it */
+        if (graze(x) && holds(y, x))  /* y holds it */
             n = keep_graze(out, n, x);
-        else if (graze(y) && x->in.t <= y->in.t && y->out.t <= x->out.t)
+        else if (graze(y) && holds(x, y))
             n = keep_graze(out, n, y);
         else
             n = emit(out, n, lo, 0, hi, 0);

@@ -989,6 +989,8 @@ static inline bool box_slabs(const double lo[3], const double hi[3], const doubl
         double a = ((neg[i] ? hi : lo)[i] - o[i]) / d[i];
         double b = ((neg[i] ? lo : hi)[i] - o[i]) / d[i];
         double along = fabs(d[i]);
+        if (sn >= 0 && b < n)
+            return false;  /* POV-Ray: an exit before the entry so far is a miss */
         if (sf < 0 || b <= f - CSG_EPS_BOX_EDGE) {
             f = b;
             sf = i;

@@ -778,9 +778,10 @@ static CsgInterval iv_at(double t0, double t1)
 
 /* A graze (a box a ray only touches at an edge: an interval of no length, or a primitive's
  * sliver) is kept by the booleans where POV-Ray shows the hit: a union keeps it unless it
- * merges it into another interval, an intersection where the other operand holds it (ends
- * included), a difference where no cutter meets it (ends included), by one cutter or more.
- * The slivers a boolean makes itself are still dropped. */
+ * merges it into another interval or a solid enters where it is, an intersection where the
+ * other operand holds it with more than a sliver to spare (on its boundary, as where two
+ * solids only touch, it is no volume), a difference where no cutter meets it (ends
+ * included), by one cutter or more.  The slivers a boolean makes itself are still dropped. */
 Test(quadric, grazes_survive_where_povray_shows_them)
 {
     CsgInterval out[8];
@@ -794,6 +795,11 @@ Test(quadric, grazes_survive_where_povray_shows_them)
     cr_assert(out[0].in.t == 2 && out[0].out.t == 2 + 1e-12);
     cr_assert_eq(spans_union(&G, &A, out), 1, "merged into an interval holding it");
     cr_assert(out[0].in.t == 1 && out[0].out.t == 4);
+    CsgInterval from = iv_at(2, 3);
+    from.in.surface = 3;
+    CsgSpans F = {1, &from};
+    cr_assert_eq(spans_union(&G, &F, out), 1, "a solid entered where the graze is wins");
+    cr_assert(out[0].in.t == 2 && out[0].out.t == 3 && out[0].in.surface == 3);
     /* intersection */
     cr_assert_eq(spans_intersection(&G, &A, out), 1);
     cr_assert(out[0].in.t == 2 && out[0].out.t == 2 && out[0].in.surface == 1);
@@ -801,7 +807,10 @@ Test(quadric, grazes_survive_where_povray_shows_them)
     cr_assert_eq(spans_intersection(&G, &B, out), 0, "outside the other operand");
     CsgInterval edge = iv_at(2, 3);
     CsgSpans E = {1, &edge};
-    cr_assert_eq(spans_intersection(&E, &G, out), 1, "on its end");
+    cr_assert_eq(spans_intersection(&E, &G, out), 0, "on its end: two solids only touching");
+    CsgInterval nearly = iv_at(2 - 1e-12, 3);
+    CsgSpans NE = {1, &nearly};
+    cr_assert_eq(spans_intersection(&NE, &G, out), 0, "within a sliver of its end");
     CsgInterval x = iv_at(0, 2 + 1e-12), y = iv_at(2, 3);
     CsgSpans X = {1, &x}, Y = {1, &y};
     cr_assert_eq(spans_intersection(&X, &Y, out), 0, "a sliver the intersection makes");
