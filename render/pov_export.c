@@ -39,6 +39,7 @@ typedef struct Decl {
     bool has_mat, flip, direct;
     size_t count;
     int id;             /* 0 until declared */
+    int8_t framed;      /* framed_box of the node: 0 unknown, 1 no, 2 yes */
 } Decl;
 
 typedef struct Pov {
@@ -1000,6 +1001,23 @@ static void operation(Pov *p, const CsgNode *n, const Ctx *c, const Ctx *k, int 
     fputs("}\n", f);
 }
 
+/* Does n hold a cube under a transform of its own (framed: inside one already)?  POV-Ray
+ * composes such a box's transform with the one a use of a declaration gives it, and rounds
+ * otherwise than the renderer, which tests the box through POV-Ray's inverse of its one
+ * world matrix (PK_TBOX): such a subtree is written out at every use instead. */
+static bool framed_box(const CsgNode *n, bool framed)
+{
+    if (n->kind == CSG_CUBE)
+        return framed;
+    if (csg_kind_is_solid(n->kind))
+        return false;
+    framed |= n->kind == CSG_TRANSFORM || n->kind == CSG_RESIZE;
+    for (size_t i = 0; i < n->count; i++)
+        if (framed_box(n->children[i], framed))
+            return true;
+    return false;
+}
+
 /* Writes n as one object (pass 2): a repeated subtree as a use of its declaration. */
 static void emit(Pov *p, const CsgNode *n, const Ctx *c, int depth)
 {
@@ -1009,7 +1027,9 @@ static void emit(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         Decl *e = decl_find(p, n, c);
         if (!e)
             return;
-        if (e->count >= 2) {
+        if (e->count >= 2 && !e->framed)
+            e->framed = framed_box(n, false) ? 2 : 1;
+        if (e->count >= 2 && e->framed == 1) {
             if (!e->id) {   /* the body, in the subtree's own frame */
                 e->id = ++p->ndecl;
                 FILE *save = p->out;

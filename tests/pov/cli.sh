@@ -140,6 +140,14 @@ run -- pov tests/pov/declare-shared.scad -o "$work/decl.pov"
 check "pov declare-shared exits 0" [ "$rc" = 0 ]
 check "one #declare for the repeated bolt" [ "$(grep -c '^#declare' "$work/decl.pov")" = 1 ]
 check "the bolt is used 16 times" [ "$(grep -c 'object { Qcsg_1' "$work/decl.pov")" = 16 ]
+run -- pov tests/pov/declare-boxes.scad -o "$work/declb.pov"
+check "pov declare-boxes exits 0" [ "$rc" = 0 ]
+check "a module of framed boxes is not declared, only its bare boxes" \
+    [ "$(grep -c '^#declare' "$work/declb.pov")" = 2 ]
+check "... which carry no transform of their own" \
+    [ "$(grep -A1 '^#declare' "$work/declb.pov" | grep -c 'matrix\|translate')" = 0 ]
+check "... and are used with their world matrices" \
+    [ "$(grep -c 'object { Qcsg_[12] matrix' "$work/declb.pov")" = 4 ]
 
 # --- to standard output by default, the camera written exactly
 run -- pov "$s" -W 30 -H 20
