@@ -166,6 +166,11 @@ const char *diag_file(const Lang *L, Span sp);
 
 /* Registers a loaded file; returns its index.  Takes ownership of text (heap, via L->mem). */
 uint32_t source_add(Lang *L, const char *path, const char *display, char *text, size_t len);
+/* path (as opened) as OpenSCAD names files: from the main script's folder, normalised
+ * ("sub/t.stl"), copied into arena (sp: where to report running out of memory). */
+char *source_path_from_main(Lang *L, const char *path, CsgArena *arena, Span sp);
+/* The same for source file (in the parse arena). */
+const char *source_from_main(Lang *L, uint32_t file);
 /* Reads a whole file into memory owned by L->mem; returns NULL and sets *err on failure. */
 char *source_read(Lang *L, const char *path, size_t *len, const char **err);
 /* Resolves a name from include/use: the including file's folder, then the library path.

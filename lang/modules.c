@@ -362,51 +362,6 @@ static const char *import_path(Lang *L, Span sp, const char *name)
     return p;
 }
 
-/* The segments of path after folder cwd (for a relative path; NULL: none), lexically
- * normalised ("." dropped, "x/.." folded) into seg[0..*n) (pointers into buf). */
-static void path_segments(const char *cwd, const char *path, char *buf, size_t len,
-                          const char **seg, size_t *n, size_t max)
-{
-    snprintf(buf, len, "%s/%s", path[0] == '/' || !cwd ? "" : cwd, path);
-    *n = 0;
-    char *save = NULL;
-    for (char *t = strtok_r(buf, "/", &save); t; t = strtok_r(NULL, "/", &save)) {
-        if (!strcmp(t, "."))
-            continue;
-        if (!strcmp(t, "..") && *n > 0 && strcmp(seg[*n - 1], ".."))
-            (*n)--;
-        else if (*n < max)
-            seg[(*n)++] = t;
-    }
-}
-
-/* path as OpenSCAD writes an import's file in the tree: relative to the main script's
- * folder, normalised ("sub/t.stl" for a file beside a used sub/lib.scad). */
-static char *tree_path(Lang *L, Span sp, const char *path)
-{
-    enum { SEGS = 256 };
-    char cwd[4096], a[4096], b[4096];
-    const char *dir = L->sources[L->main_file]->dir, *sa[SEGS], *sb[SEGS];
-    bool mixed = (path[0] == '/') != (dir[0] == '/');
-    const char *base = mixed && getcwd(cwd, sizeof cwd) ? cwd : NULL;
-    size_t na, nb, k = 0, used = 0;
-    path_segments(base, dir, a, sizeof a, sa, &na, SEGS);
-    path_segments(base, path, b, sizeof b, sb, &nb, SEGS);
-    while (k < na && k < nb && !strcmp(sa[k], sb[k]))
-        k++;
-    char out[4096];
-    out[0] = 0;
-    for (size_t i = k; i < na && used + 4 < sizeof out; i++)
-        used += (size_t)snprintf(out + used, sizeof out - used, "../");
-    for (size_t i = k; i < nb && used < sizeof out; i++)
-        used += (size_t)snprintf(out + used, sizeof out - used, "%s%s", sb[i],
-                                 i + 1 < nb ? "/" : "");
-    char *r = csg_arena_strndup(&L->scene->arena, out, strlen(out));
-    if (!r)
-        lang_oom(L, sp);
-    return r;
-}
-
 /* import(file, layer, convexity, origin, scale): an STL or OFF mesh, as a polyhedron. */
 static void m_import(Lang *L, const Inst *in, Env *env, NodeList *out)
 {
@@ -428,7 +383,7 @@ static void m_import(Lang *L, const Inst *in, Env *env, NodeList *out)
     if (!im || !file)
         lang_oom(L, in->span);
     const char *path = import_path(L, in->span, file);
-    im->file = tree_path(L, in->span, path);
+    im->file = source_path_from_main(L, path, &L->scene->arena, in->span);
     im->layer = a.v[1].type == VAL_STR ? csg_arena_strndup(ar, a.v[1].u.s->s, a.v[1].u.s->len)
                                        : "";
     if (!im->layer)

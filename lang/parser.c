@@ -56,6 +56,9 @@ typedef struct Overwrite {
     Span at;            /* the later assignment */
     const Atom *name;
     uint32_t prev;      /* line of the assignment it replaces */
+    uint32_t of;        /* its file + 1, where OpenSCAD names it; 0: the same, unnamed */
+    uint32_t nkey, key[MAX_INCLUDE_DEPTH + 2];  /* its place in the text as pasted: the
+                                                   offsets of the includes down to it */
 } Overwrite;
 
 /* Statements of one scope as written, before sorting into a Block. */
@@ -89,6 +92,7 @@ typedef struct Parser {
     Open *open;               /* innermost last; an included file has its own */
     size_t nopen, capopen;
     Expr *primary;            /* parsed already: the next primary() returns it (body_element) */
+    bool top_block;           /* finishing a file's top-level block (finish_block) */
 } Parser;
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -1344,9 +1348,24 @@ static Block *finish_block(Parser *p, RawBlock *rb)
             continue;
         }
         Assign *first = &b->assigns[j];
-        if (first->span.file == a->span.file &&
-            strncmp(L->sources[a->span.file]->display, "<-D", 3) != 0) {
-            Overwrite ow = {a->span, a->name, first->expr_span.line};
+        /* OpenSCAD's rule, from its logs: an assignment in the main script warns when it
+         * replaces one there; one elsewhere, at a file's top level, when it replaces one of
+         * the main script's or of its own file, naming that file; else nothing */
+        uint32_t prev = first->expr_span.file, cur = a->span.file, main = L->main_file;
+        bool warn_it = cur == main ? prev == main
+                                   : p->top_block && (prev == main || prev == cur);
+        if (warn_it && strncmp(L->sources[cur]->display, "<-D", 3) != 0) {
+            Overwrite ow = {a->span, a->name, first->expr_span.line, cur == main ? 0 : prev + 1,
+                            0, {0}};
+            uint32_t back[MAX_INCLUDE_DEPTH + 2], nb = 0;
+            back[nb++] = a->span.off;
+            for (const Source *s = L->sources[cur];
+                 s->included_from && nb < MAX_INCLUDE_DEPTH + 2;
+                 s = L->sources[s->included_from - 1])
+                back[nb++] = s->included_at.off;
+            for (uint32_t k = 0; k < nb; k++)
+                ow.key[k] = back[nb - 1 - k];
+            ow.nkey = nb;
             PUSH(p, L->overwrites, L->noverwrites, L->capoverwrites, ow);
         }
         first->expr = a->expr;
@@ -1358,14 +1377,16 @@ static Block *finish_block(Parser *p, RawBlock *rb)
 
 static int by_place(const void *x, const void *y)
 {
-    const Span *a = &((const Overwrite *)x)->at, *b = &((const Overwrite *)y)->at;
-    if (a->file != b->file)
-        return a->file < b->file ? -1 : 1;
-    return a->off < b->off ? -1 : a->off > b->off;
+    const Overwrite *a = x, *b = y;
+    for (uint32_t k = 0; k < a->nkey && k < b->nkey; k++)
+        if (a->key[k] != b->key[k])
+            return a->key[k] < b->key[k] ? -1 : 1;
+    return a->nkey < b->nkey ? -1 : a->nkey > b->nkey;
 }
 
-/* OpenSCAD reports overwritten assignments in source order, each naming the line of the
- * assignment it replaces; scopes finish inside out, so they are sorted here. */
+/* OpenSCAD reports overwritten assignments in the order of the text as included files
+ * paste it, each naming the line of the assignment it replaces; scopes finish inside out,
+ * so they are sorted here. */
 static void report_overwrites(Lang *L)
 {
     if (L->noverwrites == 0)
@@ -1373,8 +1394,12 @@ static void report_overwrites(Lang *L)
     qsort(L->overwrites, L->noverwrites, sizeof *L->overwrites, by_place);
     for (size_t i = 0; i < L->noverwrites; i++) {
         const Overwrite *o = &L->overwrites[i];
-        warn(L, o->at, "%s was assigned on line %u but was overwritten", o->name->name,
-             (unsigned)o->prev);
+        if (o->of)
+            warn(L, o->at, "%s was assigned on line %u of \"%s\" but was overwritten",
+                 o->name->name, (unsigned)o->prev, source_from_main(L, o->of - 1));
+        else
+            warn(L, o->at, "%s was assigned on line %u but was overwritten", o->name->name,
+                 (unsigned)o->prev);
     }
     L->noverwrites = 0;
 }
@@ -1388,6 +1413,7 @@ Block *parse_file(Lang *L, uint32_t file)
     lex_init(&p.lx, s->text, s->len, file, &L->parse);
     RawBlock rb = {0};
     parse_statements(&p, &rb);
+    p.top_block = true;
     Block *b = finish_block(&p, &rb);
     report_overwrites(L);
     return b;

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 /* ---- atoms ------------------------------------------------------------------------------- */
 
@@ -142,6 +143,54 @@ static char *dir_of(Lang *L, const char *path)
     if (slash == path)
         return csg_arena_strndup(&L->parse, "/", 1);
     return csg_arena_strndup(&L->parse, path, (size_t)(slash - path));
+}
+
+/* The segments of path after folder cwd (for a relative path; NULL: none), lexically
+ * normalised ("." dropped, "x/.." folded) into seg[0..*n) (pointers into buf). */
+static void path_segments(const char *cwd, const char *path, char *buf, size_t len,
+                          const char **seg, size_t *n, size_t max)
+{
+    snprintf(buf, len, "%s/%s", path[0] == '/' || !cwd ? "" : cwd, path);
+    *n = 0;
+    char *save = NULL;
+    for (char *t = strtok_r(buf, "/", &save); t; t = strtok_r(NULL, "/", &save)) {
+        if (!strcmp(t, "."))
+            continue;
+        if (!strcmp(t, "..") && *n > 0 && strcmp(seg[*n - 1], ".."))
+            (*n)--;
+        else if (*n < max)
+            seg[(*n)++] = t;
+    }
+}
+
+char *source_path_from_main(Lang *L, const char *path, CsgArena *arena, Span sp)
+{
+    enum { SEGS = 256 };
+    char cwd[4096], a[4096], b[4096];
+    const char *dir = L->sources[L->main_file]->dir, *sa[SEGS], *sb[SEGS];
+    bool mixed = (path[0] == '/') != (dir[0] == '/');
+    const char *base = mixed && getcwd(cwd, sizeof cwd) ? cwd : NULL;
+    size_t na, nb, k = 0, used = 0;
+    path_segments(base, dir, a, sizeof a, sa, &na, SEGS);
+    path_segments(base, path, b, sizeof b, sb, &nb, SEGS);
+    while (k < na && k < nb && !strcmp(sa[k], sb[k]))
+        k++;
+    char out[4096];
+    out[0] = 0;
+    for (size_t i = k; i < na && used + 4 < sizeof out; i++)
+        used += (size_t)snprintf(out + used, sizeof out - used, "../");
+    for (size_t i = k; i < nb && used < sizeof out; i++)
+        used += (size_t)snprintf(out + used, sizeof out - used, "%s%s", sb[i],
+                                 i + 1 < nb ? "/" : "");
+    char *r = csg_arena_strndup(arena, out, strlen(out));
+    if (!r)
+        lang_oom(L, sp);
+    return r;
+}
+
+const char *source_from_main(Lang *L, uint32_t file)
+{
+    return source_path_from_main(L, L->sources[file]->path, &L->parse, (Span){0});
 }
 
 uint32_t source_add(Lang *L, const char *path, const char *display, char *text, size_t len)
