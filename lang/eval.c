@@ -819,14 +819,6 @@ void callargs_fini(Lang *L, CallArgs *a)
     a->vals = NULL;
 }
 
-/* Binds call arguments to parameters in env as OpenSCAD 2021.01 does: every parameter's
- * default first, in order (evaluated even where an argument is given, so a default's echo
- * runs on every call, and a parameter named twice takes its last default); then the
- * arguments in the call's order, each over what is there: a positional one takes the next
- * parameter (m(a = 1, 2) gives a = 2, silently), a named one its own and warns when an
- * earlier argument gave that name (m(1, a = 2) gives 2, warning).  Defaults are evaluated
- * as OpenSCAD evaluates them: normal names in the defining scope, $-names in the caller's,
- * so neither the other parameters nor the call's own $-arguments are seen. */
 /* Is parameter k given by an argument of a (by position, or by its name)? */
 static bool param_given(const ParamList *p, const CallArgs *a, size_t k)
 {
@@ -837,6 +829,15 @@ static bool param_given(const ParamList *p, const CallArgs *a, size_t k)
     return false;
 }
 
+/* Binds call arguments to parameters in env as OpenSCAD 2021.01 does: every parameter's
+ * default first, in order (evaluated even where an argument is given, so a default's echo
+ * runs on every call, and a parameter named twice takes its last default); then the
+ * arguments in the call's order, each over what is there: a positional one takes the next
+ * parameter (m(a = 1, 2) gives a = 2, silently), a named one its own and warns when an
+ * earlier argument gave that name (m(1, a = 2) gives 2, warning).  Defaults are evaluated
+ * as OpenSCAD evaluates them: normal names in the defining scope, $-names in the caller's,
+ * so neither the other parameters nor the call's own $-arguments are seen.  (A literal
+ * default that an argument overrides shows nothing and is skipped: Param.silent.) */
 void bind_params(Lang *L, const ParamList *p, CallArgs *a, Env *env, const char *what,
                  const Atom *fname)
 {

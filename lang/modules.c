@@ -7,7 +7,6 @@
 #include <math.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 bool color_parse(const char *s, double rgba[4]);
 
@@ -344,22 +343,28 @@ static void mesh_shading(Lang *L, const Args *a, int kn, int kc, CsgNode *n)
     }
 }
 
+/* Folder dir joined to a relative name, in the parse arena. */
+static const char *in_dir(Lang *L, Span sp, const char *dir, const char *name)
+{
+    if (name[0] == '/' || !strcmp(dir, "."))
+        return name;
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = csg_arena_alloc(&L->parse, n);
+    if (!p)
+        lang_oom(L, sp);
+    snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
 /* The folder a relative import() name is found in, as OpenSCAD 2021.01 finds it: that of the
  * file the call is written in, or, as an included file is pasted text, of the file that
- * includes it, up to the main script or a used file.  Joined to name, in the parse arena. */
+ * includes it, up to the main script or a used file.  Joined to name. */
 static const char *import_path(Lang *L, Span sp, const char *name)
 {
     const Source *s = L->sources[sp.file];
     while (s->included_from)
         s = L->sources[s->included_from - 1];
-    if (name[0] == '/' || !strcmp(s->dir, "."))
-        return name;
-    size_t n = strlen(s->dir) + strlen(name) + 2;
-    char *p = csg_arena_alloc(&L->parse, n);
-    if (!p)
-        lang_oom(L, sp);
-    snprintf(p, n, "%s/%s", s->dir, name);
-    return p;
+    return in_dir(L, sp, s->dir, name);
 }
 
 /* import(file, layer, convexity, origin, scale): an STL or OFF mesh, as a polyhedron. */
@@ -402,10 +407,8 @@ static void m_import(Lang *L, const Inst *in, Env *env, NodeList *out)
     if (!import_mesh(L, path, n, msg, sizeof msg)) {
         args_fini(L, &a);
         /* a library's own file, which OpenSCAD does not look for beside an included file */
-        const char *dir = L->sources[in->span.file]->dir;
-        char near[4096];
-        snprintf(near, sizeof near, "%s/%s", dir, file);
-        if (file[0] != '/' && L->sources[in->span.file]->included_from && stat(near, &st) == 0)
+        const char *near = in_dir(L, in->span, L->sources[in->span.file]->dir, file);
+        if (strcmp(near, path) && stat(near, &st) == 0)
             lang_raise(L, in->span, "import(\"%s\"): %s (an included file's import() takes "
                        "names from the folder of the script including it, as OpenSCAD's does: "
                        "'%s' is not looked at)", file, msg, near);
