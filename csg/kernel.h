@@ -103,6 +103,24 @@ typedef struct PovBox {
                               transpose), not yet normalised */
 } PovBox;
 
+/* A capped cylinder as POV-Ray holds it (its cone object with the cylinder flag, from the
+ * export's `cylinder { <0, 0, z0>, <0, 0, z1>, r }` and transform): the inverse of its
+ * Trans, the map from its canonical frame (radius 1, z from 0 to 1) to the world, in
+ * POV-Ray's layout and composed as POV-Ray composes it (prim_pov_cyl).  A ray that meets
+ * the side so nearly tangentially that rounding decides hit or miss, or that runs almost
+ * along the axis, is decided there as POV-Ray decides it (pov_cyl_side); every other ray
+ * keeps the world-space test, whose answer POV-Ray's cannot differ from. */
+typedef struct PovCyl {
+    double inv[4][4];
+    double w;      /* the band's constant part (pov_cyl_band): qnorm (2 ext)^2 + |Q33|, at
+                      least the size of the constant term's terms from an origin moved into
+                      the box (|o| <= ext) */
+    double par;    /* a below par |d|^2 may be POV-Ray's "parallel to the axis" */
+    double ext;    /* |centre| + half the box's diagonal: the solid's size from the origin */
+    double cap[2][3];  /* plane k's normal as POV-Ray makes it (MTransNormal of its cap's
+                          canonical normal), not yet normalised */
+} PovCyl;
+
 struct CsgPrim {
     PrimKind kind;
     double center[3], r2;              /* PK_SPHERE: world centre and squared radius */
@@ -110,6 +128,7 @@ struct CsgPrim {
                                           lo, hi face; PK_BOX's box is `box`, PK_TBOX's is
                                           pbox's in its own frame */
     const PovBox *pbox;                /* PK_TBOX */
+    const PovCyl *pcyl;                /* a capped cylinder of the export (NULL otherwise) */
     bool touch_in;                     /* PK_BOX, PK_TBOX: a ray that only touches an edge
                                           meets the face it enters by, not the one it leaves
                                           by (mark_touch in world.c) */
@@ -313,6 +332,8 @@ void prim_mark_pov_bbox(CsgPrim *p);
 /* Makes p, the cube n under m (not a translation), PK_TBOX with its numbers in *b, which
  * must live as long as p. */
 void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b);
+/* Fills c for a capped cylinder (r1 = r2, finite h) under world matrix m and points p at it. */
+void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
 

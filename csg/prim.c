@@ -683,6 +683,120 @@ static bool axis_window(const CsgPrim *p, const double o[3], const KRay *kr, dou
     return true;
 }
 
+/* Could POV-Ray decide cylinder p's side otherwise on this ray than the world test's
+ * discriminant disc = b^2 - a c (of a t^2 + 2 b t + c, the origin moved by shift along d
+ * into p's box)?  Both are the same quantity up to a positive factor, each rounded: where
+ * |disc| is larger than both roundings can reach (CSG_POV_CYL_BAND of its terms' size, the
+ * constant term's measured from the unshifted origin, as POV-Ray computes it: qnorm
+ * shift^2 |d|^2 plus PovCyl.w for the moved origin), the two signs agree.  Also where a is
+ * so small that POV-Ray may take the ray as parallel to the axis. */
+static inline bool pov_cyl_band(const CsgPrim *p, double a, double b, double disc,
+                                double shift, const KRay *kr)
+{
+    double w = p->qnorm * (shift * shift) * kr->dd + p->pcyl->w;
+    return fabs(disc) <= CSG_POV_CYL_BAND * (b * b + fabs(a) * w) || a <= p->pcyl->par * kr->dd;
+}
+
+/* Does the end at t of p's side, on the line o + t d, lie so near a cap's plane that
+ * rounding decides whether POV-Ray takes it (its z within [0, 1])?  Also true for a line
+ * parallel to the caps (t = 0 there: its distance to their planes is constant).  The
+ * tolerance scales with the ray's distance from the solid (shift), as POV-Ray's own
+ * rounding does. */
+static inline bool pov_cyl_rim(const CsgPrim *p, const double o[3], double shift,
+                               const KRay *kr, double t)
+{
+    double tol = CSG_POV_CYL_RIM * (fabs(shift) * kr->dlen + p->pcyl->ext);
+    for (int k = 0; k < 2; k++) {
+        const double *h = p->plane[k];
+        if (fabs(dot4(h, o, 1.0) + t * dot4(h, kr->r.d, 0.0)) <= tol)
+            return true;
+    }
+    return false;
+}
+
+/* POV-Ray's hits on cylinder p (its cone object with the cylinder flag, Cone::Intersect),
+ * over the whole line, as one interval: the ray taken into the canonical frame by the
+ * inverse (MInvTransPoint, MInvTransDirection), its direction made unit there by the
+ * reciprocal of its length; where a = D_x^2 + D_y^2 is above EPSILON, the roots of
+ * a t^2 + 2 b t + c (c = P_x^2 + P_y^2 - 1, d = b^2 - a c >= 0: a tangent, d = 0, is a
+ * hit) whose point has z within [0, 1]; where |D_z| is above EPSILON, the caps z = 1 (the
+ * apex's, plane 0) and z = 0 (plane 1) where their point lies within the radius.  Each t
+ * is divided by the length.  The interval runs from the first hit to the last (one hit: an
+ * interval of no length, shown as POV-Ray shows it), its ends on the side (surface 0) or
+ * a cap (plane + 1).  The caps are tested on an open cylinder too, where POV-Ray has
+ * none: there they are planes of no surface (CsgPrim.invisible), so the interval is the
+ * solid qcsg's test gives and the hits shown are POV-Ray's.  Returns the count of
+ * intervals, 0 or 1. */
+static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgEnd *lo, CsgEnd *hi)
+{
+    const double (*inv)[4] = p->pcyl->inv;
+    const double *wo = kr->r.o, *wd = kr->r.d;
+    double P[3], D[3];
+    for (int i = 0; i < 3; i++) {
+        P[i] = wo[0] * inv[0][i] + wo[1] * inv[1][i] + wo[2] * inv[2][i] + inv[3][i];
+        D[i] = wd[0] * inv[0][i] + wd[1] * inv[1][i] + wd[2] * inv[2][i];
+    }
+    double len = sqrt(D[0] * D[0] + D[1] * D[1] + D[2] * D[2]), k = 1.0 / len;
+    for (int i = 0; i < 3; i++)
+        D[i] *= k;
+    double t[4];
+    int sf[4], n = 0;
+    double a = D[0] * D[0] + D[1] * D[1];
+    if (a > CSG_POV_EPSILON) {
+        double b = P[0] * D[0] + P[1] * D[1];
+        double c = P[0] * P[0] + P[1] * P[1] - 1.0;
+        double d = b * b - a * c;
+        if (d >= 0.0) {
+            d = sqrt(d);
+            double r[2] = {(-b + d) / a, (-b - d) / a};
+            for (int i = 0; i < 2; i++) {
+                double z = P[2] + r[i] * D[2];
+                if (z >= 0.0 && z <= 1.0) {
+                    t[n] = r[i] / len;
+                    sf[n++] = 0;
+                }
+            }
+        }
+    }
+    if (fabs(D[2]) > CSG_POV_EPSILON)
+        for (int cap = 0; cap < 2; cap++) {
+            double u = ((cap ? 0.0 : 1.0) - P[2]) / D[2];
+            double x = P[0] + u * D[0], y = P[1] + u * D[1];
+            if (x * x + y * y <= 1.0) {
+                t[n] = u / len;
+                sf[n++] = cap + 1;
+            }
+        }
+    if (n == 0)
+        return 0;
+    int f = 0, l = 0;
+    for (int i = 1; i < n; i++) {
+        f = t[i] < t[f] ? i : f;
+        l = t[i] > t[l] ? i : l;
+    }
+    *lo = end_at(t[f], p, sf[f]);
+    *hi = end_at(t[l], p, sf[l]);
+    return 1;
+}
+
+/* pov_cyl_span's interval into out, in world t: the rays near a cylinder's tangent, rim
+ * or axis, decided as POV-Ray decides them. */
+static int pov_cyl_out(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
+{
+    return pov_cyl_span(p, kr, &out[0].in, &out[0].out);
+}
+
+/* pov_cyl_out on the line moved by shift along d (spans_local's frame: rebased_spans adds
+ * the shift back). */
+static int pov_cyl_local(const CsgPrim *p, const KRay *kr, double shift, CsgInterval out[2])
+{
+    if (!pov_cyl_out(p, kr, out))
+        return 0;
+    out[0].in.t -= shift;
+    out[0].out.t -= shift;
+    return 1;
+}
+
 /* PK_AXIS: a quadric with no cross terms (its axes are the world's) clipped by planes
  * normal to world axes: a cylinder, cone, paraboloid or hyperboloid standing along an axis,
  * as OpenSCAD scripts mostly place them.  A third of the general form's products, and the
@@ -718,18 +832,23 @@ KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr,
             slo = x > 0 ? 2 : 1;
         }
     } else if (!axis_window(p, o, kr, &lo, &hi, &slo, &shi)) {
-        return 0;
+        return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_out(p, kr, out) : 0;
     }
     if (!(lo < hi))
-        return 0;
+        return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_out(p, kr, out) : 0;
     double A = p->Q[0][0], B = p->Q[1][1], C = p->Q[2][2];
     double G = p->Q[0][3], H = p->Q[1][3], I = p->Q[2][3];
     double a = A * d[0] * d[0] + B * d[1] * d[1] + C * d[2] * d[2];
     double b = (A * o[0] + G) * d[0] + (B * o[1] + H) * d[1] + (C * o[2] + I) * d[2];
     double c = (A * o[0] + 2 * G) * o[0] + (B * o[1] + 2 * H) * o[1] +
                (C * o[2] + 2 * I) * o[2] + p->Q[3][3];
+    if (p->pcyl && pov_cyl_band(p, a, b, b * b - a * c, shift, kr))
+        return pov_cyl_out(p, kr, out);
     double q[4];
     int nq = quadric_ends(p, a, b, c, kr, q);
+    if (p->pcyl && nq == 1 &&
+        (pov_cyl_rim(p, o, shift, kr, q[0]) || pov_cyl_rim(p, o, shift, kr, q[1])))
+        return pov_cyl_out(p, kr, out);
     /* clipped to [lo, hi]: an end from the window where it is the tighter one */
     int m = 0;
     for (int i = 0; i < nq; i++) {
@@ -767,7 +886,7 @@ static int axis_rebased(const CsgPrim *p, const KRay *r, double t0, double t1,
 
 /* The clipped quadric's intervals on the line o + t d: the planes cut the line to one
  * window [lo, hi], inside which the quadric's intervals lie. */
-static int spans_local(const CsgPrim *p, const double o[3], const KRay *kr,
+static int spans_local(const CsgPrim *p, const double o[3], double shift, const KRay *kr,
                        CsgInterval out[2])
 {
     if (p->nplanes == 0)
@@ -779,7 +898,8 @@ static int spans_local(const CsgPrim *p, const double o[3], const KRay *kr,
         double nd = dot4(h, d, 0.0), no = dot4(h, o, 1.0);
         if (fabs(nd) <= CSG_EPS_PARALLEL * kr->dlen) {  /* |n| = 1 */
             if (no > 0)
-                return 0;
+                return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_local(p, kr, shift, out)
+                                                                   : 0;
             continue;
         }
         double t = -no / nd;
@@ -796,6 +916,16 @@ static int spans_local(const CsgPrim *p, const double o[3], const KRay *kr,
         return 1;
     }
     CsgInterval q[2];
+    if (p->pcyl) {  /* a cylinder: rays near its tangent, rim or axis as POV-Ray's */
+        double a, b, c;
+        quadric_abc_c(p, o, kr, &a, &b, &c);
+        int nq = pov_cyl_band(p, a, b, b * b - a * c, shift, kr)
+                     ? -1 : quadric_intervals_c(p, a, b, c, kr, q);
+        if (nq == 1 && (pov_cyl_rim(p, o, shift, kr, q[0].in.t) ||
+                        pov_cyl_rim(p, o, shift, kr, q[0].out.t)))
+            nq = -1;
+        return nq >= 0 ? clip_window(q, nq, lo, hi, out) : pov_cyl_local(p, kr, shift, out);
+    }
     int nq = quadric_spans(p, o, kr, q);
     return clip_window(q, nq, lo, hi, out);
 }
@@ -920,6 +1050,116 @@ void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b)
     p->kind = PK_TBOX;
 }
 
+/* POV-Ray's MTimesB(a, r): r becomes a r, each entry summed over k in order. */
+static void pov_times_b(double a[4][4], double r[4][4])
+{
+    for (int j = 0; j < 4; j++) {
+        double t[4] = {r[0][j], r[1][j], r[2][j], r[3][j]};
+        for (int i = 0; i < 4; i++)
+            r[i][j] = a[i][0] * t[0] + a[i][1] * t[1] + a[i][2] * t[2] + a[i][3] * t[3];
+    }
+}
+
+/* v scaled by the reciprocal of its length (POV-Ray's VNormalize, VInverseScaleEq). */
+static void pov_normalize(double v[3])
+{
+    double k = 1.0 / sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int i = 0; i < 3; i++)
+        v[i] *= k;
+}
+
+void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
+{
+    /* The export's cylinder { <0, 0, z0>, <0, 0, z1>, r } as POV-Ray 3.7.0 builds its Trans
+     * (Parse_Cylinder, Compute_Cylinder_Data, Compute_Coordinate_Transform): the first
+     * point is its apex, the second its base, so the axis apex - base points down -z; made
+     * unit, its z within EPSILON of -1 makes the rotation a turn by acos(-1) about x (whose
+     * sine is not 0: the frame's y and z pick up parts of 1e-16).  The inverses compose as
+     * Compose_Transforms composes them (MTimesB): the scale's (1 / r, 1 / r, 1 / length),
+     * then the rotation's (its matrix transposed), then the translation's to the base (its
+     * negation). */
+    double h = n->u.cylinder.h, r = n->u.cylinder.r1;
+    double z0 = n->u.cylinder.center ? -h / 2 : 0.0, z1 = z0 + h;
+    double apex[3] = {0.0, 0.0, z0}, base[3] = {0.0, 0.0, z1}, up[3];
+    for (int i = 0; i < 3; i++)
+        up[i] = apex[i] - base[i];
+    double len = sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]), k = 1.0 / len;
+    for (int i = 0; i < 3; i++)
+        up[i] *= k;
+    memset(c->inv, 0, sizeof c->inv);
+    c->inv[0][0] = 1.0 / r;
+    c->inv[1][1] = 1.0 / r;
+    c->inv[2][2] = 1.0 / len;
+    c->inv[3][3] = 1.0;
+    double v[3] = {-up[1], up[0], 0.0};
+    if (fabs(up[2]) > 1.0 - CSG_POV_EPSILON) {
+        v[0] = 1.0;
+        v[1] = 0.0;
+        up[2] = up[2] < 0.0 ? -1.0 : 1.0;
+    }
+    pov_normalize(v);  /* Compute_Axis_Rotation_Transform */
+    double cs = cos(acos(up[2])), sn = sin(acos(up[2]));
+    double R[4][4] = {{v[0] * v[0] + cs * (1.0 - v[0] * v[0]), v[0] * v[1] * (1.0 - cs) + v[2] * sn,
+                       v[0] * v[2] * (1.0 - cs) - v[1] * sn, 0.0},
+                      {v[0] * v[1] * (1.0 - cs) - v[2] * sn, v[1] * v[1] + cs * (1.0 - v[1] * v[1]),
+                       v[1] * v[2] * (1.0 - cs) + v[0] * sn, 0.0},
+                      {v[0] * v[2] * (1.0 - cs) + v[1] * sn, v[1] * v[2] * (1.0 - cs) - v[0] * sn,
+                       v[2] * v[2] + cs * (1.0 - v[2] * v[2]), 0.0},
+                      {0.0, 0.0, 0.0, 1.0}};
+    double Rt[4][4];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            Rt[i][j] = R[j][i];
+    pov_times_b(Rt, c->inv);
+    double t[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {-base[0], -base[1], -base[2], 1}};
+    pov_times_b(t, c->inv);
+    /* then the object's transform as the export writes it: a translation (inverse: its
+     * negation) or a matrix (inverse: MInvers), composed the same way */
+    const double (*a)[4] = m->m;
+    if (csg_mat4_moves_only(m)) {
+        if (a[0][3] != 0 || a[1][3] != 0 || a[2][3] != 0) {
+            double u[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
+                              {-a[0][3], -a[1][3], -a[2][3], 1}};
+            pov_times_b(u, c->inv);
+        }
+    } else {
+        double M[4][4], Mi[4][4];
+        for (int i = 0; i < 4; i++) {
+            for (int j = 0; j < 3; j++)
+                M[i][j] = a[j][i];
+            M[i][3] = i == 3 ? 1.0 : 0.0;
+        }
+        pov_inverse(M, Mi);
+        pov_times_b(Mi, c->inv);
+    }
+    /* the band (pov_cyl_band): the constant term's size from the box's centre and half
+     * diagonal; POV-Ray's "parallel" a_p <= EPSILON, a_p = (a / r^2) / (a / r^2 + D_z^2)
+     * with D_z^2 at most |M^-1|^2 |d|^2 / h'^2, within 4 times that bound (and wherever
+     * the world test takes a as zero) */
+    double mc = 0, ext = 0;
+    for (int i = 0; i < 3; i++) {
+        double mid = (p->box.lo[i] + p->box.hi[i]) / 2, half = (p->box.hi[i] - p->box.lo[i]) / 2;
+        mc += mid * mid;
+        ext += half * half;
+    }
+    double e = sqrt(mc) + sqrt(ext);
+    c->ext = e;
+    c->w = p->qnorm * 4 * e * e + fabs(p->Q[3][3]);
+    double inv[4][4], fro = 0;
+    if (affine_inverse(m, inv))
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                fro += inv[i][j] * inv[i][j];
+    double par = 4 * CSG_POV_EPSILON * r * r * fro / (len * len);
+    c->par = par > 2 * p->lin_eps ? par : 2 * p->lin_eps;
+    /* the caps' normals (Cone::Normal): plane 0, at z0, is the apex's cap, canonical +z;
+     * plane 1, at z1, the base's, canonical -z */
+    for (int q = 0; q < 2; q++)
+        for (int i = 0; i < 3; i++)
+            c->cap[q][i] = q ? -c->inv[i][2] : c->inv[i][2];
+    p->pcyl = c;
+}
+
 /* One axis of POV-Ray's bounding-tree test (its leaf's Check_And_Enqueue): the origin and
  * 1 / d as floats, the near-or-far time (lo - o) / d in float, the other one that plus
  * size / d, added in double. */
@@ -1032,7 +1272,7 @@ static int box_spans(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     if (p->pov_bb && !pov_bbox_hit(p->pbb, kr))
         return 0;
     if (kr->axial)
-        return spans_local(p, kr->r.o, kr, out);
+        return spans_local(p, kr->r.o, 0.0, kr, out);
     double tn, tf;
     int an, af;
     if (!box_slabs(p->box.lo, p->box.hi, kr->r.o, kr->r.d, kr->neg, 0, &tn, &tf, &an, &af))
@@ -1083,7 +1323,7 @@ static int rebased_spans(const CsgPrim *p, const KRay *r, double t0, double t1,
     double o[3];
     for (int i = 0; i < 3; i++)
         o[i] = r->r.o[i] + shift * r->r.d[i];
-    int n = spans_local(p, o, r, out);
+    int n = spans_local(p, o, shift, r, out);
     for (int i = 0; i < n; i++) {
         out[i].in.t += shift;
         out[i].out.t += shift;
@@ -1105,7 +1345,7 @@ int prim_spans(const CsgPrim *p, const KRay *r, double t0, double t1, CsgInterva
         return tbox_spans(p, r, out);
     if (p->bounded)
         return rebased_spans(p, r, t0, t1, out);
-    return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, r, out);
+    return p->kind == PK_AXIS ? axis_spans(p, r->r.o, r, out) : spans_local(p, r->r.o, 0.0, r, out);
 }
 
 /* box_hit on p->bb (bb_hit: the faces picked by the ray's near and far indices). */
@@ -1230,6 +1470,15 @@ __attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[
     /* quadric_ends with a clearly positive: the stable roots, one interval on a hit */
     ok &= LANES(_mm256_cmp_pd(qa, _mm256_set1_pd(p->lin_eps) * R->dd, _CMP_GT_OQ));
     __m256d disc = qb * qb - qa * qc;
+    if (p->pcyl) {  /* pov_cyl_band's rays take the scalar test, which decides them */
+        __m256d w = _mm256_set1_pd(p->qnorm) * (shift * shift) * R->dd + _mm256_set1_pd(p->pcyl->w);
+        __m256d absdisc = _mm256_andnot_pd(_mm256_set1_pd(-0.0), disc);
+        __m256d band = _mm256_or_pd(
+            _mm256_cmp_pd(absdisc, _mm256_set1_pd(CSG_POV_CYL_BAND) * (qb * qb + qa * w),
+                          _CMP_LE_OQ),
+            _mm256_cmp_pd(qa, _mm256_set1_pd(p->pcyl->par) * R->dd, _CMP_LE_OQ));
+        ok &= ~LANES(band);
+    }
     __m256d sq = _mm256_sqrt_pd(disc);
     __m256d sgn = _mm256_and_pd(qb, _mm256_set1_pd(-0.0));
     __m256d q = -(qb + _mm256_or_pd(sq, sgn));  /* copysign(sqrt(disc), b) */
@@ -1239,6 +1488,18 @@ __attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[
     unsigned root = LANES(_mm256_cmp_pd(disc, zero, _CMP_GE_OQ)) &
                     LANES(_mm256_cmp_pd(q, zero, _CMP_NEQ_OQ)) &
                     LANES(_mm256_cmp_pd(t0, t1, _CMP_LT_OQ));
+    if (p->pcyl) {  /* pov_cyl_rim's rays (a side end at a cap's plane) take the scalar test:
+                       a root within twice its tolerance, over |d_ax|, of a cap's time */
+        __m256d sign = _mm256_set1_pd(-0.0);
+        __m256d tol = _mm256_set1_pd(2 * CSG_POV_CYL_RIM) *
+                      (_mm256_andnot_pd(sign, shift) * R->dlen + _mm256_set1_pd(p->pcyl->ext)) *
+                      _mm256_andnot_pd(sign, R->inv[ax]);
+        __m256d m = _mm256_min_pd(_mm256_min_pd(_mm256_andnot_pd(sign, t0 - ta),
+                                                _mm256_andnot_pd(sign, t0 - tb)),
+                                  _mm256_min_pd(_mm256_andnot_pd(sign, t1 - ta),
+                                                _mm256_andnot_pd(sign, t1 - tb)));
+        ok &= ~(LANES(_mm256_cmp_pd(m, tol, _CMP_LE_OQ)) & root);
+    }
     /* clipped to the window */
     __m256d qin = _mm256_cmp_pd(t0, lo, _CMP_GT_OQ), qout = _mm256_cmp_pd(t1, hi, _CMP_LT_OQ);
     __m256d a0 = _mm256_blendv_pd(lo, t0, qin), b0 = _mm256_blendv_pd(hi, t1, qout);
@@ -1304,9 +1565,21 @@ void csg_end_normal(const CsgEnd *e, const double x[3], double n[3])
         mesh_end_normal(e, x, n);
         return;
     }
-    if (e->surface == 0) {
+    if (e->surface == 0 && p->pcyl) {
+        /* as POV-Ray's Cone::Normal: the point into the canonical frame (MInvTransPoint),
+         * its z dropped, out again as a normal (MTransNormal) */
+        const double (*inv)[4] = p->pcyl->inv;
+        double P[2];
+        for (int i = 0; i < 2; i++)
+            P[i] = x[0] * inv[0][i] + x[1] * inv[1][i] + x[2] * inv[2][i] + inv[3][i];
+        for (int i = 0; i < 3; i++)
+            n[i] = P[0] * inv[i][0] + P[1] * inv[i][1] + 0.0 * inv[i][2];
+    } else if (e->surface == 0) {
         for (int i = 0; i < 3; i++)
             n[i] = p->Q[i][0] * x[0] + p->Q[i][1] * x[1] + p->Q[i][2] * x[2] + p->Q[i][3];
+    } else if (p->pcyl) {
+        for (int i = 0; i < 3; i++)
+            n[i] = p->pcyl->cap[e->surface - 1][i];
     } else if (p->pbox) {
         for (int i = 0; i < 3; i++)
             n[i] = p->pbox->normal[e->surface - 1][i];

@@ -259,6 +259,13 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
             return NULL;
         prim_pov_box(n, m, p, pb);
     }
+    if (n->kind == CSG_CYLINDER && n->u.cylinder.r1 == n->u.cylinder.r2 &&
+        isfinite(n->u.cylinder.h) && p->has_quadric) {  /* as POV-Ray's cylinder */
+        PovCyl *pc = balloc(b, sizeof *pc);
+        if (!pc)
+            return NULL;
+        prim_pov_cyl(n, m, p, pc);
+    }
     CsgWorld *wd = b->w;
     if (wd->nprims == wd->capprims) {
         size_t ncap = wd->capprims ? wd->capprims * 2 : 64;

@@ -39,7 +39,7 @@ typedef struct Decl {
     bool has_mat, flip, direct;
     size_t count;
     int id;             /* 0 until declared */
-    int8_t framed;      /* framed_box of the node: 0 unknown, 1 no, 2 yes */
+    int8_t framed;      /* framed_solid of the node: 0 unknown, 1 no, 2 yes */
 } Decl;
 
 typedef struct Pov {
@@ -1001,19 +1001,21 @@ static void operation(Pov *p, const CsgNode *n, const Ctx *c, const Ctx *k, int 
     fputs("}\n", f);
 }
 
-/* Does n hold a cube under a transform of its own (framed: inside one already)?  POV-Ray
- * composes such a box's transform with the one a use of a declaration gives it, and rounds
- * otherwise than the renderer, which tests the box through POV-Ray's inverse of its one
- * world matrix (PK_TBOX): such a subtree is written out at every use instead. */
-static bool framed_box(const CsgNode *n, bool framed)
+/* Does n hold a cube or a cylinder under a transform of its own (framed: inside one
+ * already)?  POV-Ray composes such a solid's transform with the one a use of a declaration
+ * gives it, and rounds otherwise than the renderer, which tests the box (PK_TBOX) and rays
+ * nearly tangent to the cylinder (csg/prim.c pov_cyl_side) through POV-Ray's inverse of
+ * their one world matrix: such a subtree is written out at every use instead. */
+static bool framed_solid(const CsgNode *n, bool framed)
 {
-    if (n->kind == CSG_CUBE)
+    if (n->kind == CSG_CUBE ||
+        (n->kind == CSG_CYLINDER && n->u.cylinder.r1 == n->u.cylinder.r2))
         return framed;
     if (csg_kind_is_solid(n->kind))
         return false;
     framed |= n->kind == CSG_TRANSFORM || n->kind == CSG_RESIZE;
     for (size_t i = 0; i < n->count; i++)
-        if (framed_box(n->children[i], framed))
+        if (framed_solid(n->children[i], framed))
             return true;
     return false;
 }
@@ -1028,7 +1030,7 @@ static void emit(Pov *p, const CsgNode *n, const Ctx *c, int depth)
         if (!e)
             return;
         if (e->count >= 2 && !e->framed)
-            e->framed = framed_box(n, false) ? 2 : 1;
+            e->framed = framed_solid(n, false) ? 2 : 1;
         if (e->count >= 2 && e->framed == 1) {
             if (!e->id) {   /* the body, in the subtree's own frame */
                 e->id = ++p->ndecl;

@@ -130,6 +130,56 @@ Test(kernel, far_ray_has_no_cancellation)
     csg_world_free(w);
 }
 
+/* Rays of an orthographic view whose pixel centres fall on a unit cylinder's silhouette (the
+ * ortho example at 203x147): every one is a tangent, and rounding decides.  POV-Ray decides
+ * them in its canonical frame of the cylinder (csg/prim.c pov_cyl_span), and these are its
+ * answers, read from trace() in POV-Ray 3.7.0.10 for the same rays (whose directions it
+ * makes unit by the reciprocal of the length first, as here).  A hit is a graze: an
+ * interval of no length (or a sliver), which the first-hit query shows. */
+Test(kernel, cylinder_tangent_rays_as_povray_decides_them)
+{
+    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
+    c->u.cylinder.h = 4;
+    c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
+    c->u.cylinder.center = true;
+    set_root(c);
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    static const double o[14][3] = {
+        {4.7014948066398974, -7.0216680172953616, 6.5278710078186162},
+        {4.7088817736398259, -7.030286145461945, 6.5069412679854839},
+        {4.7162687406397552, -7.0389042736285292, 6.4860115281523525},
+        {4.7236557076396837, -7.0475224017951126, 6.4650817883192211},
+        {4.731042674639613, -7.0561405299616959, 6.4441520484860888},
+        {4.7384296416395415, -7.0647586581282802, 6.4232223086529574},
+        {4.7458166086394709, -7.0733767862948635, 6.402292568819826},
+        {4.7532035756393993, -7.0819949144614469, 6.3813628289866937},
+        {4.7605905426393278, -7.0906130426280312, 6.3604330891535623},
+        {4.7679775096392571, -7.0992311707946145, 6.3395033493204309},
+        {4.7753644766391856, -7.1078492989611979, 6.3185736094872986},
+        {4.782751443639115, -7.1164674271277821, 6.2976438696541672},
+        {4.7901384106390434, -7.1250855552943655, 6.2767141298210358},
+        {4.7975253776389728, -7.1337036834609489, 6.2557843899879035},
+    };
+    const bool hit[14] = {1, 1, 0, 1, 1, 1, 1, 1, 1, 0, 1, 0, 0, 0};
+    for (int i = 0; i < 14; i++) {
+        double d[3] = {-0.57207755354735534, 0.66742381247191462, -0.47673129462279618};
+        double k = 1.0 / sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        CsgRay r = {{o[i][0], o[i][1], o[i][2]}, {d[0] * k, d[1] * k, d[2] * k}};
+        CsgEnd e;
+        bool got = csg_world_first_hit(w, &r, 0.0, &s, NULL, &e);
+        cr_assert_eq(got, hit[i], "ray %d: %s, as POV-Ray", i, hit[i] ? "a hit" : "a miss");
+        CsgSpans sp;
+        cr_assert_eq(csg_world_spans(w, &r, &s, NULL, &sp), 0);
+        cr_assert_eq(sp.count, (size_t)hit[i]);
+        if (got)
+            cr_assert(sp.items[0].out.t - sp.items[0].in.t < 1e-6, "a graze, not a chord");
+    }
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
 Test(kernel, cylinder_parallel_to_axis)
 {
     CsgNode *c = node(CSG_CYLINDER, 0, NULL);
