@@ -108,7 +108,7 @@ typedef struct PovBox {
  * Trans, the map from its canonical frame (radius 1, z from 0 to 1) to the world, in
  * POV-Ray's layout and composed as POV-Ray composes it (prim_pov_cyl).  A ray that meets
  * the side so nearly tangentially that rounding decides hit or miss, or that runs almost
- * along the axis, is decided there as POV-Ray decides it (pov_cyl_side); every other ray
+ * along the axis, is decided there as POV-Ray decides it (pov_cyl_span); every other ray
  * keeps the world-space test, whose answer POV-Ray's cannot differ from. */
 typedef struct PovCyl {
     double inv[4][4];

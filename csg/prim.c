@@ -723,11 +723,11 @@ static inline bool pov_cyl_rim(const CsgPrim *p, const double o[3], double shift
  * apex's, plane 0) and z = 0 (plane 1) where their point lies within the radius.  Each t
  * is divided by the length.  The interval runs from the first hit to the last (one hit: an
  * interval of no length, shown as POV-Ray shows it), its ends on the side (surface 0) or
- * a cap (plane + 1).  The caps are tested on an open cylinder too, where POV-Ray has
+ * a cap (plane + 1), in world t.  The caps are tested on an open cylinder too, where POV-Ray has
  * none: there they are planes of no surface (CsgPrim.invisible), so the interval is the
  * solid qcsg's test gives and the hits shown are POV-Ray's.  Returns the count of
  * intervals, 0 or 1. */
-static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgEnd *lo, CsgEnd *hi)
+static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
 {
     const double (*inv)[4] = p->pcyl->inv;
     const double *wo = kr->r.o, *wd = kr->r.d;
@@ -774,23 +774,16 @@ static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgEnd *lo, CsgEnd *hi
         f = t[i] < t[f] ? i : f;
         l = t[i] > t[l] ? i : l;
     }
-    *lo = end_at(t[f], p, sf[f]);
-    *hi = end_at(t[l], p, sf[l]);
+    out[0].in = end_at(t[f], p, sf[f]);
+    out[0].out = end_at(t[l], p, sf[l]);
     return 1;
 }
 
-/* pov_cyl_span's interval into out, in world t: the rays near a cylinder's tangent, rim
- * or axis, decided as POV-Ray decides them. */
-static int pov_cyl_out(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
-{
-    return pov_cyl_span(p, kr, &out[0].in, &out[0].out);
-}
-
-/* pov_cyl_out on the line moved by shift along d (spans_local's frame: rebased_spans adds
+/* pov_cyl_span on the line moved by shift along d (spans_local's frame: rebased_spans adds
  * the shift back). */
 static int pov_cyl_local(const CsgPrim *p, const KRay *kr, double shift, CsgInterval out[2])
 {
-    if (!pov_cyl_out(p, kr, out))
+    if (!pov_cyl_span(p, kr, out))
         return 0;
     out[0].in.t -= shift;
     out[0].out.t -= shift;
@@ -832,10 +825,10 @@ KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr,
             slo = x > 0 ? 2 : 1;
         }
     } else if (!axis_window(p, o, kr, &lo, &hi, &slo, &shi)) {
-        return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_out(p, kr, out) : 0;
+        return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_span(p, kr, out) : 0;
     }
     if (!(lo < hi))
-        return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_out(p, kr, out) : 0;
+        return p->pcyl && pov_cyl_rim(p, o, shift, kr, 0.0) ? pov_cyl_span(p, kr, out) : 0;
     double A = p->Q[0][0], B = p->Q[1][1], C = p->Q[2][2];
     double G = p->Q[0][3], H = p->Q[1][3], I = p->Q[2][3];
     double a = A * d[0] * d[0] + B * d[1] * d[1] + C * d[2] * d[2];
@@ -843,12 +836,12 @@ KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr,
     double c = (A * o[0] + 2 * G) * o[0] + (B * o[1] + 2 * H) * o[1] +
                (C * o[2] + 2 * I) * o[2] + p->Q[3][3];
     if (p->pcyl && pov_cyl_band(p, a, b, b * b - a * c, shift, kr))
-        return pov_cyl_out(p, kr, out);
+        return pov_cyl_span(p, kr, out);
     double q[4];
     int nq = quadric_ends(p, a, b, c, kr, q);
     if (p->pcyl && nq == 1 &&
         (pov_cyl_rim(p, o, shift, kr, q[0]) || pov_cyl_rim(p, o, shift, kr, q[1])))
-        return pov_cyl_out(p, kr, out);
+        return pov_cyl_span(p, kr, out);
     /* clipped to [lo, hi]: an end from the window where it is the tighter one */
     int m = 0;
     for (int i = 0; i < nq; i++) {

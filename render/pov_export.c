@@ -1004,7 +1004,7 @@ static void operation(Pov *p, const CsgNode *n, const Ctx *c, const Ctx *k, int 
 /* Does n hold a cube or a cylinder under a transform of its own (framed: inside one
  * already)?  POV-Ray composes such a solid's transform with the one a use of a declaration
  * gives it, and rounds otherwise than the renderer, which tests the box (PK_TBOX) and rays
- * nearly tangent to the cylinder (csg/prim.c pov_cyl_side) through POV-Ray's inverse of
+ * nearly tangent to the cylinder (csg/prim.c pov_cyl_span) through POV-Ray's inverse of
  * their one world matrix: such a subtree is written out at every use instead. */
 static bool framed_solid(const CsgNode *n, bool framed)
 {

@@ -4,7 +4,7 @@
 // decides hit or miss.  POV-Ray decides it in its cylinder's canonical frame, through the
 // Trans it builds from the cylinder's end points (its first point is the apex: the frame is
 // turned by acos(-1), whose sine is not 0) and the transform; qcsg decides such rays the same
-// way (csg/prim.c pov_cyl_side) and shades them with POV-Ray's normal, else about half of
+// way (csg/prim.c pov_cyl_span) and shades them with POV-Ray's normal, else about half of
 // those pixels differ.  This view sees a cylinder along z turned about its own axis (the
 // world-axis test); cylinder-tangent-tilted.scad a tilted one (the general quadric test).
 // compare: -W 203 -H 147

@@ -298,16 +298,22 @@ Test(pov, non_convex_faces_are_ear_clipped_not_fanned)
     free(o.sdl);
 }
 
+/* o has exactly one warning, placed at line (its "N: " prefix) and naming word; frees o's SDL. */
+static void one_warning_at(Out *o, const char *line, const char *word)
+{
+    cr_assert_eq(o->warnings, 1);
+    cr_assert(strncmp(o->last_warning, line, strlen(line)) == 0 && strstr(o->last_warning, word),
+              "%s", o->last_warning);
+    free(o->sdl);
+}
+
 Test(pov, alpha_warns_once)
 {
     Out o = {0};
     export_script("light(position=[0,0,9]);\ncolor([1,0,0,0.5])\n  cube(1);\n"
                   "color([0,1,0,0.2]) sphere(1);", 32, 32, false, &o);
-    cr_assert_eq(o.warnings, 1);
     /* placed at the colour that has it, the first color() (line 2), not at its cube (line 3) */
-    cr_assert(strncmp(o.last_warning, "2: ", 3) == 0 && strstr(o.last_warning, "alpha"), "%s",
-              o.last_warning);
-    free(o.sdl);
+    one_warning_at(&o, "2: ", "alpha");
 }
 
 Test(pov, light_warnings_are_placed_at_the_light)
@@ -315,10 +321,7 @@ Test(pov, light_warnings_are_placed_at_the_light)
     Out o = {0};
     export_script("sphere(1);\nlight(position=[0,0,9]);\n\n  light(direction=[1,1,1], "
                   "fade_power=2);", 32, 32, false, &o);
-    cr_assert_eq(o.warnings, 1);
-    cr_assert(strncmp(o.last_warning, "4: ", 3) == 0 && strstr(o.last_warning, "fade"), "%s",
-              o.last_warning);
-    free(o.sdl);
+    one_warning_at(&o, "4: ", "fade");
 }
 
 Test(pov, export_to_a_file_is_atomic)
