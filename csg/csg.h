@@ -319,13 +319,17 @@ bool csg_world_inside(const CsgWorld *w, const double p[3]);
 /* True if p is inside a top-level solid whose every surface is drawn: not an open cylinder or
  * cone (nor anything holding one), which light and sight leave through its open ends. */
 bool csg_world_enclosed(const CsgWorld *w, const double p[3]);
-/* True if p is inside a top-level solid whose bounds meet another top-level solid's: where
- * an eye sees surfaces inside other solids (POV-Ray's union) or not (the merged top level). */
-bool csg_world_inside_overlap(const CsgWorld *w, const double p[3]);
+/* True if p is inside a solid of a union below the top level (under a difference or an
+ * intersection) whose bounds meet another solid's of that union: where an eye sees the
+ * union merged here, and each of its solids' surfaces in POV-Ray. */
+bool csg_world_inside_nested_overlap(const CsgWorld *w, const double p[3]);
 /* The outward unit normal of the surface at an interval end, at the point p on it. */
 void csg_end_normal(const CsgEnd *e, const double p[3], double n[3]);
-/* The first crossing of r's surfaces with t > tmin: returns true and fills *hit.  Out of
- * memory it returns false and sets s->failed (as csg_world_occluded does). */
+/* The first crossing of r's surfaces with t > tmin: returns true and fills *hit.  The top
+ * level is POV-Ray's union, each solid with its own surfaces: a ray starting inside a solid
+ * (past tmin) meets the surfaces of the solids it overlaps or touches, a face two touching
+ * boxes share; below the top level a union is a merged solid.  Out of memory it returns
+ * false and sets s->failed (as csg_world_occluded does). */
 bool csg_world_first_hit(const CsgWorld *w, const CsgRay *r, double tmin, CsgScratch *s,
                          CsgStats *st, CsgEnd *hit);
 

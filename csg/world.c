@@ -889,22 +889,29 @@ bool csg_world_inside(const CsgWorld *w, const double p[3])
     return w->root && inside(w->root, p);
 }
 
-bool csg_world_inside_overlap(const CsgWorld *w, const double p[3])
+/* Is p inside a kid of a union at or below n whose box meets a sibling's?  (With top, n is
+ * the top level, whose own kids are POV-Ray's union already.) */
+static bool nested_overlap(const WNode *n, const double p[3], bool top)
 {
-    const WNode *r = w->root;
-    if (!r || r->kind != WN_UNION)
-        return false;  /* one solid (or none) overlaps nothing */
-    for (uint32_t i = 0; i < r->count; i++) {
-        if (!inside(r->kids[i], p))
-            continue;
-        for (uint32_t j = 0; j < r->count; j++) {
-            CsgBox b = r->kids[i]->box;
-            box_clip(&b, &r->kids[j]->box);
-            if (j != i && !box_is_empty(&b))
-                return true;
-        }
+    for (uint32_t i = 0; n->kind != WN_PRIM && n->kind != WN_MESH && i < n->count; i++) {
+        const WNode *k = n->kids[i];
+        if (!top && n->kind == WN_UNION && inside(k, p))
+            for (uint32_t j = 0; j < n->count; j++) {
+                CsgBox b = k->box;
+                box_clip(&b, &n->kids[j]->box);
+                if (j != i && !box_is_empty(&b))
+                    return true;
+            }
+        if (nested_overlap(k, p, false))
+            return true;
     }
     return false;
+}
+
+bool csg_world_inside_nested_overlap(const CsgWorld *w, const double p[3])
+{
+    const WNode *r = w->root;
+    return r && nested_overlap(r, p, r->kind == WN_UNION);
 }
 
 bool csg_world_enclosed(const CsgWorld *w, const double p[3])
@@ -940,6 +947,85 @@ static const CsgEnd *first_visible(CsgSpans sp, double tmin, double tmax)
             return &iv->out;
     }
     return NULL;
+}
+
+/* Could the first visible end e (NULL: none) of a union's merged list sp past tmin differ
+ * from POV-Ray's union, the nearest visible end of any one kid?  Only where the merged list
+ * is inside past tmin before e: a kid's own ends there (a face two touching kids share, a
+ * kid inside another) are not ends of the merge.  Outside the merge no kid has an end, so
+ * e is then an entry; the doubt is an exit (its interval began at or before tmin, or its
+ * entry is a hidden surface), or no end while the ray starts inside. */
+static bool merge_in_doubt(CsgSpans sp, const CsgEnd *e, double tmin)
+{
+    _Static_assert(sizeof(CsgInterval) == 2 * sizeof(CsgEnd), "an interval is two ends");
+    if (e)  /* the ends alternate in, out: an exit has an odd index */
+        return (e - &sp.items->in) & 1;
+    for (size_t i = 0; i < sp.count; i++)
+        if (sp.items[i].out.t > tmin)
+            return sp.items[i].in.t <= tmin;
+    return false;
+}
+
+typedef struct ApartCtx {
+    const KRay *r;
+    CsgScratch *s;
+    CsgStats *st;
+    double tmin;
+    CsgEnd *hit;
+    double entry;  /* where the ray enters the bounds of the kid *hit is on */
+    bool got;
+} ApartCtx;
+
+/* Kid `kid` (or item j) of union n: its nearest visible end past tmin into c->hit if it
+ * is nearer than the one so far, or as near and on a kid whose bounds the ray enters
+ * first.  POV-Ray's bounding tree takes the objects in the order the ray enters their
+ * bounds and keeps the first of equal hits: of two touching boxes, a ray from inside one
+ * meets the face they share on that one (examples/chess.scad). */
+static int apart_kid(const WNode *n, const WNode *kid, uint32_t j, void *vctx)
+{
+    ApartCtx *c = vctx;
+    size_t top = c->s->top;
+    List k;
+    int rc = kid ? eval(kid, c->r, c->s, c->st, &k) : eval_item(n, j, c->r, c->s, c->st, &k);
+    if (rc)
+        return -1;
+    const CsgEnd *e = first_visible(view(c->s, k), c->tmin, CSG_INF);
+    if (e && (!c->got || e->t <= c->hit->t)) {
+        double t0 = -CSG_INF, t1;
+        const WNode *w = kid ? kid : n->kids[n->bvh->items[j]];
+        if (box_finite(&w->box) && !box_hit(&w->box, c->r, &t0, &t1))
+            t0 = CSG_INF;
+        if (!c->got || e->t < c->hit->t || t0 < c->entry) {
+            *c->hit = *e;
+            c->entry = t0;
+            c->got = true;
+        }
+    }
+    c->s->top = top;
+    return 0;
+}
+
+/* The first hit of r past tmin on union u as POV-Ray's union sees it, each kid's surfaces
+ * its own: the nearest visible end of any kid (of equal ones, the first met).  For a ray
+ * the merge is in doubt for (merge_in_doubt): one starting inside a solid of the top level,
+ * which a reflected ray does when it enters a solid within the nearest accepted hit, or one
+ * from an eye inside.  Out of line and cold: the walks that call it stay small.  Out of
+ * memory marks s failed. */
+__attribute__((noinline, cold))
+static bool apart_first_hit(const WNode *u, const KRay *r, double tmin, CsgScratch *s,
+                            CsgStats *st, CsgEnd *hit)
+{
+    ApartCtx c = {r, s, st, tmin, hit, CSG_INF, false};
+    s->top = 0;
+    int rc = 0;
+    if (u->bvh)
+        rc = bvh_walk(u, r, tmin, CSG_INF, st, apart_kid, &c);
+    else
+        for (uint32_t i = 0; i < u->count && !rc; i++)
+            rc = apart_kid(u, u->kids[i], 0, &c);
+    if (rc)
+        s->failed = true;
+    return c.got;
 }
 
 /* Does the line of r cross box b within (tmin, tmax)?  The crossing goes to t0..t1. */
@@ -1098,6 +1184,8 @@ KERNEL_INLINE int first_hit_walk(const WNode *n, const KRay *r, double tmin, Csg
     }
 done:
     best = first_visible(view(s, acc), tmin, CSG_INF);
+    if (merge_in_doubt(view(s, acc), best, tmin))
+        return apart_first_hit(n, r, tmin, s, st, hit);
     if (best)
         *hit = *best;
     return best != NULL;
@@ -1407,13 +1495,19 @@ AVX_INLINE int first_hit_walk4(const WNode *n, const KRay kr[4], const KRay4 *R,
     }
 done:
     for (int i = 0; i < 4; i++) {
-        const CsgEnd *best = dead >> i & 1 ? NULL : first_visible(view(s[i], acc[i]), tmin,
-                                                                    CSG_INF);
+        if (dead >> i & 1) {
+            got[i] = false;
+            s[i]->failed = true;
+            continue;
+        }
+        const CsgEnd *best = first_visible(view(s[i], acc[i]), tmin, CSG_INF);
+        if (merge_in_doubt(view(s[i], acc[i]), best, tmin)) {
+            got[i] = apart_first_hit(n, &kr[i], tmin, s[i], st, &hit[i]);
+            continue;
+        }
         got[i] = best != NULL;
         if (best)
             hit[i] = *best;
-        if (dead >> i & 1)
-            s[i]->failed = true;
     }
     return 0;
 }
@@ -1451,6 +1545,14 @@ static bool nearer_hit(const WNode *n, const KRay *kr, double tmin, CsgScratch *
         return got;
     }
     const CsgEnd *e = first_visible(view(s, l), tmin, got ? hit->t : CSG_INF);
+    if (n->kind == WN_UNION && merge_in_doubt(view(s, l), e, tmin)) {
+        CsgEnd a;
+        if (apart_first_hit(n, kr, tmin, s, st, &a) && (!got || a.t < hit->t)) {
+            *hit = a;
+            return true;
+        }
+        return got;
+    }
     if (e)
         *hit = *e;
     return got || e != NULL;
@@ -1491,6 +1593,8 @@ KERNEL_INLINE bool solids_first_hit(const CsgWorld *w, const CsgRay *r, double t
         CsgInterval buf[FLAT_SPANS + 1];
         CsgSpans sp = {flat_spans(n, &kr, st, buf), buf};
         const CsgEnd *e = first_visible(sp, tmin, CSG_INF);
+        if (n->kind == WN_UNION && merge_in_doubt(sp, e, tmin))
+            return apart_first_hit(n, &kr, tmin, s, st, hit);
         if (e)
             *hit = *e;
         return e != NULL;
@@ -1636,7 +1740,7 @@ static bool kray4_init(const CsgRay r[4], unsigned rays, double wlo, const doubl
 /* solids_first_hit's flat path (a root of a few solids) for four rays at once. */
 __attribute__((target("avx")))
 static void flat_first4(const WNode *n, const KRay kr[4], const KRay4 *R, double tmin,
-                        CsgStats *st, CsgEnd hit[4], bool got[4])
+                        CsgScratch *const s[4], CsgStats *st, CsgEnd hit[4], bool got[4])
 {
     /* eval's box test, ray by ray in lanes (the rays share the window kray4_init gave) */
     unsigned lanes =
@@ -1654,7 +1758,12 @@ static void flat_first4(const WNode *n, const KRay kr[4], const KRay4 *R, double
     for (int i = 0; i < 4; i++) {
         if (!(lanes >> i & 1))
             continue;
-        const CsgEnd *e = first_visible((CsgSpans){na[i], buf[i]}, tmin, CSG_INF);
+        CsgSpans sp = {na[i], buf[i]};
+        const CsgEnd *e = first_visible(sp, tmin, CSG_INF);
+        if (n->kind == WN_UNION && merge_in_doubt(sp, e, tmin)) {
+            got[i] = apart_first_hit(n, &kr[i], tmin, s[i], st, &hit[i]);
+            continue;
+        }
         got[i] = e != NULL;
         if (e)
             hit[i] = *e;
@@ -1679,7 +1788,7 @@ void csg_world_first_hit4(const CsgWorld *w, const CsgRay r[4], double tmin,
             first_hit4_avx(n, kr, &R, tmin, s, st, hit, got, oct);
             return;
         }
-        flat_first4(n, kr, &R, tmin, st, hit, got);
+        flat_first4(n, kr, &R, tmin, s, st, hit, got);
         return;
     }
 #endif

@@ -1153,19 +1153,16 @@ static void header(Pov *p, const RenderCamera *c, const RenderPovOptions *o, FIL
     fputs(s->has_background ? " }\n" : " }  // OpenSCAD's #ffffe5\n", f);
 }
 
-/* Camera rays see the kernel's top level merged, shadow rays see it as a union (csg/world.c);
- * POV-Ray's separate objects are a union for both, which is the same image unless the eye
- * is inside a solid that overlaps another top-level one. */
-static void inside_warning(Pov *p, const RenderCamera *c, const RenderPovOptions *o,
-                           const Ctx *top)
+/* The kernel's top level is POV-Ray's union for every ray, but a union under a difference or
+ * an intersection is a merged solid: an eye inside one of its solids where it meets another
+ * sees no surface inside the other, where POV-Ray's union shows them. */
+static void inside_warning(Pov *p, const RenderCamera *c, const RenderPovOptions *o)
 {
-    size_t solids = 0;
-    for (size_t i = 0; i < p->s->count; i++)
-        solids += !is_void(p, p->s->roots[i], &top->world);
-    if (o->world && solids > 1 && csg_world_inside_overlap(o->world, c->location))
-        rdiag_warn(p->d, "the camera is inside a solid: qcsg merges top-level solids for "
-                   "camera rays, POV-Ray's top level is a union, so surfaces inside other "
-                   "top-level solids may show in POV-Ray only");
+    if (o->world && csg_world_inside_nested_overlap(o->world, c->location))
+        rdiag_warn(p->d, "the camera is inside a solid of a union under a difference or "
+                   "intersection: qcsg merges that union's solids, POV-Ray's union keeps "
+                   "each one's surfaces, so surfaces inside its other solids may show in "
+                   "POV-Ray only");
 }
 
 /* ---- entry points ---------------------------------------------------------------------------- */
@@ -1206,7 +1203,7 @@ static int export(const CsgScene *s, const RenderCamera *c, const RenderPovOptio
         /* top level: separate objects, POV-Ray's union (see docs/pov.md) */
         for (size_t i = 0; i < s->count; i++)
             emit(&p, s->roots[i], &top, 0);
-        inside_warning(&p, c, o, &top);
+        inside_warning(&p, c, o);
     }
     if (p.decls)
         fclose(p.decls);

@@ -64,7 +64,9 @@ run -- compare "$work/nosolid.scad" -o "$work/nosolid" -W 16 -H 12
 check "compare with no solids exits 0" [ "$rc" = 0 ]
 check "compare with no solids: no POV-Ray warning" has "$work/out" ' 0 POV-Ray warnings: ok'
 
-# the merge warning is for an eye inside a solid that overlaps another, not a far one
+# the merge warning is for an eye inside a solid of a union under a difference or an
+# intersection where it meets another solid of that union: the top level is POV-Ray's union
+# for the kernel's first hit too, so an eye inside overlapping top-level solids is not warned
 echo 'camera(eye = [0, -1, 0], center = [0, 0, 0], fov = 50); light(position = [3, -6, 4]);
 sphere(3); translate([0, 50, 0]) cube(1, center = true);' >"$work/apart.scad"
 run -- pov "$work/apart.scad" -o "$work/apart.pov" -W 16 -H 12
@@ -73,8 +75,14 @@ check "an eye inside a solid apart from the others: no merge warning" \
 sed 's/translate(\[0, 50, 0\]) cube(1, center = true)/translate([0, 2, 0]) sphere(2)/' \
     "$work/apart.scad" >"$work/overlap.scad"
 run -- pov "$work/overlap.scad" -o "$work/overlap.pov" -W 16 -H 12
-check "an eye inside a solid that overlaps another: the merge warning" \
-    has "$work/err" 'qcsg merges top-level solids'
+check "an eye inside top-level solids that overlap: no merge warning" \
+    [ "$rc" = 0 -a ! -s "$work/err" ]
+echo 'camera(eye = [0, -1, 0], center = [0, 0, 0], fov = 50); light(position = [3, -6, 4]);
+difference() { union() { sphere(3); translate([0, 2, 0]) sphere(2); }
+translate([0, 50, 0]) cube(1, center = true); }' >"$work/nested.scad"
+run -- pov "$work/nested.scad" -o "$work/nested.pov" -W 16 -H 12
+check "an eye inside a nested union's overlapping solids: the merge warning" \
+    has "$work/err" 'inside a solid of a union under a difference'
 
 # a solid with a non-finite parameter is left out by both renderers, with one warning
 printf '%s\n' 'light(position = [3, -4, 5]); ellipsoid([1 / 0, 1, 1]); cube(0.5);' \
@@ -173,15 +181,14 @@ run -- compare "$s" -o "$work/q\"uote" -W 8 -H 6
 check "a folder with a quote exits 64" [ "$rc" = 64 ]
 check "a folder with a quote is refused" has "$work/err" 'double quote'
 check "a folder with a quote is not made" [ ! -e "$work/q\"uote" ]
-run -- compare tests/pov/other/inside-overlap.scad -o "$work/c2" -W 40 -H 30
+run -- compare tests/pov/other/open-in-difference.scad -o "$work/c2" -W 40 -H 30
 check "compare outside the thresholds exits 1" [ "$rc" = 1 ]
 check "compare says it is outside" has "$work/out" 'OUTSIDE THE THRESHOLDS'
-check "the exporter warns about the camera inside" has "$work/err" 'top-level solids'
-run -- compare tests/pov/other/inside-overlap.scad -o "$work/c3" -W 40 -H 30 \
-    --max-channels 100000 --max-diff 255 --min-psnr 10
+run -- compare tests/pov/other/open-in-difference.scad -o "$work/c3" -W 40 -H 30 \
+    --max-channels 100000 --max-diff 255 --min-psnr 10 --max-silhouette 100000
 check "compare within loose thresholds exits 0" [ "$rc" = 0 ]
-run -- compare tests/pov/other/inside-overlap.scad -o "$work/c4" -W 40 -H 30 \
-    --max-channels 100000 --max-diff 255 --min-psnr 40
+run -- compare tests/pov/other/open-in-difference.scad -o "$work/c4" -W 40 -H 30 \
+    --max-channels 100000 --max-diff 255 --min-psnr 40 --max-silhouette 100000
 check "compare below --min-psnr exits 1" [ "$rc" = 1 ]
 
 # --- povray missing from PATH

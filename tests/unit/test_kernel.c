@@ -487,6 +487,22 @@ Test(kernel, self_booleans)
 
 /* ---- the BVH, re-shooting, De Morgan --------------------------------------------------- */
 
+/* The first hit past tmin of POV-Ray's union of the worlds alone[0..n): the nearest visible
+ * end of any one of them (of equal ones, the first). */
+static bool first_hit_alone(CsgWorld *const *alone, int n, const CsgRay *r, double tmin,
+                            CsgScratch *s, CsgEnd *hit)
+{
+    bool got = false;
+    for (int i = 0; i < n; i++) {
+        CsgEnd e;
+        if (csg_world_first_hit(alone[i], r, tmin, s, NULL, &e) && (!got || e.t < hit->t)) {
+            *hit = e;
+            got = true;
+        }
+    }
+    return got;
+}
+
 /* n random spheres: as one flat union (built with a BVH), and as a chain of two-kid unions
  * (scanned without one).  Both must give the same intervals to the bit. */
 Test(kernel, bvh_matches_brute_force)
@@ -561,8 +577,16 @@ Test(kernel, bvh_matches_brute_force)
         cr_assert_eq(s1.box_tests, s2.box_tests, "ray %d", k);
     }
     csg_world_free(wn);
-    /* the front-to-back first hit and the early-out shadow test agree with the full lists */
+    /* the front-to-back first hit is the nearest end of any one sphere (POV-Ray's union: a
+     * ray starting inside a sphere sees the surfaces of those it overlaps), and the
+     * early-out shadow test agrees with the full lists */
+    CsgWorld *alone[N];
+    for (int i = 0; i < N; i++) {
+        set_root(flat[i]);
+        alone[i] = world();
+    }
     CsgStats fb = {0}, fc = {0};
+    int inside = 0, swallowed = 0;  /* rays starting inside; of those, ends the merge hides */
     for (int k = 0; k < 2000; k++) {
         CsgRay r;
         for (int i = 0; i < 3; i++)
@@ -570,26 +594,40 @@ Test(kernel, bvh_matches_brute_force)
         for (int i = 0; i < 3; i++)
             r.d[i] = 2 * rnd(&seed) - 1;
         double tmin = rnd(&seed), tmax = 5 + 20 * rnd(&seed);
-        CsgEnd hb, hc;
+        CsgEnd hb, hc, ha;
         bool gb = csg_world_first_hit(wb, &r, tmin, &s, &fb, &hb);
         bool gc = csg_world_first_hit(wc, &r, tmin, &s, &fc, &hc);
-        cr_assert_eq(gb, gc, "ray %d: hit or miss", k);
+        bool ga = first_hit_alone(alone, N, &r, tmin, &s, &ha);
+        cr_assert_eq(gb, ga, "ray %d: hit or miss", k);
+        double at[3];
+        for (int i = 0; i < 3; i++)
+            at[i] = r.o[i] + tmin * r.d[i];
+        bool in = csg_world_inside(wb, at);
+        inside += in;
+        if (!in)  /* from outside, the merged chain's first hit is the same */
+            cr_assert(gb == gc && (!gb || hc.t == hb.t), "ray %d: from outside", k);
+        else
+            swallowed += gb && (!gc || hc.t != hb.t);
         if (gb) {
-            cr_assert_eq(hb.t, hc.t);
+            cr_assert_eq(hb.t, ha.t, "ray %d: %.17g vs %.17g", k, hb.t, ha.t);
             /* object ids follow build order, which differs; the surfaces must not */
-            double p[3], nb[3], nc[3];
+            double p[3], nb[3], na[3];
             for (int i = 0; i < 3; i++)
                 p[i] = r.o[i] + hb.t * r.d[i];
             csg_end_normal(&hb, p, nb);
-            csg_end_normal(&hc, p, nc);
+            csg_end_normal(&ha, p, na);
             for (int i = 0; i < 3; i++)
-                cr_assert_eq(nb[i], nc[i]);
+                cr_assert_eq(nb[i], na[i]);
         }
         cr_assert_eq(csg_world_occluded(wb, &r, tmin, tmax, &s, NULL),
                      csg_world_occluded(wc, &r, tmin, tmax, &s, NULL), "ray %d: shadow", k);
     }
+    cr_assert_gt(inside, 20, "rays starting inside: %d", inside);
+    cr_assert_gt(swallowed, 0, "no first hit inside the merge was checked");
     cr_assert_lt(fb.prim_tests * 2, fc.prim_tests, "front to back tests fewer primitives");
     cr_assert_lt(sb.box_tests * 5, sc.box_tests, "the BVH tests far fewer boxes");
+    for (int i = 0; i < N; i++)
+        csg_world_free(alone[i]);
     csg_scratch_fini(&s);
     csg_world_free(wb);
     csg_world_free(wc);
@@ -684,9 +722,11 @@ Test(kernel, wide_bvh_matches_brute_force_on_mixed_unions)
             for (int i = 0; i < 3; i++)
                 r.o[i] *= 8;  /* -16 .. 16: outside the cloud and inside it */
             double tmin = k % 3 ? 0.0 : rnd(&seed), tmax = 3 + 30 * rnd(&seed);
+            /* the first hit's reference is each kid alone too (POV-Ray's union: a ray
+             * starting inside a solid sees the surfaces of those it overlaps) */
             CsgEnd hb, hc;
             bool gb = csg_world_first_hit(wb, &r, tmin, &s, NULL, &hb);
-            bool gc = csg_world_first_hit(wc, &r, tmin, &s, NULL, &hc);
+            bool gc = first_hit_alone(alone, N, &r, tmin, &s, &hc);
             gb = gb && fabs(hb.t) < far;
             gc = gc && fabs(hc.t) < far;
             cr_assert_eq(gb, gc, "scene %d ray %d: hit or miss", sc, k);
@@ -947,6 +987,83 @@ Test(kernel, four_rays_at_once_match_one_at_a_time)
     }
     cr_assert_eq(failed, 3, "the three rays with fresh scratches ran out of memory");
     csg_world_free(w);
+    scratch4_fini(&s, more);
+}
+
+/* A ray starting inside a top-level solid sees the surfaces of the solids it overlaps or
+ * touches, as POV-Ray's union does (a reflected ray that enters a solid within the nearest
+ * accepted hit, or an eye inside), where the merged solids hide them: a face two touching
+ * boxes share, a ball's entry inside a bigger one.  For a root of a few solids, a BVH root,
+ * one with an open tube kept apart, and four rays at once as for one; from outside, the
+ * first hit is the merged one. */
+Test(kernel, a_ray_from_inside_sees_each_top_level_solid)
+{
+    CsgScratch s, more[3], *s4[4];
+    scratch4_init(&s, more, s4);
+    for (int sc = 0; sc < 4; sc++) {
+        /* boxes x in [i, i+1] touching in a row, then two spheres, the small one's entry at
+         * x = 1.5 inside the big one; scene 1 has enough boxes for a BVH, scene 3 an open
+         * tube far off (kept apart) */
+        CsgNode *kids[12];
+        int n = 0;
+        int boxes = sc == 1 ? 9 : 2;
+        for (int i = 0; i < boxes; i++)
+            kids[n++] = translate(i, 0, 0, cube(1, 1, 1, false));
+        kids[n++] = translate(0, 5, 0, sphere(2));
+        kids[n++] = translate(2.5, 5, 0, sphere(1));
+        if (sc == 3) {
+            CsgNode *c = node(CSG_CYLINDER, 0, NULL);
+            c->u.cylinder.h = 1;
+            c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
+            c->u.cylinder.open = true;
+            kids[n++] = translate(0, -20, 0, c);
+        }
+        set_root(node(CSG_UNION, (size_t)n, kids));
+        CsgWorld *w = world();
+        /* rays 0-3 start in the second box going -x (the walk meets the first box first),
+         * 4-7 in the big sphere, 8-11 outside */
+        CsgRay r[12];
+        for (int i = 0; i < 12; i++) {
+            double y = 0.2 + 0.2 * (i % 4);
+            double o[3] = {i < 4 ? 1.5 : i < 8 ? 0 : -1, i < 4 || i >= 8 ? y : 5 + y - 0.5, 0.5};
+            if (i >= 4 && i < 8)
+                o[2] = 0;
+            r[i] = (CsgRay){{o[0], o[1], o[2]}, {i < 4 ? -1 : 1, 0, 0}};
+        }
+        r[4].o[1] = 5;  /* along the spheres' line of centres */
+        for (int g = 0; g < 12; g += 4) {
+            CsgEnd h4[4], h1;
+            bool g4[4];
+            CsgStats st = {0};
+            csg_world_first_hit4(w, &r[g], 0, s4, &st, h4, g4);
+            for (int i = g; i < g + 4; i++) {
+                bool g1 = csg_world_first_hit(w, &r[i], 0, &s, NULL, &h1);
+                cr_assert(g1 && g4[i - g], "scene %d ray %d hits", sc, i);
+                cr_assert_eq(h4[i - g].t, h1.t, "scene %d ray %d: four at once", sc, i);
+                cr_assert_eq(h4[i - g].prim, h1.prim);
+                double want;
+                if (i < 4)
+                    want = 0.5;  /* the face x = 1 the boxes share */
+                else if (i < 8) {
+                    double y = r[i].o[1] - 5;  /* the small sphere's entry */
+                    want = 2.5 - sqrt(1 - y * y);
+                } else
+                    want = 1;  /* from outside: the first box's face x = 0 */
+                cr_assert_float_eq(h1.t, want, 1e-12, "scene %d ray %d: t %.17g, want %.17g",
+                                   sc, i, h1.t, want);
+                if (i < 4) {
+                    /* the boxes tie: the face is the second box's (normal -x), whose
+                     * bounds the ray is in, as POV-Ray's bounding tree takes it first */
+                    double p[3], nn[3];
+                    for (int k = 0; k < 3; k++)
+                        p[k] = r[i].o[k] + h1.t * r[i].d[k];
+                    csg_end_normal(&h1, p, nn);
+                    cr_assert_eq(nn[0], -1.0, "scene %d ray %d: the second box's face", sc, i);
+                }
+            }
+        }
+        csg_world_free(w);
+    }
     scratch4_fini(&s, more);
 }
 
