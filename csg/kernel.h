@@ -103,15 +103,22 @@ typedef struct PovBox {
                               transpose), not yet normalised */
 } PovBox;
 
-/* A capped cylinder as POV-Ray holds it (its cone object with the cylinder flag, from the
- * export's `cylinder { <0, 0, z0>, <0, 0, z1>, r }` and transform): the inverse of its
- * Trans, the map from its canonical frame (radius 1, z from 0 to 1) to the world, in
- * POV-Ray's layout and composed as POV-Ray composes it (prim_pov_cyl).  A ray that meets
- * the side so nearly tangentially that rounding decides hit or miss, or that runs almost
- * along the axis, is decided there as POV-Ray decides it (pov_cyl_span); every other ray
- * keeps the world-space test, whose answer POV-Ray's cannot differ from. */
+/* A cylinder or cone as POV-Ray holds it (its cone object, from the export's
+ * `cylinder { <0, 0, z0>, <0, 0, z1>, r }` or `cone { <0, 0, z0>, r1, <0, 0, z1>, r2 }` and
+ * transform): the inverse of its Trans, the map from its canonical frame to the world, in
+ * POV-Ray's layout and composed as POV-Ray composes it (prim_pov_cyl, prim_pov_cone).  The
+ * canonical cylinder has radius 1 and z from 0 to 1; the canonical cone is x^2 + y^2 = z^2
+ * with z from dist to 1, its bigger end at z = 1.  A ray that meets the side so nearly
+ * tangentially that rounding decides hit or miss, that passes through a rim, or that POV-Ray
+ * may take as parallel (to a cylinder's axis, to a cone's side), is decided there as POV-Ray
+ * decides it (pov_cyl_span); every other ray keeps the world-space test, whose answer
+ * POV-Ray's cannot differ from. */
 typedef struct PovCyl {
     double inv[4][4];
+    bool cone;     /* a cone (the canonical cone above), else a cylinder */
+    double dist;   /* a cone's smaller end, z = dist in the canonical frame */
+    uint8_t sf[2]; /* the surfaces (plane + 1) of the canonical ends z = 1 and z = dist (or
+                      0): 1 and 2, or 2 and 1 where the export's second end is the bigger */
     double w;      /* the band's constant part (pov_cyl_band): qnorm (2 ext)^2 + |Q33|, at
                       least the size of the constant term's terms from an origin moved into
                       the box (|o| <= ext) */
@@ -334,6 +341,9 @@ void prim_mark_pov_bbox(CsgPrim *p);
 void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b);
 /* Fills c for a capped cylinder (r1 = r2, finite h) under world matrix m and points p at it. */
 void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
+/* The same for a cone (r1 != r2); false, p untouched, where POV-Ray would take it as a
+ * cylinder (radii within EPSILON) and the world test stays. */
+bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
 

@@ -688,13 +688,14 @@ static bool axis_window(const CsgPrim *p, const double o[3], const KRay *kr, dou
  * into p's box)?  Both are the same quantity up to a positive factor, each rounded: where
  * |disc| is larger than both roundings can reach (CSG_POV_CYL_BAND of its terms' size, the
  * constant term's measured from the unshifted origin, as POV-Ray computes it: qnorm
- * shift^2 |d|^2 plus PovCyl.w for the moved origin), the two signs agree.  Also where a is
- * so small that POV-Ray may take the ray as parallel to the axis. */
+ * shift^2 |d|^2 plus PovCyl.w for the moved origin), the two signs agree.  Also where |a| is
+ * so small that POV-Ray may take the ray as parallel (to a cylinder's axis, a cone's side). */
 static inline bool pov_cyl_band(const CsgPrim *p, double a, double b, double disc,
                                 double shift, const KRay *kr)
 {
     double w = p->qnorm * (shift * shift) * kr->dd + p->pcyl->w;
-    return fabs(disc) <= CSG_POV_CYL_BAND * (b * b + fabs(a) * w) || a <= p->pcyl->par * kr->dd;
+    return fabs(disc) <= CSG_POV_CYL_BAND * (b * b + fabs(a) * w) ||
+           fabs(a) <= p->pcyl->par * kr->dd;
 }
 
 /* Does the end at t of p's side, on the line o + t d, lie so near a cap's plane that
@@ -714,14 +715,17 @@ static inline bool pov_cyl_rim(const CsgPrim *p, const double o[3], double shift
     return false;
 }
 
-/* POV-Ray's hits on cylinder p (its cone object with the cylinder flag, Cone::Intersect),
- * over the whole line, as one interval: the ray taken into the canonical frame by the
- * inverse (MInvTransPoint, MInvTransDirection), its direction made unit there by the
- * reciprocal of its length; where a = D_x^2 + D_y^2 is above EPSILON, the roots of
+/* POV-Ray's hits on cylinder or cone p (its cone object, Cone::Intersect), over the whole
+ * line, as one interval: the ray taken into the canonical frame by the inverse
+ * (MInvTransPoint, MInvTransDirection), its direction made unit there by the reciprocal of
+ * its length.  A cylinder: where a = D_x^2 + D_y^2 is above EPSILON, the roots of
  * a t^2 + 2 b t + c (c = P_x^2 + P_y^2 - 1, d = b^2 - a c >= 0: a tangent, d = 0, is a
- * hit) whose point has z within [0, 1]; where |D_z| is above EPSILON, the caps z = 1 (the
- * apex's, plane 0) and z = 0 (plane 1) where their point lies within the radius.  Each t
- * is divided by the length.  The interval runs from the first hit to the last (one hit: an
+ * hit) whose point has z within [0, 1].  A cone: a = D_x^2 + D_y^2 - D_z^2, b and c alike;
+ * |a| below EPSILON is a ray along the side, one root -c / 2b where |b| is above EPSILON;
+ * otherwise the roots as for the cylinder; each kept where its z is within [dist, 1].
+ * Then, where |D_z| is above EPSILON, the ends z = 1 (radius 1) and z = dist (radius 1 for
+ * a cylinder, dist for a cone) where their point lies within the radius (PovCyl.sf: which
+ * plane each is).  Each t is divided by the length.  The interval runs from the first hit to the last (one hit: an
  * interval of no length, shown as POV-Ray shows it), its ends on the side (surface 0) or
  * a cap (plane + 1), in world t.  The caps are tested on an open cylinder too, where POV-Ray has
  * none: there they are planes of no surface (CsgPrim.invisible), so the interval is the
@@ -739,32 +743,59 @@ static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     double len = sqrt(D[0] * D[0] + D[1] * D[1] + D[2] * D[2]), k = 1.0 / len;
     for (int i = 0; i < 3; i++)
         D[i] *= k;
-    double t[4];
+    const PovCyl *pc = p->pcyl;
+    double t[4], dist = pc->dist;
     int sf[4], n = 0;
-    double a = D[0] * D[0] + D[1] * D[1];
-    if (a > CSG_POV_EPSILON) {
-        double b = P[0] * D[0] + P[1] * D[1];
-        double c = P[0] * P[0] + P[1] * P[1] - 1.0;
-        double d = b * b - a * c;
-        if (d >= 0.0) {
-            d = sqrt(d);
-            double r[2] = {(-b + d) / a, (-b - d) / a};
-            for (int i = 0; i < 2; i++) {
-                double z = P[2] + r[i] * D[2];
-                if (z >= 0.0 && z <= 1.0) {
-                    t[n] = r[i] / len;
-                    sf[n++] = 0;
+    if (!pc->cone) {
+        double a = D[0] * D[0] + D[1] * D[1];
+        if (a > CSG_POV_EPSILON) {
+            double b = P[0] * D[0] + P[1] * D[1];
+            double c = P[0] * P[0] + P[1] * P[1] - 1.0;
+            double d = b * b - a * c;
+            if (d >= 0.0) {
+                d = sqrt(d);
+                double r[2] = {(-b + d) / a, (-b - d) / a};
+                for (int i = 0; i < 2; i++) {
+                    double z = P[2] + r[i] * D[2];
+                    if (z >= 0.0 && z <= 1.0) {
+                        t[n] = r[i] / len;
+                        sf[n++] = 0;
+                    }
                 }
+            }
+        }
+    } else {
+        double a = D[0] * D[0] + D[1] * D[1] - D[2] * D[2];
+        double b = D[0] * P[0] + D[1] * P[1] - D[2] * P[2];
+        double c = P[0] * P[0] + P[1] * P[1] - P[2] * P[2];
+        double r[2];
+        int m = 0;
+        if (fabs(a) < CSG_POV_EPSILON) {
+            if (fabs(b) > CSG_POV_EPSILON)
+                r[m++] = -0.5 * c / b;  /* along the side: one hit */
+        } else {
+            double d = b * b - a * c;
+            if (d >= 0.0) {
+                d = sqrt(d);
+                r[m++] = (-b - d) / a;
+                r[m++] = (-b + d) / a;
+            }
+        }
+        for (int i = 0; i < m; i++) {
+            double z = P[2] + r[i] * D[2];
+            if (z >= dist && z <= 1.0) {
+                t[n] = r[i] / len;
+                sf[n++] = 0;
             }
         }
     }
     if (fabs(D[2]) > CSG_POV_EPSILON)
-        for (int cap = 0; cap < 2; cap++) {
-            double u = ((cap ? 0.0 : 1.0) - P[2]) / D[2];
+        for (int end = 0; end < 2; end++) {  /* z = 1, radius 1; z = dist, radius dist */
+            double u = ((end ? dist : 1.0) - P[2]) / D[2];
             double x = P[0] + u * D[0], y = P[1] + u * D[1];
-            if (x * x + y * y <= 1.0) {
+            if (x * x + y * y <= (end && pc->cone ? dist * dist : 1.0)) {
                 t[n] = u / len;
-                sf[n++] = cap + 1;
+                sf[n++] = pc->sf[end];
             }
         }
     if (n == 0)
@@ -839,9 +870,10 @@ KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr,
         return pov_cyl_span(p, kr, out);
     double q[4];
     int nq = quadric_ends(p, a, b, c, kr, q);
-    if (p->pcyl && nq == 1 &&
-        (pov_cyl_rim(p, o, shift, kr, q[0]) || pov_cyl_rim(p, o, shift, kr, q[1])))
-        return pov_cyl_span(p, kr, out);
+    if (p->pcyl)
+        for (int i = 0; i < 2 * nq; i++)
+            if (fabs(q[i]) < CSG_INF && pov_cyl_rim(p, o, shift, kr, q[i]))
+                return pov_cyl_span(p, kr, out);
     /* clipped to [lo, hi]: an end from the window where it is the tighter one */
     int m = 0;
     for (int i = 0; i < nq; i++) {
@@ -914,9 +946,10 @@ static int spans_local(const CsgPrim *p, const double o[3], double shift, const 
         quadric_abc_c(p, o, kr, &a, &b, &c);
         int nq = pov_cyl_band(p, a, b, b * b - a * c, shift, kr)
                      ? -1 : quadric_intervals_c(p, a, b, c, kr, q);
-        if (nq == 1 && (pov_cyl_rim(p, o, shift, kr, q[0].in.t) ||
-                        pov_cyl_rim(p, o, shift, kr, q[0].out.t)))
-            nq = -1;
+        for (int i = 0; i < nq; i++)
+            if ((fabs(q[i].in.t) < CSG_INF && pov_cyl_rim(p, o, shift, kr, q[i].in.t)) ||
+                (fabs(q[i].out.t) < CSG_INF && pov_cyl_rim(p, o, shift, kr, q[i].out.t)))
+                nq = -1;
         return nq >= 0 ? clip_window(q, nq, lo, hi, out) : pov_cyl_local(p, kr, shift, out);
     }
     int nq = quadric_spans(p, o, kr, q);
@@ -1061,29 +1094,23 @@ static void pov_normalize(double v[3])
         v[i] *= k;
 }
 
-void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
+/* inv becomes the inverse of POV-Ray's Trans from Compute_Coordinate_Transform(origin, up,
+ * radius, length) (up unit; Compute_Cylinder_Data and Compute_Cone_Data call it), then of
+ * the export's transform m: the inverses compose as Compose_Transforms composes them
+ * (MTimesB): the scale's (1 / radius, 1 / radius, 1 / length), then the rotation's (its
+ * matrix transposed), then the translation's (its negation), then m's (a translation's
+ * negation, or MInvers of the matrix).  An up within EPSILON of -z makes the rotation a
+ * turn by acos(-1) about x, whose sine is not 0: the frame's y and z pick up parts of
+ * 1e-16. */
+static void pov_frame(const double origin[3], const double up_in[3], double radius,
+                      double length, const CsgMat4 *m, double inv[4][4])
 {
-    /* The export's cylinder { <0, 0, z0>, <0, 0, z1>, r } as POV-Ray 3.7.0 builds its Trans
-     * (Parse_Cylinder, Compute_Cylinder_Data, Compute_Coordinate_Transform): the first
-     * point is its apex, the second its base, so the axis apex - base points down -z; made
-     * unit, its z within EPSILON of -1 makes the rotation a turn by acos(-1) about x (whose
-     * sine is not 0: the frame's y and z pick up parts of 1e-16).  The inverses compose as
-     * Compose_Transforms composes them (MTimesB): the scale's (1 / r, 1 / r, 1 / length),
-     * then the rotation's (its matrix transposed), then the translation's to the base (its
-     * negation). */
-    double h = n->u.cylinder.h, r = n->u.cylinder.r1;
-    double z0 = n->u.cylinder.center ? -h / 2 : 0.0, z1 = z0 + h;
-    double apex[3] = {0.0, 0.0, z0}, base[3] = {0.0, 0.0, z1}, up[3];
-    for (int i = 0; i < 3; i++)
-        up[i] = apex[i] - base[i];
-    double len = sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]), k = 1.0 / len;
-    for (int i = 0; i < 3; i++)
-        up[i] *= k;
-    memset(c->inv, 0, sizeof c->inv);
-    c->inv[0][0] = 1.0 / r;
-    c->inv[1][1] = 1.0 / r;
-    c->inv[2][2] = 1.0 / len;
-    c->inv[3][3] = 1.0;
+    double up[3] = {up_in[0], up_in[1], up_in[2]};
+    memset(inv, 0, 16 * sizeof inv[0][0]);
+    inv[0][0] = 1.0 / radius;
+    inv[1][1] = 1.0 / radius;
+    inv[2][2] = 1.0 / length;
+    inv[3][3] = 1.0;
     double v[3] = {-up[1], up[0], 0.0};
     if (fabs(up[2]) > 1.0 - CSG_POV_EPSILON) {
         v[0] = 1.0;
@@ -1103,17 +1130,16 @@ void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++)
             Rt[i][j] = R[j][i];
-    pov_times_b(Rt, c->inv);
-    double t[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {-base[0], -base[1], -base[2], 1}};
-    pov_times_b(t, c->inv);
-    /* then the object's transform as the export writes it: a translation (inverse: its
-     * negation) or a matrix (inverse: MInvers), composed the same way */
+    pov_times_b(Rt, inv);
+    double t[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
+                      {-origin[0], -origin[1], -origin[2], 1}};
+    pov_times_b(t, inv);
     const double (*a)[4] = m->m;
     if (csg_mat4_moves_only(m)) {
         if (a[0][3] != 0 || a[1][3] != 0 || a[2][3] != 0) {
             double u[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
                               {-a[0][3], -a[1][3], -a[2][3], 1}};
-            pov_times_b(u, c->inv);
+            pov_times_b(u, inv);
         }
     } else {
         double M[4][4], Mi[4][4];
@@ -1123,12 +1149,16 @@ void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
             M[i][3] = i == 3 ? 1.0 : 0.0;
         }
         pov_inverse(M, Mi);
-        pov_times_b(Mi, c->inv);
+        pov_times_b(Mi, inv);
     }
-    /* the band (pov_cyl_band): the constant term's size from the box's centre and half
-     * diagonal; POV-Ray's "parallel" a_p <= EPSILON, a_p = (a / r^2) / (a / r^2 + D_z^2)
-     * with D_z^2 at most |M^-1|^2 |d|^2 / h'^2, within 4 times that bound (and wherever
-     * the world test takes a as zero) */
+}
+
+/* What every PovCyl holds beside its frame: the band's sizes (pov_cyl_band: the constant
+ * term's size from the box's centre and half diagonal), the caps' normals as Cone::Normal
+ * makes them (canonical +z at z = 1, -z at the other end, through MTransNormal), and p
+ * pointed at it. */
+static void pov_frame_finish(CsgPrim *p, PovCyl *c)
+{
     double mc = 0, ext = 0;
     for (int i = 0; i < 3; i++) {
         double mid = (p->box.lo[i] + p->box.hi[i]) / 2, half = (p->box.hi[i] - p->box.lo[i]) / 2;
@@ -1138,6 +1168,33 @@ void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
     double e = sqrt(mc) + sqrt(ext);
     c->ext = e;
     c->w = p->qnorm * 4 * e * e + fabs(p->Q[3][3]);
+    for (int q = 0; q < 2; q++)
+        for (int i = 0; i < 3; i++)
+            c->cap[c->sf[q] - 1][i] = q ? -c->inv[i][2] : c->inv[i][2];
+    p->pcyl = c;
+}
+
+void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
+{
+    /* The export's cylinder { <0, 0, z0>, <0, 0, z1>, r } as POV-Ray 3.7.0 builds its Trans
+     * (Parse_Cylinder, Compute_Cylinder_Data): the first point is its apex, the second its
+     * base, so the axis apex - base points down -z, and the frame's origin is the base. */
+    double h = n->u.cylinder.h, r = n->u.cylinder.r1;
+    double z0 = n->u.cylinder.center ? -h / 2 : 0.0, z1 = z0 + h;
+    double apex[3] = {0.0, 0.0, z0}, base[3] = {0.0, 0.0, z1}, up[3];
+    for (int i = 0; i < 3; i++)
+        up[i] = apex[i] - base[i];
+    double len = sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]), k = 1.0 / len;
+    for (int i = 0; i < 3; i++)
+        up[i] *= k;
+    pov_frame(base, up, r, len, m, c->inv);
+    c->cone = false;
+    c->dist = 0.0;
+    c->sf[0] = 1;  /* z = 1 is the apex's cap, plane 0 at z0; z = 0 plane 1 */
+    c->sf[1] = 2;
+    /* POV-Ray's "parallel" a_p <= EPSILON, a_p = (a / r^2) / (a / r^2 + D_z^2) with D_z^2
+     * at most |M^-1|^2 |d|^2 / h'^2, within 4 times that bound (and wherever the world test
+     * takes a as zero) */
     double inv[4][4], fro = 0;
     if (affine_inverse(m, inv))
         for (int i = 0; i < 3; i++)
@@ -1145,12 +1202,73 @@ void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
                 fro += inv[i][j] * inv[i][j];
     double par = 4 * CSG_POV_EPSILON * r * r * fro / (len * len);
     c->par = par > 2 * p->lin_eps ? par : 2 * p->lin_eps;
-    /* the caps' normals (Cone::Normal): plane 0, at z0, is the apex's cap, canonical +z;
-     * plane 1, at z1, the base's, canonical -z */
-    for (int q = 0; q < 2; q++)
-        for (int i = 0; i < 3; i++)
-            c->cap[q][i] = q ? -c->inv[i][2] : c->inv[i][2];
-    p->pcyl = c;
+    pov_frame_finish(p, c);
+}
+
+bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
+{
+    /* The export's cone { <0, 0, z0>, r1, <0, 0, z1>, r2 } as Compute_Cone_Data builds it:
+     * apex the first point with radius r1, base the second; the ends swapped (and the axis
+     * turned) where the apex's radius is the smaller, so the bigger end is the apex; the
+     * origin at the tip, tmpf = base radius * length / (difference of the radii) behind the
+     * base; the frame scaled by the apex's radius and the length tip to apex, tlen; dist =
+     * tmpf / tlen.  Radii within EPSILON (also relatively, as POV-Ray tests it) make POV-Ray
+     * take a cylinder: then nothing here. */
+    double h = n->u.cylinder.h;
+    double z0 = n->u.cylinder.center ? -h / 2 : 0.0, z1 = z0 + h;
+    double apex[3] = {0.0, 0.0, z0}, base[3] = {0.0, 0.0, z1}, axis[3];
+    double ra = n->u.cylinder.r1, rb = n->u.cylinder.r2;
+    for (int i = 0; i < 3; i++)
+        axis[i] = apex[i] - base[i];
+    double len = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    if (!(len >= CSG_POV_EPSILON) || fabs(ra - rb) < CSG_POV_EPSILON)
+        return false;
+    double k = 1.0 / len;
+    for (int i = 0; i < 3; i++)
+        axis[i] *= k;
+    bool swap = ra < rb;
+    if (swap) {
+        for (int i = 0; i < 3; i++) {
+            double x = base[i];
+            base[i] = apex[i];
+            apex[i] = x;
+            axis[i] *= -1.0;
+        }
+        double x = rb;
+        rb = ra;
+        ra = x;
+    }
+    double tmpf = rb * len / (ra - rb), origin[3];
+    for (int i = 0; i < 3; i++)
+        origin[i] = base[i] - axis[i] * tmpf;
+    double tlen = tmpf + len;
+    if ((ra - rb) * len / tlen < CSG_POV_EPSILON)
+        return false;
+    pov_frame(origin, axis, ra, tlen, m, c->inv);
+    c->cone = true;
+    c->dist = tmpf / tlen;
+    c->sf[0] = swap ? 2 : 1;  /* z = 1, the bigger end: plane 0 at z0 unless swapped */
+    c->sf[1] = swap ? 1 : 2;
+    /* POV-Ray's "parallel" |a_p| < EPSILON, a_p = (D_x^2 + D_y^2 - D_z^2) / |D|^2 for the
+     * canonical direction D = d M^-1 (not yet unit), where the world's a = lambda (D_x^2 +
+     * D_y^2 - D_z^2), the same quadratic form up to the factor lambda: so |a| < EPSILON
+     * lambda |D|^2 <= EPSILON lambda |M^-1|^2 |d|^2, within 4 times that bound (and wherever
+     * the world test takes a as zero).  lambda from the axis whose form is largest. */
+    double lambda = 0, best = 0, fro = 0;
+    for (int i = 0; i < 3; i++) {
+        double f = c->inv[i][0] * c->inv[i][0] + c->inv[i][1] * c->inv[i][1] -
+                   c->inv[i][2] * c->inv[i][2];
+        if (fabs(f) > best) {
+            best = fabs(f);
+            lambda = p->Q[i][i] / f;
+        }
+        for (int j = 0; j < 3; j++)
+            fro += c->inv[i][j] * c->inv[i][j];
+    }
+    double par = 4 * CSG_POV_EPSILON * fabs(lambda) * fro;
+    c->par = par > 2 * p->lin_eps ? par : 2 * p->lin_eps;
+    pov_frame_finish(p, c);
+    return true;
 }
 
 /* One axis of POV-Ray's bounding-tree test (its leaf's Check_And_Enqueue): the origin and
@@ -1169,7 +1287,7 @@ static void pov_slab(float lo, float size, float o, float den, bool pos, double 
  * leaving as soon as it is empty or behind the ray (EPSILON 1e-10; an axis the ray runs
  * across, d = 0, only checks the origin's slab).  It misses some rays through the box's
  * edges that the box itself hits.  (The object's own single-precision test after it,
- * Intersect_BBox, made more pixels differ from POV-Ray's when added here, not fewer.) */
+ * Intersect_BBox, is none for a box: POV-Ray's Box overrides it to pass every ray.) */
 static bool pov_bbox_hit(const float bb[6], const KRay *kr)
 {
     const float *lo = bb, *size = bb + 3;
@@ -1560,13 +1678,15 @@ void csg_end_normal(const CsgEnd *e, const double x[3], double n[3])
     }
     if (e->surface == 0 && p->pcyl) {
         /* as POV-Ray's Cone::Normal: the point into the canonical frame (MInvTransPoint),
-         * its z dropped, out again as a normal (MTransNormal) */
+         * its z dropped (a cylinder) or negated (a cone), out again as a normal
+         * (MTransNormal) */
         const double (*inv)[4] = p->pcyl->inv;
-        double P[2];
-        for (int i = 0; i < 2; i++)
-            P[i] = x[0] * inv[0][i] + x[1] * inv[1][i] + x[2] * inv[2][i] + inv[3][i];
+        double P[3];
         for (int i = 0; i < 3; i++)
-            n[i] = P[0] * inv[i][0] + P[1] * inv[i][1] + 0.0 * inv[i][2];
+            P[i] = x[0] * inv[0][i] + x[1] * inv[1][i] + x[2] * inv[2][i] + inv[3][i];
+        P[2] = p->pcyl->cone ? -P[2] : 0.0;  /* a cone's z negated */
+        for (int i = 0; i < 3; i++)
+            n[i] = P[0] * inv[i][0] + P[1] * inv[i][1] + P[2] * inv[i][2];
     } else if (e->surface == 0) {
         for (int i = 0; i < 3; i++)
             n[i] = p->Q[i][0] * x[0] + p->Q[i][1] * x[1] + p->Q[i][2] * x[2] + p->Q[i][3];

@@ -62,14 +62,14 @@
  * runs along that slab (PK_TBOX, as POV-Ray's box decides it).  Unitless, as the direction
  * is not normalised there. */
 #define CSG_POV_EPSILON 1e-10
-/* A cylinder's discriminant b^2 - a c within this fraction of its terms' size, b^2 + |a| w
+/* A cylinder's or cone's discriminant b^2 - a c within this fraction of its terms' size, b^2 + |a| w
  * (w the constant term's size from the ray's own origin), may have its sign decided by
  * rounding, in qcsg's world-space test or in POV-Ray's canonical one: such a ray (nearly a
  * tangent) is decided as POV-Ray decides it (csg/prim.c pov_cyl_band).  Unitless; each
  * computation rounds by a few units of 2^-53 of that size, so 1e-13 (about 450 of them)
  * is ample, and a larger value only sends more rays to the slower exact test. */
 #define CSG_POV_CYL_BAND 1e-13
-/* An end of a cylinder's side whose point lies within this fraction of the ray's distance
+/* An end of a cylinder's or cone's side whose point lies within this fraction of the ray's distance
  * from the solid (plus its size) of a cap's plane may be taken or dropped by rounding in
  * POV-Ray's test of its z (a ray through the rim, or along a cap's plane): such a ray is
  * decided as POV-Ray decides it (csg/prim.c pov_cyl_rim).  Unitless; both computations

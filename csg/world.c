@@ -259,12 +259,15 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
             return NULL;
         prim_pov_box(n, m, p, pb);
     }
-    if (n->kind == CSG_CYLINDER && n->u.cylinder.r1 == n->u.cylinder.r2 &&
-        isfinite(n->u.cylinder.h) && p->has_quadric) {  /* as POV-Ray's cylinder */
+    if (n->kind == CSG_CYLINDER && isfinite(n->u.cylinder.h) && p->has_quadric) {
+        /* as POV-Ray's cylinder or cone */
         PovCyl *pc = balloc(b, sizeof *pc);
         if (!pc)
             return NULL;
-        prim_pov_cyl(n, m, p, pc);
+        if (n->u.cylinder.r1 == n->u.cylinder.r2)
+            prim_pov_cyl(n, m, p, pc);
+        else
+            prim_pov_cone(n, m, p, pc);
     }
     CsgWorld *wd = b->w;
     if (wd->nprims == wd->capprims) {

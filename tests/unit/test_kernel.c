@@ -180,6 +180,47 @@ Test(kernel, cylinder_tangent_rays_as_povray_decides_them)
     csg_world_free(w);
 }
 
+/* Rays along y just outside the side of a cone standing on z (its big end, radius 2, at
+ * z = -1, its tip at z = 1), at heights k / 21 and 1 to 16 ulps beyond the silhouette
+ * x = 1 - z: a tangent in exact arithmetic rounds either way.  POV-Ray decides them in its
+ * canonical frame of the cone (the tip at the origin, x^2 + y^2 = z^2), turned by acos(-1)
+ * here, whose sine is not 0 (csg/prim.c pov_cyl_span); these are its answers, read from
+ * trace() in POV-Ray 3.7.0.10 for the same rays.  The world test would miss them all. */
+Test(kernel, cone_tangent_rays_as_povray_decides_them)
+{
+    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
+    c->u.cylinder.h = 2;
+    c->u.cylinder.r1 = 2;
+    c->u.cylinder.r2 = 0;
+    c->u.cylinder.center = true;
+    set_root(c);
+    CsgWorld *w = world();
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    static const char *const hit[14] = {"11110", "11111", "11111", "11100", "11111",
+                                        "11111", "11110", "11111", "11111", "11111",
+                                        "11110", "11111", "11111", "11111"};
+    int hits = 0, misses = 0;
+    for (int j = 0; j < 14; j++) {
+        double z = (-20 + 3 * j) / 21.0, x = 1.0 - z;
+        for (int u = 0, n = 1; u < 5; u++, n *= 2) {
+            double xo = x;
+            for (int i = 0; i < n; i++)
+                xo = nextafter(xo, INFINITY);
+            CsgRay r = {{xo, -10, z}, {0, 1, 0}};
+            CsgEnd e;
+            bool got = csg_world_first_hit(w, &r, 0.0, &s, NULL, &e), want = hit[j][u] == '1';
+            cr_assert_eq(got, want, "z %d/21, %d ulps out: %s, as POV-Ray", -20 + 3 * j, n,
+                         want ? "a hit" : "a miss");
+            hits += want;
+            misses += !want;
+        }
+    }
+    cr_assert(hits > 0 && misses > 0);
+    csg_scratch_fini(&s);
+    csg_world_free(w);
+}
+
 Test(kernel, cylinder_parallel_to_axis)
 {
     CsgNode *c = node(CSG_CYLINDER, 0, NULL);
