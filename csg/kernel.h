@@ -126,6 +126,8 @@ typedef struct PovCyl {
     double ext;    /* |centre| + half the box's diagonal: the solid's size from the origin */
     double cap[2][3];  /* plane k's normal as POV-Ray makes it (MTransNormal of its cap's
                           canonical normal), not yet normalised */
+    float obb[6];  /* POV-Ray's bounding box of the object (Cone::Compute_BBox through its
+                      Trans, in single precision): lower corner, lengths */
 } PovCyl;
 
 struct CsgPrim {
@@ -139,6 +141,12 @@ struct CsgPrim {
     bool touch_in;                     /* PK_BOX, PK_TBOX: a ray that only touches an edge
                                           meets the face it enters by, not the one it leaves
                                           by (mark_touch in world.c) */
+    bool pov_obb;                      /* a cylinder or cone (pcyl) that is an object of
+                                          POV-Ray's top level: first tested against its
+                                          single-precision bounding box as POV-Ray's
+                                          Intersect_BBox tests it (csg_world_pov_bounding) */
+    bool pov_root;                     /* a cylinder or cone that is a root of the scene
+                                          on its own */
     bool pov_bb;                       /* PK_BOX where POV-Ray would first test the box's
                                           own bounding box (a top-level object, or what
                                           bounds one): pbb, lower corner then size, as

@@ -810,6 +810,42 @@ static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
     return 1;
 }
 
+/* POV-Ray's test of a top-level object's single-precision bounding box before the object
+ * (ObjectBase::Intersect_BBox, as FindIntersection makes it for every object but boxes,
+ * spheres, planes, polynomials and triangles): the origin and 1 / d in single precision,
+ * the axes x, y, z each narrowing [tmin, tmax] in single precision, the near face chosen by
+ * the sign of 1 / d; a hit where tmin < the nearest so far (no limit here) and tmax >
+ * MIN_ISECT_DEPTH.  A ray with d_x = 0 whose origin lies on an x face gets 0 * inf = NaN
+ * there, which fails every later comparison, so it misses the object (on y or z the NaN
+ * only leaves [tmin, tmax] as it was). */
+static float round_float(double x);
+static bool pov_object_bbox(const float obb[6], const KRay *kr)
+{
+    float o[3], inv[3], lo[3], hi[3];
+    for (int i = 0; i < 3; i++) {
+        o[i] = round_float(kr->r.o[i]);
+        inv[i] = round_float(1.0 / kr->r.d[i]);
+        lo[i] = obb[i];
+        hi[i] = obb[i] + obb[3 + i];
+    }
+    float tn[3], tf[3];
+    for (int i = 0; i < 3; i++) {
+        bool neg = inv[i] < 0.0f;
+        tn[i] = ((neg ? hi : lo)[i] - o[i]) * inv[i];
+        tf[i] = ((neg ? lo : hi)[i] - o[i]) * inv[i];
+    }
+    float tmin = tn[0], tmax = tf[0];
+    for (int i = 1; i < 3; i++) {
+        if (tmin > tf[i] || tn[i] > tmax)
+            return false;
+        if (tn[i] > tmin)
+            tmin = tn[i];
+        if (tf[i] < tmax)
+            tmax = tf[i];
+    }
+    return tmin < INFINITY && tmax > (float)CSG_POV_MIN_ISECT_DEPTH;
+}
+
 /* pov_cyl_span on the line moved by shift along d (spans_local's frame: rebased_spans adds
  * the shift back). */
 static int pov_cyl_local(const CsgPrim *p, const KRay *kr, double shift, CsgInterval out[2])
@@ -839,6 +875,8 @@ static int pov_cyl_local(const CsgPrim *p, const KRay *kr, double shift, CsgInte
 KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr, double shift,
                             bool shifted, CsgInterval out[2])
 {
+    if (p->pov_obb && !pov_object_bbox(p->pcyl->obb, kr))
+        return 0;
     const double *d = kr->r.d;
     double lo = -CSG_INF, hi = CSG_INF;
     int slo = 0, shi = 0;
@@ -916,6 +954,8 @@ static int spans_local(const CsgPrim *p, const double o[3], double shift, const 
 {
     if (p->nplanes == 0)
         return quadric_spans(p, o, kr, out);  /* a bare quadric: no window to clip to */
+    if (p->pov_obb && !pov_object_bbox(p->pcyl->obb, kr))
+        return 0;
     const double *d = kr->r.d;
     CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
     for (int k = 0; k < p->nplanes; k++) {
@@ -1102,8 +1142,43 @@ static void pov_normalize(double v[3])
  * negation, or MInvers of the matrix).  An up within EPSILON of -z makes the rotation a
  * turn by acos(-1) about x, whose sine is not 0: the frame's y and z pick up parts of
  * 1e-16. */
+/* POV-Ray's MTimesA(r, a): r becomes r a, each entry summed over k in order. */
+static void pov_times_a(double r[4][4], double a[4][4])
+{
+    for (int i = 0; i < 4; i++) {
+        double t[4] = {r[i][0], r[i][1], r[i][2], r[i][3]};
+        for (int j = 0; j < 4; j++)
+            r[i][j] = t[0] * a[0][j] + t[1] * a[1][j] + t[2] * a[2][j] + t[3] * a[3][j];
+    }
+}
+
+/* Cone::Compute_BBox: the canonical box (-1, -1, dist) + (2, 2, 1 - dist), made in single
+ * precision, its eight corners through the Trans matrix fwd (MTransPoint), their extent
+ * clipped to BOUND_HUGE / 2 and made single again (Recompute_BBox). */
+static void pov_cone_bbox(double fwd[4][4], double dist, float obb[6])
+{
+    const float ll[3] = {-1.0f, -1.0f, (float)dist}, len[3] = {2.0f, 2.0f, (float)(1.0 - dist)};
+    double lo[3] = {2e10, 2e10, 2e10}, hi[3] = {-2e10, -2e10, -2e10};  /* BOUND_HUGE */
+    for (int i = 1; i <= 8; i++) {
+        double c[3] = {(double)ll[0] + ((i & 1) ? (double)len[0] : 0.0),
+                       (double)ll[1] + ((i & 2) ? (double)len[1] : 0.0),
+                       (double)ll[2] + ((i & 4) ? (double)len[2] : 0.0)};
+        for (int k = 0; k < 3; k++) {
+            double x = c[0] * fwd[0][k] + c[1] * fwd[1][k] + c[2] * fwd[2][k] + fwd[3][k];
+            lo[k] = x < lo[k] ? x : lo[k];
+            hi[k] = x > hi[k] ? x : hi[k];
+        }
+    }
+    for (int k = 0; k < 3; k++) {
+        lo[k] = lo[k] < -1e10 ? -1e10 : lo[k];
+        hi[k] = hi[k] > 1e10 ? 1e10 : hi[k];
+        obb[k] = (float)lo[k];
+        obb[3 + k] = (float)(hi[k] - lo[k]);
+    }
+}
+
 static void pov_frame(const double origin[3], const double up_in[3], double radius,
-                      double length, const CsgMat4 *m, double inv[4][4])
+                      double length, const CsgMat4 *m, double inv[4][4], double fwd[4][4])
 {
     double up[3] = {up_in[0], up_in[1], up_in[2]};
     memset(inv, 0, 16 * sizeof inv[0][0]);
@@ -1134,12 +1209,25 @@ static void pov_frame(const double origin[3], const double up_in[3], double radi
     double t[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
                       {-origin[0], -origin[1], -origin[2], 1}};
     pov_times_b(t, inv);
+    /* the forward matrix the same way (MTimesA): the scale, the rotation, the translation */
+    memset(fwd, 0, 16 * sizeof fwd[0][0]);
+    fwd[0][0] = radius;
+    fwd[1][1] = radius;
+    fwd[2][2] = length;
+    fwd[3][3] = 1.0;
+    pov_times_a(fwd, R);
+    double tf[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
+                       {origin[0], origin[1], origin[2], 1}};
+    pov_times_a(fwd, tf);
     const double (*a)[4] = m->m;
     if (csg_mat4_moves_only(m)) {
         if (a[0][3] != 0 || a[1][3] != 0 || a[2][3] != 0) {
             double u[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
                               {-a[0][3], -a[1][3], -a[2][3], 1}};
             pov_times_b(u, inv);
+            double uf[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},
+                               {a[0][3], a[1][3], a[2][3], 1}};
+            pov_times_a(fwd, uf);
         }
     } else {
         double M[4][4], Mi[4][4];
@@ -1150,6 +1238,7 @@ static void pov_frame(const double origin[3], const double up_in[3], double radi
         }
         pov_inverse(M, Mi);
         pov_times_b(Mi, inv);
+        pov_times_a(fwd, M);
     }
 }
 
@@ -1187,9 +1276,11 @@ void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
     double len = sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]), k = 1.0 / len;
     for (int i = 0; i < 3; i++)
         up[i] *= k;
-    pov_frame(base, up, r, len, m, c->inv);
+    double fwd[4][4];
+    pov_frame(base, up, r, len, m, c->inv, fwd);
     c->cone = false;
     c->dist = 0.0;
+    pov_cone_bbox(fwd, 0.0, c->obb);
     c->sf[0] = 1;  /* z = 1 is the apex's cap, plane 0 at z0; z = 0 plane 1 */
     c->sf[1] = 2;
     /* POV-Ray's "parallel" a_p <= EPSILON, a_p = (a / r^2) / (a / r^2 + D_z^2) with D_z^2
@@ -1244,9 +1335,11 @@ bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
     double tlen = tmpf + len;
     if ((ra - rb) * len / tlen < CSG_POV_EPSILON)
         return false;
-    pov_frame(origin, axis, ra, tlen, m, c->inv);
+    double fwd[4][4];
+    pov_frame(origin, axis, ra, tlen, m, c->inv, fwd);
     c->cone = true;
     c->dist = tmpf / tlen;
+    pov_cone_bbox(fwd, c->dist, c->obb);
     c->sf[0] = swap ? 2 : 1;  /* z = 1, the bigger end: plane 0 at z0 unless swapped */
     c->sf[1] = swap ? 1 : 2;
     /* POV-Ray's "parallel" |a_p| < EPSILON, a_p = (D_x^2 + D_y^2 - D_z^2) / |D|^2 for the
@@ -1525,7 +1618,7 @@ __attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[
         }
         return true;
     }
-    if (p->kind != PK_AXIS || !p->bounded || !p->slab)
+    if (p->kind != PK_AXIS || !p->bounded || !p->slab || p->pov_obb)
         return false;
     st->box_tests += cnt;
     /* bb_hit: the same faces (the rays share an octant) and the same max and min order */

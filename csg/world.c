@@ -460,7 +460,18 @@ void csg_world_pov_bounding(CsgWorld *w, size_t nlights)
     size_t finite = nlights;
     for (uint32_t i = 0; i < count; i++)
         finite += box_finite(&kids[i]->box);
-    if (finite < CSG_POV_BOUNDING_THRESHOLD)
+    bool tree = finite >= CSG_POV_BOUNDING_THRESHOLD;
+    /* POV-Ray tests each of its top-level objects but boxes, spheres, planes, polynomials
+     * and triangles against its own single-precision bounding box first (Intersect_BBox):
+     * the cylinders and cones among them take that test (CsgPrim.pov_obb).  Its objects are
+     * the top level's solids where it builds its bounding tree (which splits the top-level
+     * unions), else the scene's roots (CsgPrim.pov_root). */
+    for (uint32_t i = 0; i < count; i++)
+        if (kids[i]->kind == WN_PRIM && kids[i]->prim->pcyl) {
+            CsgPrim *p = w->prims[kids[i]->prim->id];
+            p->pov_obb = tree || p->pov_root;
+        }
+    if (!tree)
         return;
     for (uint32_t i = 0; i < count; i++)
         if (box_finite(&kids[i]->box))
@@ -501,6 +512,8 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
         WNode *r = build(&b, s->roots[i], &id, NULL);
         if (r)
             roots[k++] = r;
+        if (r && r->kind == WN_PRIM && r->prim->pcyl)  /* one of POV-Ray's objects */
+            w->prims[r->prim->id]->pov_root = true;
     }
     if (roots && k)
         w->root = k == 1 ? roots[0] : op_node(&b, WN_UNION, roots, k);
