@@ -147,6 +147,10 @@ struct CsgPrim {
                                           Intersect_BBox tests it (csg_world_pov_bounding) */
     bool pov_root;                     /* a cylinder or cone that is a root of the scene
                                           on its own */
+    bool has_pob;                      /* pob holds POV-Ray's bounding box of the solid */
+    float pob[6];                      /* a box's, sphere's, cylinder's or cone's bounding box
+                                          as POV-Ray makes it (lower corner, lengths, in
+                                          single precision), for its CSG's (world.c) */
     bool pov_bb;                       /* PK_BOX where POV-Ray would first test the box's
                                           own bounding box (a top-level object, or what
                                           bounds one): pbb, lower corner then size, as
@@ -232,6 +236,10 @@ struct WNode {
     const CsgPrim *prim;               /* WN_PRIM, WN_MESH (prim->mesh) */
     const Bvh *bvh;                    /* WN_UNION with many kids, else NULL */
     bool flat;                         /* an operation evaluated in stack lists (world.c) */
+    bool pov_root;                     /* an operation that is a root of the scene */
+    const float *obb;                  /* a top-level operation that is one of POV-Ray's
+                                          objects: its single-precision bounding box, which
+                                          POV-Ray tests first (prim_pov_object_bbox) */
     uint8_t nspans;                    /* if flat: the most intervals its list can hold */
     CsgBox box;
 };
@@ -349,6 +357,12 @@ void prim_mark_pov_bbox(CsgPrim *p);
 void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b);
 /* Fills c for a capped cylinder (r1 = r2, finite h) under world matrix m and points p at it. */
 void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
+/* POV-Ray's bounding box of solid n under m into p->pob where it knows it (a box, a sphere
+ * written as one with a translation, a cylinder or cone after prim_pov_cyl/prim_pov_cone). */
+void prim_pov_bounds(const CsgNode *n, const CsgMat4 *m, CsgPrim *p);
+/* Does the ray pass POV-Ray's single-precision test of an object's bounding box obb
+ * (Intersect_BBox)? */
+bool prim_pov_object_bbox(const float obb[6], const KRay *kr);
 /* The same for a cone (r1 != r2); false, p untouched, where POV-Ray would take it as a
  * cylinder (radii within EPSILON) and the world test stays. */
 bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);

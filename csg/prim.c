@@ -819,7 +819,7 @@ static int pov_cyl_span(const CsgPrim *p, const KRay *kr, CsgInterval out[2])
  * there, which fails every later comparison, so it misses the object (on y or z the NaN
  * only leaves [tmin, tmax] as it was). */
 static float round_float(double x);
-static bool pov_object_bbox(const float obb[6], const KRay *kr)
+bool prim_pov_object_bbox(const float obb[6], const KRay *kr)
 {
     float o[3], inv[3], lo[3], hi[3];
     for (int i = 0; i < 3; i++) {
@@ -875,7 +875,7 @@ static int pov_cyl_local(const CsgPrim *p, const KRay *kr, double shift, CsgInte
 KERNEL_INLINE int axis_core(const CsgPrim *p, const double o[3], const KRay *kr, double shift,
                             bool shifted, CsgInterval out[2])
 {
-    if (p->pov_obb && !pov_object_bbox(p->pcyl->obb, kr))
+    if (p->pov_obb && kr->axial && !prim_pov_object_bbox(p->pcyl->obb, kr))
         return 0;
     const double *d = kr->r.d;
     double lo = -CSG_INF, hi = CSG_INF;
@@ -954,7 +954,7 @@ static int spans_local(const CsgPrim *p, const double o[3], double shift, const 
 {
     if (p->nplanes == 0)
         return quadric_spans(p, o, kr, out);  /* a bare quadric: no window to clip to */
-    if (p->pov_obb && !pov_object_bbox(p->pcyl->obb, kr))
+    if (p->pov_obb && kr->axial && !prim_pov_object_bbox(p->pcyl->obb, kr))
         return 0;
     const double *d = kr->r.d;
     CsgEnd lo = end_at(-CSG_INF, p, 0), hi = end_at(CSG_INF, p, 0);
@@ -1364,6 +1364,35 @@ bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c)
     return true;
 }
 
+void prim_pov_bounds(const CsgNode *n, const CsgMat4 *m, CsgPrim *p)
+{
+    if (p->pcyl) {  /* Cone::Compute_BBox, done with the frame */
+        memcpy(p->pob, p->pcyl->obb, sizeof p->pob);
+        p->has_pob = true;
+    } else if (p->kind == PK_TBOX) {  /* prim_pov_box's, Box::Compute_BBox through Trans */
+        memcpy(p->pob, p->pbb, sizeof p->pob);
+        p->has_pob = true;
+    } else if (p->kind == PK_BOX && csg_mat4_moves_only(m)) {
+        /* Box::Translate moves the corners; Compute_BBox: the lower one and their
+         * difference, each made single */
+        for (int i = 0; i < 3; i++) {
+            p->pob[i] = round_float(p->box.lo[i]);
+            p->pob[3 + i] = round_float(p->box.hi[i] - p->box.lo[i]);
+        }
+        p->has_pob = true;
+    } else if (p->kind == PK_SPHERE && csg_mat4_moves_only(m) &&
+               (n->kind == CSG_SPHERE || n->kind == CSG_ELLIPSOID)) {
+        /* the export's sphere { <0, 0, 0>, r translate t }: Sphere::Translate moves the
+         * centre; Compute_BBox: centre - r and 2 r, each made single */
+        double r = n->kind == CSG_SPHERE ? n->u.sphere.r : n->u.ellipsoid.r[0];
+        for (int i = 0; i < 3; i++) {
+            p->pob[i] = round_float(m->m[i][3] - r);
+            p->pob[3 + i] = round_float(2.0 * r);
+        }
+        p->has_pob = true;
+    }
+}
+
 /* One axis of POV-Ray's bounding-tree test (its leaf's Check_And_Enqueue): the origin and
  * 1 / d as floats, the near-or-far time (lo - o) / d in float, the other one that plus
  * size / d, added in double. */
@@ -1618,8 +1647,8 @@ __attribute__((target("avx"))) bool prim_query4(const CsgPrim *p, const KRay kr[
         }
         return true;
     }
-    if (p->kind != PK_AXIS || !p->bounded || !p->slab || p->pov_obb)
-        return false;
+    if (p->kind != PK_AXIS || !p->bounded || !p->slab)
+        return false;  /* (the lanes' rays are not axial: no pov_obb test) */
     st->box_tests += cnt;
     /* bb_hit: the same faces (the rays share an octant) and the same max and min order */
     __m256d bn[3], bf[3];

@@ -269,6 +269,7 @@ static WNode *build_prim(Build *b, const CsgNode *n, const CsgMat4 *m, const Csg
         else
             prim_pov_cone(n, m, p, pc);
     }
+    prim_pov_bounds(n, m, p);
     CsgWorld *wd = b->w;
     if (wd->nprims == wd->capprims) {
         size_t ncap = wd->capprims ? wd->capprims * 2 : 64;
@@ -450,6 +451,64 @@ static bool box_finite(const CsgBox *b)
             return false;
     return true;
 }
+/* POV-Ray's bounding box of n as its CSG objects compute theirs (CSG::Compute_BBox), in
+ * double, from its solids' single-precision ones: an intersection's is the intersection of
+ * its operands' boxes, a difference's its first operand's (the others are inverted), a
+ * union's the union.  False where a solid's box is not known (CsgPrim.pob). */
+static bool pov_csg_bounds(const WNode *n, double mn[3], double mx[3])
+{
+    if (n->kind == WN_PRIM) {
+        const CsgPrim *p = n->prim;
+        if (!p->has_pob)
+            return false;
+        for (int i = 0; i < 3; i++) {
+            mn[i] = (double)p->pob[i];
+            mx[i] = (double)p->pob[i] + (double)p->pob[3 + i];  /* Make_min_max_from_BBox */
+        }
+        return true;
+    }
+    if (n->kind == WN_MESH || n->count == 0)
+        return false;
+    if (n->kind == WN_DIFFERENCE)
+        return pov_csg_bounds(n->kids[0], mn, mx);
+    bool isect = n->kind == WN_INTERSECTION;
+    for (int i = 0; i < 3; i++) {
+        mn[i] = isect ? -2e10 : 2e10;  /* BOUND_HUGE */
+        mx[i] = isect ? 2e10 : -2e10;
+    }
+    for (uint32_t k = 0; k < n->count; k++) {
+        double a[3], b[3];
+        if (!pov_csg_bounds(n->kids[k], a, b))
+            return false;
+        for (int i = 0; i < 3; i++) {
+            mn[i] = isect ? (a[i] > mn[i] ? a[i] : mn[i]) : (a[i] < mn[i] ? a[i] : mn[i]);
+            mx[i] = isect ? (b[i] < mx[i] ? b[i] : mx[i]) : (b[i] > mx[i] ? b[i] : mx[i]);
+        }
+    }
+    return true;
+}
+
+/* A top-level operation's box as POV-Ray keeps it: NULL where it is not known, empty (POV-Ray
+ * then keeps its first, huge one) or longer than CRITICAL_LENGTH (1e10) on an axis. */
+static const float *pov_csg_box(CsgWorld *w, const WNode *n)
+{
+    double mn[3], mx[3];
+    if (!pov_csg_bounds(n, mn, mx))
+        return NULL;
+    float *b = csg_arena_alloc(&w->arena, 6 * sizeof *b);
+    if (!b)
+        return NULL;
+    for (int i = 0; i < 3; i++) {
+        if (mn[i] > mx[i])
+            return NULL;
+        b[i] = (float)mn[i];
+        b[3 + i] = (float)(mx[i] - mn[i]);
+        if (b[3 + i] > 1e10f)
+            return NULL;
+    }
+    return b;
+}
+
 void csg_world_pov_bounding(CsgWorld *w, size_t nlights)
 {
     const WNode *r = w->root;
@@ -466,11 +525,16 @@ void csg_world_pov_bounding(CsgWorld *w, size_t nlights)
      * the cylinders and cones among them take that test (CsgPrim.pov_obb).  Its objects are
      * the top level's solids where it builds its bounding tree (which splits the top-level
      * unions), else the scene's roots (CsgPrim.pov_root). */
-    for (uint32_t i = 0; i < count; i++)
-        if (kids[i]->kind == WN_PRIM && kids[i]->prim->pcyl) {
-            CsgPrim *p = w->prims[kids[i]->prim->id];
+    for (uint32_t i = 0; i < count; i++) {
+        WNode *k = kids[i];
+        if (k->kind == WN_PRIM && k->prim->pcyl) {
+            CsgPrim *p = w->prims[k->prim->id];
             p->pov_obb = tree || p->pov_root;
+        } else if ((k->kind == WN_DIFFERENCE || k->kind == WN_INTERSECTION) &&
+                   (tree || k->pov_root)) {
+            k->obb = pov_csg_box(w, k);
         }
+    }
     if (!tree)
         return;
     for (uint32_t i = 0; i < count; i++)
@@ -514,6 +578,8 @@ CsgWorld *csg_world_build(const CsgScene *s, CsgMem *mem, const char **err)
             roots[k++] = r;
         if (r && r->kind == WN_PRIM && r->prim->pcyl)  /* one of POV-Ray's objects */
             w->prims[r->prim->id]->pov_root = true;
+        if (r && (r->kind == WN_DIFFERENCE || r->kind == WN_INTERSECTION))
+            r->pov_root = true;
     }
     if (roots && k)
         w->root = k == 1 ? roots[0] : op_node(&b, WN_UNION, roots, k);
@@ -743,6 +809,8 @@ static size_t flat_kid(const WNode *k, const KRay *r, CsgStats *st, CsgInterval 
 
 static size_t flat_spans(const WNode *n, const KRay *r, CsgStats *st, CsgInterval *out)
 {
+    if (n->obb && r->axial && !prim_pov_object_bbox(n->obb, r))
+        return 0;
     CsgInterval buf[2][FLAT_SPANS + 1];
     CsgInterval *acc = buf[0], *res = buf[1];
     size_t na = flat_kid(n->kids[0], r, st, acc);
@@ -799,6 +867,8 @@ static int eval_in(const WNode *n, const KRay *r, double t0, double t1, CsgScrat
     if (n->kind == WN_MESH)
         return mesh_spans(n->prim, r, s, st, &out->count);
     st->csg_evals++;
+    if (n->obb && r->axial && !prim_pov_object_bbox(n->obb, r))
+        return 0;
     if (n->bvh)
         return eval_bvh(n, r, s, st, out);
     if (n->flat)
@@ -1292,7 +1362,7 @@ static void flat_spans4(const WNode *n, const KRay kr[4], const KRay4 *R, unsign
     for (int i = 0; i < 4; i++) {
         acc[i] = buf[i][0];
         res[i] = buf[i][1];
-        na[i] = 0;
+        na[i] = 0;  /* (the lanes' rays are not axial: no obb test) */
     }
     flat_kid4(n->kids[0], kr, R, lanes, st, acc, na);
     for (uint32_t c = 1; c < n->count; c++) {

@@ -5,11 +5,11 @@
 // decides them in its cone's canonical frame (x^2 + y^2 = z^2, z from dist to 1, the bigger
 // end moved to the apex, the origin at the tip), through the Trans it builds; qcsg decides
 // such rays the same way (csg/prim.c pov_cyl_span) and shades them with POV-Ray's normal.
-// The cones are turned about their axes so that no rim lies on a face of POV-Ray's
-// single-precision bounding box, whose test misses rays that run exactly along a face; the
-// frustum's top lies half a pixel off the rows: a ray along an end's plane that rounding
-// puts just outside the solid's box is not tested, where POV-Ray's frame, turned by a part
-// of 1e-16, can still meet the rim (noted on issue 4).
+// The cones are turned about their axes, which turns their frames too (bbox-faces*.scad
+// have rims on the faces of POV-Ray's bounding boxes instead); the frustum's top lies half
+// a pixel off the rows: a ray along an end's plane that rounding puts just outside the
+// solid's box is not tested, where POV-Ray's frame, turned by a part of 1e-16, can still
+// meet the rim (docs/geometry.md).
 // compare: -W 203 -H 147
 camera(eye = [0, -10, 0], center = [0, 0, 0], up = [0, 0, 1], projection = "orthographic", height = 7);
 light(position = [5, -8, 9]);
