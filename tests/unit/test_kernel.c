@@ -221,6 +221,47 @@ Test(kernel, cone_tangent_rays_as_povray_decides_them)
     csg_world_free(w);
 }
 
+/* POV-Ray tests its top-level objects (boxes, spheres, planes and polynomials aside)
+ * against their single-precision bounding boxes first, and a ray with no x direction whose
+ * origin lies on an x face of that box meets 0 * inf = NaN there and misses the object; on
+ * a y or z face the NaN changes nothing.  After csg_world_pov_bounding the kernel's first
+ * hits and shadow tests do the same, for a cylinder and for a difference of a box (whose
+ * box is the box's); before it, as for the language's queries, the rays hit. */
+Test(kernel, povray_bounding_box_test_of_objects)
+{
+    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
+    c->u.cylinder.h = 2;
+    c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
+    c->u.cylinder.center = true;
+    CsgNode *d = op2(CSG_DIFFERENCE, translate(3, 0, -1, cube(2, 2, 2, false)),
+                     translate(4, 0.5, 0, sphere(0.5)));
+    CsgNode *kids[2] = {c, d};
+    /* rays along y on the cylinder's x face (tangent: a hit by POV-Ray's arithmetic), on
+     * the box's x face and on its z face; then along x on the cylinder's y face */
+    static const double o[4][3] = {{-1, -10, 0}, {3, -10, 0.5}, {3.5, -10, -1}, {-10, -1, 0}};
+    static const double dir[4][3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}, {1, 0, 0}};
+    static const bool pov[4] = {false, false, true, true};
+    CsgScratch s;
+    csg_scratch_init(&s, &mem);
+    for (int pass = 0; pass < 2; pass++) {
+        set_root(node(CSG_UNION, 2, kids));
+        CsgWorld *w = world();
+        if (pass)
+            csg_world_pov_bounding(w, 1);
+        for (int i = 0; i < 4; i++) {
+            CsgRay r = {{o[i][0], o[i][1], o[i][2]}, {dir[i][0], dir[i][1], dir[i][2]}};
+            CsgEnd e;
+            bool want = pass ? pov[i] : true;
+            cr_assert_eq(csg_world_first_hit(w, &r, 1e-4, &s, NULL, &e), want,
+                         "pass %d ray %d: %s", pass, i, want ? "a hit" : "a miss");
+            cr_assert_eq(csg_world_occluded(w, &r, 1e-3, 100, &s, NULL), want,
+                         "pass %d ray %d: shadow", pass, i);
+        }
+        csg_world_free(w);
+    }
+    csg_scratch_fini(&s);
+}
+
 Test(kernel, cylinder_parallel_to_axis)
 {
     CsgNode *c = node(CSG_CYLINDER, 0, NULL);
