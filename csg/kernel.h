@@ -5,6 +5,7 @@
 #include "csg.h"
 #include "tolerance.h"
 
+#include <float.h>
 #include <math.h>
 #ifdef __SSE2__
 #include <emmintrin.h>  /* x86-64 baseline: bvh4_hit's two-lane doubles */
@@ -309,11 +310,22 @@ struct CsgWorld {
 void world_warn(CsgWorld *w, const CsgNode *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* x rounded to a float as the hardware does, to an infinity past the range (a C cast there
+ * is undefined) */
+static inline float round_float(double x)
+{
+    if (fabs(x) > (double)FLT_MAX)
+        return x > 0 ? INFINITY : -INFINITY;
+    return (float)x;
+}
+
 /* ---- prim.c ------------------------------------------------------------------------------ */
 
 /* Fills p from a solid scene node under the world matrix m.  Returns false when the solid is
  * empty (a non-positive size or radius), with p untouched. */
 bool prim_from_node(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, const char **err);
+/* The inverse of affine matrix m into inv; false if singular. */
+bool prim_affine_inverse(const CsgMat4 *m, double inv[4][4]);
 /* The intervals of the ray inside p (at most 2), ascending; returns their count.  [t0, t1] is
  * the ray's crossing of p->box, which the caller has already found (any values if the box is
  * unbounded). */
@@ -348,24 +360,25 @@ static inline int prim_query_inline(const CsgPrim *p, const KRay *r, CsgStats *s
     return prim_query(p, r, st, out);
 }
 bool prim_inside(const CsgPrim *p, const double x[3]);
+/* ---- povframe.c: primitives as POV-Ray holds them ------------------------------------------ */
+
 /* Marks a PK_BOX or PK_TBOX primitive as bounding a POV-Ray top-level object
  * (CsgPrim.pov_bb). */
 void prim_mark_pov_bbox(CsgPrim *p);
-
 /* Makes p, the cube n under m (not a translation), PK_TBOX with its numbers in *b, which
  * must live as long as p. */
 void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b);
 /* Fills c for a capped cylinder (r1 = r2, finite h) under world matrix m and points p at it. */
 void prim_pov_cyl(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
+/* The same for a cone (r1 != r2); false, p untouched, where POV-Ray would take it as a
+ * cylinder (radii within EPSILON) and the world test stays. */
+bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
 /* POV-Ray's bounding box of solid n under m into p->pob where it knows it (a box, a sphere
  * written as one with a translation, a cylinder or cone after prim_pov_cyl/prim_pov_cone). */
 void prim_pov_bounds(const CsgNode *n, const CsgMat4 *m, CsgPrim *p);
 /* Does the ray pass POV-Ray's single-precision test of an object's bounding box obb
  * (Intersect_BBox)? */
 bool prim_pov_object_bbox(const float obb[6], const KRay *kr);
-/* The same for a cone (r1 != r2); false, p untouched, where POV-Ray would take it as a
- * cylinder (radii within EPSILON) and the world test stays. */
-bool prim_pov_cone(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovCyl *c);
 
 /* ---- interval.c -------------------------------------------------------------------------- */
 

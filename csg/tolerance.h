@@ -77,7 +77,7 @@
 #define CSG_POV_CYL_RIM 1e-12
 /* POV-Ray's MIN_ISECT_DEPTH (1e-4 along a unit ray; the renderer's RENDER_HIT_MIN is the
  * same number): its bounding-box test of an object passes only a box that extends past it
- * (csg/prim.c pov_object_bbox). */
+ * (csg/povframe.c prim_pov_object_bbox). */
 #define CSG_POV_MIN_ISECT_DEPTH 1e-4
 /* POV-Ray's MAX_DISTANCE: no hit farther along a unit ray. */
 #define CSG_POV_MAX_DISTANCE 1e7

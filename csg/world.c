@@ -1043,9 +1043,8 @@ static const CsgEnd *first_visible(CsgSpans sp, double tmin, double tmax)
  * entry is a hidden surface), or no end while the ray starts inside. */
 static bool merge_in_doubt(CsgSpans sp, const CsgEnd *e, double tmin)
 {
-    _Static_assert(sizeof(CsgInterval) == 2 * sizeof(CsgEnd), "an interval is two ends");
-    if (e)  /* the ends alternate in, out: an exit has an odd index */
-        return (e - &sp.items->in) & 1;
+    if (e)  /* an exit lies at an odd multiple of an end's size into its interval */
+        return (size_t)((const char *)e - (const char *)sp.items) % sizeof(CsgInterval) != 0;
     for (size_t i = 0; i < sp.count; i++)
         if (sp.items[i].out.t > tmin)
             return sp.items[i].in.t <= tmin;
@@ -1092,7 +1091,7 @@ static int apart_kid(const WNode *n, const WNode *kid, uint32_t j, void *vctx)
 }
 
 /* The first hit of r past tmin on union u as POV-Ray's union sees it, each kid's surfaces
- * its own: the nearest visible end of any kid (of equal ones, the first met).  For a ray
+ * its own: the nearest visible end of any kid (of equal ones, apart_kid's).  For a ray
  * the merge is in doubt for (merge_in_doubt): one starting inside a solid of the top level,
  * which a reflected ray does when it enters a solid within the nearest accepted hit, or one
  * from an eye inside.  Out of line and cold: the walks that call it stay small.  Out of

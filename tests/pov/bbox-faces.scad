@@ -4,7 +4,7 @@
 // (boxes, spheres, planes and polynomials aside) against its own single-precision bounding
 // box first; a ray with no x direction whose origin lies on an x face of that box meets
 // 0 * inf = NaN there and misses the object.  qcsg makes the same test for cylinders and
-// cones that are POV-Ray's objects (csg/prim.c pov_object_bbox); without it the cylinder's
+// cones that are POV-Ray's objects (csg/povframe.c prim_pov_object_bbox); without it the cylinder's
 // left silhouette column differs.  Three objects and a light: POV-Ray builds its bounding
 // tree (bbox-faces-one.scad has a lone cone, without it).
 // compare: -W 203 -H 147
