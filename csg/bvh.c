@@ -171,7 +171,7 @@ static bool best_split(const Builder *b, uint32_t lo, uint32_t hi, const Bounds 
     return found;
 }
 
-/* Past this depth splits are medians, so traversal stacks stay small (BVH_STACK in world.c). */
+/* Past this depth splits are medians, so traversal stacks stay small (BVH_STACK in worldray.c). */
 enum { SAH_DEPTH = 40 };
 
 static bool build_halves(Builder *b, uint32_t left, uint32_t lo, uint32_t mid, uint32_t hi,

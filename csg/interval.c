@@ -195,6 +195,14 @@ CsgBox box_infinite(void)
     return b;
 }
 
+bool box_finite(const CsgBox *b)
+{
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(b->lo[i]) || !isfinite(b->hi[i]))
+            return false;
+    return true;
+}
+
 bool box_is_empty(const CsgBox *b)
 {
     return !(b->lo[0] <= b->hi[0] && b->lo[1] <= b->hi[1] && b->lo[2] <= b->hi[2]);

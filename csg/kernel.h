@@ -236,7 +236,7 @@ struct WNode {
     WNode **kids;                      /* operations */
     const CsgPrim *prim;               /* WN_PRIM, WN_MESH (prim->mesh) */
     const Bvh *bvh;                    /* WN_UNION with many kids, else NULL */
-    bool flat;                         /* an operation evaluated in stack lists (world.c) */
+    bool flat;                         /* an operation evaluated in stack lists (worldray.c) */
     bool pov_root;                     /* an operation that is a root of the scene */
     const float *obb;                  /* a top-level operation that is one of POV-Ray's
                                           objects: its single-precision bounding box, which
@@ -268,7 +268,7 @@ static inline bool sphere_roots(const double c[3], double r2, const KRay *kr, do
     return true;
 }
 
-/* Room for need intervals in the scratch (world.c): -1 when out of memory.  Lists are kept
+/* Room for need intervals in the scratch (worldray.c): -1 when out of memory.  Lists are kept
  * as offsets, so growing (the rare path) does not invalidate them. */
 int scratch_grow(CsgScratch *s, size_t need);
 static inline int scratch_room(CsgScratch *s, size_t need)
@@ -393,6 +393,7 @@ size_t spans_difference(const CsgSpans *a, const CsgSpans *b, CsgInterval *out);
 CsgBox box_empty(void);
 CsgBox box_infinite(void);
 bool box_is_empty(const CsgBox *b);
+bool box_finite(const CsgBox *b);  /* every face finite */
 void box_extend(CsgBox *b, const CsgBox *c);
 void box_clip(CsgBox *b, const CsgBox *c);
 /* Does the line of r meet b?  The parameter range of the crossing goes to t0..t1.

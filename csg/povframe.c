@@ -1,7 +1,7 @@
 /* povframe.c - primitives as POV-Ray 3.7.0.10 holds them, where rounding decides a ray:
  * the frames, inverses and single-precision bounding boxes it builds for boxes, cylinders
  * and cones (from the export's text, composed as it composes them), for the tests in prim.c
- * and world.c that copy its arithmetic.  Facts from POV-Ray's source, no code of it. */
+ * and worldray.c that copy its arithmetic.  Facts from POV-Ray's source, no code of it. */
 #include "kernel.h"
 
 #include <math.h>
