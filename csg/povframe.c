@@ -24,6 +24,31 @@ void prim_mark_pov_bbox(CsgPrim *p)
     }
 }
 
+/* Recompute_BBox: the box ll + len (single precision) through the matrix M (MTransPoint),
+ * its eight corners' extent clipped to half of BOUND_HUGE, in single precision again, into
+ * out (lower corner, lengths). */
+static void pov_recompute_bbox(const float ll[3], const float len[3], double M[4][4],
+                               float out[6])
+{
+    double lo[3] = {2e10, 2e10, 2e10}, hi[3] = {-2e10, -2e10, -2e10};  /* BOUND_HUGE */
+    for (int c = 0; c < 8; c++) {
+        double x[3];
+        for (int i = 0; i < 3; i++)
+            x[i] = (double)ll[i] + (c >> i & 1 ? (double)len[i] : 0.0);
+        for (int i = 0; i < 3; i++) {
+            double w = x[0] * M[0][i] + x[1] * M[1][i] + x[2] * M[2][i] + M[3][i];
+            lo[i] = w < lo[i] ? w : lo[i];
+            hi[i] = w > hi[i] ? w : hi[i];
+        }
+    }
+    for (int i = 0; i < 3; i++) {
+        lo[i] = lo[i] < -1e10 ? -1e10 : lo[i];
+        hi[i] = hi[i] > 1e10 ? 1e10 : hi[i];
+        out[i] = round_float(lo[i]);
+        out[3 + i] = round_float(hi[i] - lo[i]);
+    }
+}
+
 /* POV-Ray's inverse of a 4x4 matrix m (MInvers; m is not changed): each entry a signed
  * cofactor over the determinant expanded along the first row.  The cofactor of (i, j), with
  * the rows a < b < c and the columns p < q < s that are left, is summed as POV-Ray sums it:
@@ -87,23 +112,7 @@ void prim_pov_box(const CsgNode *n, const CsgMat4 *m, CsgPrim *p, PovBox *b)
         ll[i] = round_float(b->lo[i]);
         sz[i] = round_float(b->hi[i] - b->lo[i]);
     }
-    double lo[3] = {2e10, 2e10, 2e10}, hi[3] = {-2e10, -2e10, -2e10};
-    for (int c = 0; c < 8; c++) {
-        double x[3];
-        for (int i = 0; i < 3; i++)
-            x[i] = (double)ll[i] + (c >> i & 1 ? (double)sz[i] : 0.0);
-        for (int i = 0; i < 3; i++) {
-            double w = x[0] * M[0][i] + x[1] * M[1][i] + x[2] * M[2][i] + M[3][i];
-            lo[i] = w < lo[i] ? w : lo[i];
-            hi[i] = w > hi[i] ? w : hi[i];
-        }
-    }
-    for (int i = 0; i < 3; i++) {
-        lo[i] = lo[i] < -1e10 ? -1e10 : lo[i];
-        hi[i] = hi[i] > 1e10 ? 1e10 : hi[i];
-        p->pbb[i] = round_float(lo[i]);
-        p->pbb[3 + i] = round_float(hi[i] - lo[i]);
-    }
+    pov_recompute_bbox(ll, sz, M, p->pbb);
     p->pbox = b;
     p->kind = PK_TBOX;
 }
@@ -145,28 +154,11 @@ static void pov_times_a(double r[4][4], double a[4][4])
 }
 
 /* Cone::Compute_BBox: the canonical box (-1, -1, dist) + (2, 2, 1 - dist), made in single
- * precision, its eight corners through the Trans matrix fwd (MTransPoint), their extent
- * clipped to BOUND_HUGE / 2 and made single again (Recompute_BBox). */
+ * precision, through the Trans matrix fwd. */
 static void pov_cone_bbox(double fwd[4][4], double dist, float obb[6])
 {
     const float ll[3] = {-1.0f, -1.0f, (float)dist}, len[3] = {2.0f, 2.0f, (float)(1.0 - dist)};
-    double lo[3] = {2e10, 2e10, 2e10}, hi[3] = {-2e10, -2e10, -2e10};  /* BOUND_HUGE */
-    for (int i = 1; i <= 8; i++) {
-        double c[3] = {(double)ll[0] + ((i & 1) ? (double)len[0] : 0.0),
-                       (double)ll[1] + ((i & 2) ? (double)len[1] : 0.0),
-                       (double)ll[2] + ((i & 4) ? (double)len[2] : 0.0)};
-        for (int k = 0; k < 3; k++) {
-            double x = c[0] * fwd[0][k] + c[1] * fwd[1][k] + c[2] * fwd[2][k] + fwd[3][k];
-            lo[k] = x < lo[k] ? x : lo[k];
-            hi[k] = x > hi[k] ? x : hi[k];
-        }
-    }
-    for (int k = 0; k < 3; k++) {
-        lo[k] = lo[k] < -1e10 ? -1e10 : lo[k];
-        hi[k] = hi[k] > 1e10 ? 1e10 : hi[k];
-        obb[k] = (float)lo[k];
-        obb[3 + k] = (float)(hi[k] - lo[k]);
-    }
+    pov_recompute_bbox(ll, len, fwd, obb);
 }
 
 static void pov_frame(const double origin[3], const double up_in[3], double radius,

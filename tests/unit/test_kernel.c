@@ -29,6 +29,17 @@ static CsgNode *sphere(double r)
     return n;
 }
 
+/* cylinder(h, r1, r2, center) */
+static CsgNode *cylinder(double h, double r1, double r2, bool center)
+{
+    CsgNode *n = node(CSG_CYLINDER, 0, NULL);
+    n->u.cylinder.h = h;
+    n->u.cylinder.r1 = r1;
+    n->u.cylinder.r2 = r2;
+    n->u.cylinder.center = center;
+    return n;
+}
+
 static CsgNode *cube(double x, double y, double z, bool center)
 {
     CsgNode *n = node(CSG_CUBE, 0, NULL);
@@ -138,11 +149,7 @@ Test(kernel, far_ray_has_no_cancellation)
  * interval of no length (or a sliver), which the first-hit query shows. */
 Test(kernel, cylinder_tangent_rays_as_povray_decides_them)
 {
-    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
-    c->u.cylinder.h = 4;
-    c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
-    c->u.cylinder.center = true;
-    set_root(c);
+    set_root(cylinder(4, 1, 1, true));
     CsgWorld *w = world();
     CsgScratch s;
     csg_scratch_init(&s, &mem);
@@ -188,12 +195,7 @@ Test(kernel, cylinder_tangent_rays_as_povray_decides_them)
  * trace() in POV-Ray 3.7.0.10 for the same rays.  The world test would miss them all. */
 Test(kernel, cone_tangent_rays_as_povray_decides_them)
 {
-    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
-    c->u.cylinder.h = 2;
-    c->u.cylinder.r1 = 2;
-    c->u.cylinder.r2 = 0;
-    c->u.cylinder.center = true;
-    set_root(c);
+    set_root(cylinder(2, 2, 0, true));
     CsgWorld *w = world();
     CsgScratch s;
     csg_scratch_init(&s, &mem);
@@ -229,10 +231,7 @@ Test(kernel, cone_tangent_rays_as_povray_decides_them)
  * box is the box's); before it, as for the language's queries, the rays hit. */
 Test(kernel, povray_bounding_box_test_of_objects)
 {
-    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
-    c->u.cylinder.h = 2;
-    c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
-    c->u.cylinder.center = true;
+    CsgNode *c = cylinder(2, 1, 1, true);
     CsgNode *d = op2(CSG_DIFFERENCE, translate(3, 0, -1, cube(2, 2, 2, false)),
                      translate(4, 0.5, 0, sphere(0.5)));
     CsgNode *kids[2] = {c, d};
@@ -264,10 +263,7 @@ Test(kernel, povray_bounding_box_test_of_objects)
 
 Test(kernel, cylinder_parallel_to_axis)
 {
-    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
-    c->u.cylinder.h = 2;
-    c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
-    set_root(c);
+    set_root(cylinder(2, 1, 1, false));
     CsgWorld *w = world();
     CsgScratch s;
     csg_scratch_init(&s, &mem);
@@ -1094,9 +1090,7 @@ Test(kernel, a_ray_from_inside_sees_each_top_level_solid)
         kids[n++] = translate(0, 5, 0, sphere(2));
         kids[n++] = translate(2.5, 5, 0, sphere(1));
         if (sc == 3) {
-            CsgNode *c = node(CSG_CYLINDER, 0, NULL);
-            c->u.cylinder.h = 1;
-            c->u.cylinder.r1 = c->u.cylinder.r2 = 1;
+            CsgNode *c = cylinder(1, 1, 1, false);
             c->u.cylinder.open = true;
             kids[n++] = translate(0, -20, 0, c);
         }
@@ -1271,10 +1265,7 @@ Test(kernel, four_shadow_rays_match_one_at_a_time)
 /* A capped cylinder of radius r and height h centred at the origin, along axis ax. */
 static CsgNode *axis_cylinder(double r, double h, int ax)
 {
-    CsgNode *c = node(CSG_CYLINDER, 0, NULL);
-    c->u.cylinder.h = h;
-    c->u.cylinder.r1 = c->u.cylinder.r2 = r;
-    c->u.cylinder.center = true;
+    CsgNode *c = cylinder(h, r, r, true);
     static const double m[3][3][4] = {{{0, 0, 1, 0}, {0, 1, 0, 0}, {-1, 0, 0, 0}},
                                       {{1, 0, 0, 0}, {0, 0, -1, 0}, {0, 1, 0, 0}},
                                       {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
