@@ -443,6 +443,19 @@ static bool merge_in_doubt(CsgSpans sp, const CsgEnd *e, double tmin)
     return false;
 }
 
+/* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
+ * its box. */
+typedef struct Pending { uint64_t ref; double t0; } Pending;
+
+/* Child c of b onto the stack if the ray crosses it (bit c of m): the slot is written either
+ * way and the stack grows only for a crossed child, so there is no branch on the outcome. */
+static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigned m,
+                             const double t0[4], unsigned c)
+{
+    stack[top] = (Pending){b->ref[c], t0[c]};
+    return top + (int)(m >> c & 1);
+}
+
 typedef struct ApartCtx {
     const KRay *r;
     CsgScratch *s;
@@ -450,6 +463,8 @@ typedef struct ApartCtx {
     double tmin;
     CsgEnd *hit;
     double entry;  /* where the ray enters the bounds of the kid *hit is on */
+    double cut;    /* the walk's limit: *hit's t (a kid whose box the ray enters after it
+                      cannot have a nearer end, nor an equal one on bounds entered first) */
     bool got;
 } ApartCtx;
 
@@ -475,10 +490,46 @@ static int apart_kid(const WNode *n, const WNode *kid, uint32_t j, void *vctx)
         if (!c->got || e->t < c->hit->t || t0 < c->entry) {
             *c->hit = *e;
             c->entry = t0;
+            c->cut = e->t;
             c->got = true;
         }
     }
     c->s->top = top;
+    return 0;
+}
+
+/* apart_kid on every kid of BVH union u whose box the ray crosses within (tmin, c->cut),
+ * nearest first: each node's crossed children pushed far first in the octant's near-first
+ * order (as first_hit_walk pushes them), and one popped after the cut has passed its entry
+ * dropped, so the walk ends soon after the nearest hit. */
+static int apart_walk(const WNode *u, const KRay *r, double tmin, CsgStats *st, ApartCtx *c)
+{
+    const Bvh *bvh = u->bvh;
+    for (uint32_t i = 0; i < bvh->nloose; i++)
+        if (apart_kid(u, u->kids[bvh->loose[i]], 0, c))
+            return -1;
+    Pending stack[BVH_STACK];
+    int top = 0;
+    if (bvh->nwide)
+        stack[top++] = (Pending){0, -CSG_INF};  /* the root */
+    Bvh4Ray w = bvh4_ray(r);
+    while (top > 0) {
+        Pending p = stack[--top];
+        if (p.t0 > c->cut)
+            continue;
+        if (bvh4_count(p.ref)) {
+            for (uint32_t i = bvh4_index(p.ref); i < bvh4_index(p.ref) + bvh4_count(p.ref); i++)
+                if (apart_kid(u, NULL, i, c))
+                    return -1;
+            continue;
+        }
+        const Bvh4Node *b = &bvh->wide[bvh4_index(p.ref)];
+        double t0[4];
+        st->box_tests += b->n;
+        unsigned m = bvh4_hit(b, &w, tmin, c->cut, t0), ord = b->ord[w.oct];
+        for (int e = 3; e >= 0; e--)
+            top = push_child(stack, top, b, m, t0, ord >> (2 * e) & 3);
+    }
     return 0;
 }
 
@@ -492,11 +543,11 @@ __attribute__((noinline, cold))
 static bool apart_first_hit(const WNode *u, const KRay *r, double tmin, CsgScratch *s,
                             CsgStats *st, CsgEnd *hit)
 {
-    ApartCtx c = {r, s, st, tmin, hit, CSG_INF, false};
+    ApartCtx c = {r, s, st, tmin, hit, CSG_INF, CSG_INF, false};
     s->top = 0;
     int rc = 0;
     if (u->bvh)
-        rc = bvh_walk(u, r, tmin, CSG_INF, st, apart_kid, &c);
+        rc = apart_walk(u, r, tmin, st, &c);
     else
         for (uint32_t i = 0; i < u->count && !rc; i++)
             rc = apart_kid(u, u->kids[i], 0, &c);
@@ -512,18 +563,6 @@ static inline bool box_window(const CsgBox *b, const KRay *r, double tmin, doubl
     return box_hit(b, r, t0, t1) && *t1 >= tmin && *t0 <= tmax;
 }
 
-/* A child waiting on the first hit's stack (ref as in Bvh4Node); t0 is where the ray enters
- * its box. */
-typedef struct Pending { uint64_t ref; double t0; } Pending;
-
-/* Child c of b onto the stack if the ray crosses it (bit c of m): the slot is written either
- * way and the stack grows only for a crossed child, so there is no branch on the outcome. */
-static inline int push_child(Pending *stack, int top, const Bvh4Node *b, unsigned m,
-                             const double t0[4], unsigned c)
-{
-    stack[top] = (Pending){b->ref[c], t0[c]};
-    return top + (int)(m >> c & 1);
-}
 
 /* A sphere's interval [t0, t1] as a list at the top of the scratch; -1 when out of memory. */
 static inline int sphere_list(CsgScratch *s, const CsgPrim *p, double t0, double t1, List *k)
