@@ -192,7 +192,8 @@ Test(kernel, cylinder_tangent_rays_as_povray_decides_them)
  * x = 1 - z: a tangent in exact arithmetic rounds either way.  POV-Ray decides them in its
  * canonical frame of the cone (the tip at the origin, x^2 + y^2 = z^2), turned by acos(-1)
  * here, whose sine is not 0 (csg/prim.c pov_cyl_span); these are its answers, read from
- * trace() in POV-Ray 3.7.0.10 for the same rays.  The world test would miss them all. */
+ * trace() in POV-Ray 3.7.0.10 for the same rays: 65 hits, 5 misses (the world-space test,
+ * by exact geometry, misses them all). */
 Test(kernel, cone_tangent_rays_as_povray_decides_them)
 {
     set_root(cylinder(2, 2, 0, true));
