@@ -296,8 +296,12 @@ const CsgNode *csg_world_error_at(const CsgWorld *w);
  * and other unbounded solids do not count) gets POV-Ray's bounding tree, which tests each
  * object's bounding box in single precision before the object.  That test misses some rays
  * through a box's edges (a box is its own bounding box), so the world's boxes in such places
- * then do as well.  Call once after csg_world_build, with the lights the render uses; a
- * world queried for anything else (the language's geometry queries) leaves it. */
+ * then do as well.  In any scene POV-Ray also tests each of its top-level objects (boxes,
+ * spheres, planes and polynomials aside) against the object's own box in single precision,
+ * which a ray with no x direction on an x face of it misses: top-level cylinders, cones and
+ * differences or intersections of known solids then take that test too, for the rays with
+ * a zero direction component.  Call once after csg_world_build, with the lights the render
+ * uses; a world queried for anything else (the language's geometry queries) leaves it. */
 void csg_world_pov_bounding(CsgWorld *w, size_t nlights);
 /* The scale along x, y, z that resize() node n applies to children whose bounds are box:
  * size / extent where a size is given, the largest such ratio on an axis marked auto, 1
