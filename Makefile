@@ -115,9 +115,11 @@ docs/gallery/%.png: examples/%.scad $(BUILD)/qcsg
 	$(BUILD)/qcsg render -q $< -o $@ $(GALLERY_OPTS)
 
 # The POV-Ray reference suite: qcsg compare on every tests/pov/*.scad and tests/render/*.scad
-# against the real POV-Ray (bit-identical images), then pov/compare's own cases and bad input.
+# against the real POV-Ray (bit-identical images), the same on OpenSCAD's own example
+# scripts, then pov/compare's own cases and bad input.
 test-pov: $(BUILD)/qcsg
 	@QCSG=$(BUILD)/qcsg tests/pov/run.sh
+	@QCSG=$(BUILD)/qcsg tests/pov/openscad-examples.sh
 	@QCSG=$(BUILD)/qcsg tests/pov/cli.sh
 
 # The paths of CPUs without AVX: the kernel's unit tests again, on a build of their own
