@@ -263,6 +263,18 @@ static void head(FILE *f, const CsgNode *n)
 
 /* Writes n at depth d.  Deep trees are written with an explicit stack, so a model nested a
  * million levels deep cannot overflow the C stack. */
+/* A line's indent: a tab per level, as OpenSCAD writes it, up to DUMP_INDENT_MAX tabs.
+ * Deeper lines stay at that column, or a chain nested N deep would write N^2 / 2 tabs (15 GB
+ * for the 100,000 levels a scene may nest).  OpenSCAD 2021.01 cannot evaluate a tree even
+ * 9,000 levels deep (tests: recursion through a module, if and difference), so every tree it
+ * can write is written the same. */
+enum { DUMP_INDENT_MAX = 10000 };
+static void indent(FILE *f, size_t depth)
+{
+    for (size_t i = 0; i < depth && i < DUMP_INDENT_MAX; i++)
+        fputc('\t', f);
+}
+
 static void dump_tree(FILE *f, const CsgNode *root)
 {
     typedef struct { const CsgNode *n; size_t next; } Item;
@@ -280,8 +292,7 @@ static void dump_tree(FILE *f, const CsgNode *root)
                 fputc('%', f);
             if (n->flags & CSG_FLAG_HIGHLIGHT)
                 fputc('#', f);
-            for (size_t i = 0; i < depth; i++)
-                fputc('\t', f);
+            indent(f, depth);
             head(f, n);
             if (!n->count) {
                 fputs(";\n", f);
@@ -302,8 +313,7 @@ static void dump_tree(FILE *f, const CsgNode *root)
             st[top++] = (Item){c, 0};
             continue;
         }
-        for (size_t i = 0; i < depth; i++)
-            fputc('\t', f);
+        indent(f, depth);
         fputs("}\n", f);
         top--;
     }

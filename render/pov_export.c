@@ -52,6 +52,8 @@ typedef struct Pov {
     double face[3], cut[3];
     Decl *tab;          /* open addressing, cap a power of two */
     size_t ntab, cap;
+    struct Memo *memo;  /* node_hash and is_void of deep nodes: open addressing, by node */
+    size_t nmemo, memo_cap;
     int ndecl;
     bool in_decl;       /* writing a declaration's body: no nested declarations */
     bool oom;
@@ -131,9 +133,12 @@ static void vec(FILE *f, const double v[3])
     vec3(f, v[0], v[1], v[2]);
 }
 
+/* Four spaces a level, up to INDENT_MAX levels: deeper lines stay at that column, or a
+ * chain nested N deep would write N^2 spaces (600 MB for 10,000 levels). */
+enum { INDENT_MAX = 24 };
 static void indent(FILE *f, int depth)
 {
-    for (int i = 0; i < depth; i++)
+    for (int i = 0; i < depth && i < INDENT_MAX; i++)
         fputs("    ", f);
 }
 
@@ -225,9 +230,74 @@ static bool solid_valid(const CsgNode *n)
 
 static bool resize_scale(Pov *p, const CsgNode *n, CsgMat4 *out);
 
+/* node_hash and is_void cost the size of the subtree they are asked about, and both are
+ * asked of every node on the way down, so a chain of N nested operations took N^2 / 2 steps
+ * (a 10,000-deep difference took 110 s).  Nodes at least MEMO_DEPTH deep keep their answers
+ * here, so each is computed once; shallower subtrees are cheap to redo, and a wide, flat
+ * scene of millions of solids needs no entries at all. */
+enum { MEMO_DEPTH = 32 };
+typedef struct Memo {
+    const CsgNode *n;
+    uint64_t hash;
+    bool has_hash;
+    int8_t is_void;      /* -1 not known, else is_void(n, w) */
+    CsgMat4 w;
+} Memo;
+
+/* n's entry, added empty when missing; NULL for a shallow node or when out of memory (the
+ * caller then computes the answer itself). */
+static Memo *memo_of(Pov *p, const CsgNode *n)
+{
+    if (n->depth < MEMO_DEPTH)
+        return NULL;
+    if (2 * (p->nmemo + 1) > p->memo_cap) {
+        size_t ncap = p->memo_cap ? 2 * p->memo_cap : 256;
+        Memo *t = csg_mem_realloc(p->mem, NULL, 0, ncap * sizeof *t);
+        if (!t)
+            return NULL;
+        memset(t, 0, ncap * sizeof *t);
+        for (size_t i = 0; i < p->memo_cap; i++) {
+            if (!p->memo[i].n)
+                continue;
+            size_t j = ((uintptr_t)p->memo[i].n >> 4) & (ncap - 1);
+            while (t[j].n)
+                j = (j + 1) & (ncap - 1);
+            t[j] = p->memo[i];
+        }
+        csg_mem_free(p->mem, p->memo, p->memo_cap * sizeof *p->memo);
+        p->memo = t;
+        p->memo_cap = ncap;
+    }
+    size_t j = ((uintptr_t)n >> 4) & (p->memo_cap - 1);
+    for (; p->memo[j].n; j = (j + 1) & (p->memo_cap - 1))
+        if (p->memo[j].n == n)
+            return &p->memo[j];
+    Memo *e = &p->memo[j];
+    e->n = n;
+    e->has_hash = false;
+    e->is_void = -1;
+    p->nmemo++;
+    return e;
+}
+
+static bool is_void_of(Pov *p, const CsgNode *n, const CsgMat4 *w);
+
 /* True when the kernel builds nothing for n under the world matrix w (csg/world.c): empty
  * solids are dropped, a difference needs its first child, an intersection all of them. */
 static bool is_void(Pov *p, const CsgNode *n, const CsgMat4 *w)
+{
+    Memo *e = memo_of(p, n);
+    if (e && e->is_void >= 0 && !memcmp(&e->w, w, sizeof *w))
+        return e->is_void;
+    bool v = is_void_of(p, n, w);
+    if ((e = memo_of(p, n)) != NULL) {  /* again: the table may have grown meanwhile */
+        e->is_void = v;
+        e->w = *w;
+    }
+    return v;
+}
+
+static bool is_void_of(Pov *p, const CsgNode *n, const CsgMat4 *w)
 {
     if (n->flags & CSG_FLAG_BACKGROUND)
         return true;
@@ -784,7 +854,22 @@ static int node_params(const CsgNode *n, double out[20])
     }
 }
 
-static uint64_t node_hash(const CsgNode *n)
+static uint64_t node_hash_of(Pov *p, const CsgNode *n);
+
+static uint64_t node_hash(Pov *p, const CsgNode *n)
+{
+    Memo *e = memo_of(p, n);
+    if (e && e->has_hash)
+        return e->hash;
+    uint64_t h = node_hash_of(p, n);
+    if ((e = memo_of(p, n)) != NULL) {
+        e->hash = h;
+        e->has_hash = true;
+    }
+    return h;
+}
+
+static uint64_t node_hash_of(Pov *p, const CsgNode *n)
 {
     uint64_t h = 1469598103934665603ull;
     int kind = n->kind;
@@ -802,7 +887,7 @@ static uint64_t node_hash(const CsgNode *n)
     }
     h = mix(h, &n->count, sizeof n->count);
     for (size_t i = 0; i < n->count; i++) {
-        uint64_t c = node_hash(n->children[i]);
+        uint64_t c = node_hash(p, n->children[i]);
         h = mix(h, &c, sizeof c);
     }
     return h;
@@ -876,7 +961,7 @@ static Decl *decl_find(Pov *p, const CsgNode *n, const Ctx *c)
         p->tab = t;
         p->cap = ncap;
     }
-    uint64_t h = ctx_hash(node_hash(n), c);
+    uint64_t h = ctx_hash(node_hash(p, n), c);
     size_t j = h & (p->cap - 1);
     for (; p->tab[j].node; j = (j + 1) & (p->cap - 1)) {
         Decl *e = &p->tab[j];
@@ -1210,6 +1295,7 @@ static int export(const CsgScene *s, const RenderCamera *c, const RenderPovOptio
     if (p.out)
         fclose(p.out);
     csg_mem_free(p.mem, p.tab, p.cap * sizeof *p.tab);
+    csg_mem_free(p.mem, p.memo, p.memo_cap * sizeof *p.memo);
     if (!p.oom) {
         header(&p, c, o, f);
         if (dlen)
