@@ -8,6 +8,7 @@
 #include "render_cmd.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -354,7 +355,7 @@ static int check_stdout(int rc)
     return rc == LANG_OK ? LANG_EX_IO : rc;
 }
 
-int main(int argc, char **argv)
+static int qcsg_main(int argc, char **argv)
 {
     if (cli_render_wanted(argc, argv))  /* qcsg render|pov|compare ..., qcsg FILE -o OUT.png */
         return cli_render_main(argc - 1, argv + 1);
@@ -422,4 +423,37 @@ int main(int argc, char **argv)
     free(g.defines);
     free(libpath);
     return rc;
+}
+
+/* The command runs on a thread of its own with a large stack: building the world and the
+ * POV-Ray export walk the scene's tree recursively, and a tree may nest
+ * CSG_MAX_DEPTH levels (the default 8 MiB stack ends near 10,000).  The export takes the
+ * most, about 1.1 KiB a level (110 MiB at the limit; two to three times that under
+ * AddressSanitizer).  The stack is reserved, not committed: its pages are touched only as
+ * deep as a tree goes. */
+enum { CLI_STACK_MIB = 1024 };
+
+typedef struct MainJob { int argc; char **argv; int rc; } MainJob;
+
+static void *main_thread(void *arg)
+{
+    MainJob *j = arg;
+    j->rc = qcsg_main(j->argc, j->argv);
+    return NULL;
+}
+
+int main(int argc, char **argv)
+{
+    MainJob j = {argc, argv, 0};
+    pthread_attr_t attr;
+    pthread_t th;
+    if (pthread_attr_init(&attr) == 0 &&
+        pthread_attr_setstacksize(&attr, (size_t)CLI_STACK_MIB << 20) == 0 &&
+        pthread_create(&th, &attr, main_thread, &j) == 0) {
+        pthread_join(th, NULL);
+    } else {
+        j.rc = qcsg_main(argc, argv);  /* no thread: a shallower limit, the same commands */
+    }
+    pthread_attr_destroy(&attr);
+    return j.rc;
 }

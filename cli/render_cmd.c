@@ -50,6 +50,8 @@ static const char usage[] =
     "  -D name=value        define a variable, as OpenSCAD's -D (repeatable)\n"
     "  --strict             treat warnings as errors\n"
     "  --max-memory MIB     limit the evaluator's memory\n"
+    "  --max-depth N        limit nested calls (default 100000)\n"
+    "  --max-nodes N        limit the scene's solids (default 50000000)\n"
     "output:\n"
     "  -q, --quiet          no ECHO lines and no progress bar\n"
     "  --stats              print render statistics (POV-Ray's layout) on stderr\n"
@@ -64,7 +66,8 @@ static const char pov_usage[] =
     "  -W N, -H N, --imgsize=W,H   the image the camera is framed for (default 512x512)\n"
     "  --camera=..., --viewall, --autocenter, --projection=o|p   as 'qcsg render'\n"
     "  --max-trace-level N  POV-Ray's max_trace_level (default 5)\n"
-    "  -D name=value, --strict, --max-memory MIB, -q   as 'qcsg render'\n";
+    "  -D name=value, --strict, --max-memory MIB, --max-depth N, --max-nodes N, -q\n"
+    "                       as 'qcsg render'\n";
 
 static const char compare_usage[] =
     "usage: qcsg compare FILE [-o DIR] [options]\n"
@@ -83,7 +86,8 @@ static const char compare_usage[] =
     "  --max-diff N         largest allowed channel difference, 0-255 (default 0)\n"
     "  --min-psnr DB        smallest allowed PSNR in dB (default: no limit)\n"
     "  --max-silhouette N   pixels whose object masks may disagree (default 0)\n"
-    "  -D name=value, --strict, --max-memory MIB, -q   as 'qcsg render'\n";
+    "  -D name=value, --strict, --max-memory MIB, --max-depth N, --max-nodes N, -q\n"
+    "                       as 'qcsg render'\n";
 
 enum { MAX_THREADS = 1024, MAX_LIB = 255 };
 enum { MODE_RENDER, MODE_POV, MODE_COMPARE };
@@ -93,6 +97,7 @@ typedef struct Cmd {
     const char **defines;
     size_t ndef;
     size_t mem_mib;
+    size_t max_depth, max_nodes;  /* 0: lang's defaults */
     bool strict, quiet, stats, help;
     RenderOptions ro;
     RenderView view;
@@ -390,6 +395,10 @@ static int valued(const char *name, const char *v, Cmd *c)
         if (!parse_int(name, v, 1, 1 << 30, &n))
             return -1;
         c->mem_mib = (size_t)n;
+    } else if (!strcmp(name, "--max-depth") || !strcmp(name, "--max-nodes")) {
+        if (!parse_int(name, v, 1, 1 << 30, &n))
+            return -1;
+        *(!strcmp(name, "--max-depth") ? &c->max_depth : &c->max_nodes) = (size_t)n;
     } else
         return 0;
     return 1;
@@ -412,8 +421,8 @@ static int parse_args(int argc, char **argv, Cmd *c)
     static const char *const names[] = {
         "-o", "-D", "-W", "-H", "--imgsize", "--camera", "--projection", "--aa-samples",
         "--aa-threshold", "--aa", "--threads", "--max-trace-level", "--max-memory",
-        "--depth", "--normals", "--ids", "--max-channels", "--max-diff", "--min-psnr",
-        "--max-silhouette"};
+        "--max-depth", "--max-nodes", "--depth", "--normals", "--ids", "--max-channels",
+        "--max-diff", "--min-psnr", "--max-silhouette"};
     c->mode = !strcmp(argv[0], "pov") ? MODE_POV : !strcmp(argv[0], "compare") ? MODE_COMPARE
                                                                                : MODE_RENDER;
     for (int i = is_command(argv[0]) ? 1 : 0; i < argc; i++) {
@@ -583,6 +592,8 @@ static int run_script(Cmd *c, CsgMem *mem, CsgScene **scene)
     opt.on_message = on_lang_message;
     opt.ctx = c;
     opt.max_memory = mem->limit;
+    opt.max_depth = c->max_depth;
+    opt.max_nodes = c->max_nodes;
     const char *libpath[MAX_LIB];
     size_t nlib = 0;
     const char *osp = getenv("OPENSCADPATH");

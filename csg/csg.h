@@ -82,6 +82,12 @@ typedef enum CsgKind {
 /* Modifier flags kept from the script (OpenSCAD's # and %). */
 enum { CSG_FLAG_HIGHLIGHT = 1, CSG_FLAG_BACKGROUND = 2 };
 
+/* The deepest a scene's tree may nest (a node's depth: 1 for a leaf, 1 + its deepest
+ * child's).  lang refuses a deeper scene with an error; csg/ and render/ walk trees
+ * recursively, and the threads that do (the command line's, the render workers) get
+ * stacks sized for this depth. */
+enum { CSG_MAX_DEPTH = 100000 };
+
 /* Fragment settings of OpenSCAD primitives: kept for the .csg dump, facet nothing. */
 typedef struct CsgFrag { double fn, fa, fs; } CsgFrag;
 
@@ -141,6 +147,8 @@ struct CsgNode {
     unsigned flags;        /* CSG_FLAG_* */
     uint32_t line, col;    /* source place of the instantiation, for messages; 0 unknown */
     uint32_t file;         /* ... in the file CsgScene.files[file] */
+    uint32_t depth;        /* 1 for a leaf, else 1 + the deepest child's, at most
+                              CSG_MAX_DEPTH (set by lang; 0 where unknown) */
     size_t count;          /* children */
     CsgNode **children;
     union {

@@ -43,7 +43,14 @@ CsgNode *node_make(Lang *L, CsgKind k, NodeList *children, Span sp)
     n->line = sp.line;
     n->col = sp.col;
     n->file = sp.file;
+    n->depth = 1;
     if (children && children->count) {
+        for (size_t i = 0; i < children->count; i++)
+            if (children->items[i]->depth >= n->depth)
+                n->depth = children->items[i]->depth + 1;
+        if (n->depth > CSG_MAX_DEPTH)
+            lang_raise(L, sp, "solids and operations nested more than %d levels deep",
+                       CSG_MAX_DEPTH);
         n->children = csg_arena_alloc(&s->arena, children->count * sizeof *n->children);
         if (!n->children)
             lang_oom(L, sp);

@@ -81,6 +81,10 @@
  * a 64x48 test image, large enough that the atomic counter is never contended. */
 #define RENDER_TILE 16
 
+/* Each render thread's stack (MiB): the kernel evaluates CSG trees recursively, and a
+ * scene's tree may nest CSG_MAX_DEPTH levels (docs/language.md, "Limits"). */
+#define RENDER_STACK_MIB 256
+
 /* The progress callback is called at most this often (seconds). */
 #define RENDER_PROGRESS_PERIOD 0.1
 

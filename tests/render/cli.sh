@@ -144,5 +144,46 @@ if grep -qF 'kinds.scad:3:1: warning: sphere has a parameter that is not a finit
 else
     echo "FAIL: warnings of two kinds"; sed 's/^/    /' "$work/err"; fail=$((fail + 1))
 fi
+# a difference nested 30,000 deep: the kernel builds, bounds and evaluates trees
+# recursively, and on the default 8 MiB stack this crashed near 10,000 levels (render and
+# pov); the command and the render threads now have stacks for CSG_MAX_DEPTH levels.  The
+# chain must draw what one flat difference of the same 30,000 cutters draws (the cutters
+# in a BVH, not nested), on one thread and on two, and the cutters must show.
+echo 'module d(n) { if (n > 0) difference() { d(n - 1);
+    translate([1, 1, 1] * (0.6 - n * 1e-5)) cube(0.6); } else cube(2, center = true); }
+light(position = [5, -4, 3]);
+d(30000);' >"$work/deep.scad"
+echo 'light(position = [5, -4, 3]);
+difference() { cube(2, center = true);
+    for (i = [0:99], j = [0:299]) translate([1, 1, 1] * (0.6 - (i * 300 + j + 1) * 1e-5))
+        cube(0.6); }' >"$work/flat.scad"
+echo 'light(position = [5, -4, 3]); cube(2, center = true);' >"$work/cube.scad"
+expect 0 '' "$work/deep1.png" -- render "$work/deep.scad" -o "$work/deep1.png" -W 64 -H 48 \
+    --threads 1
+expect 0 '' "$work/deep2.png" -- render "$work/deep.scad" -o "$work/deep2.png" -W 64 -H 48 \
+    --threads 2
+expect 0 '' "$work/deep.pov" -- pov "$work/deep.scad" -o "$work/deep.pov" -W 64 -H 48
+expect 0 '' "$work/flat.png" -- render "$work/flat.scad" -o "$work/flat.png" -W 64 -H 48
+expect 0 '' "$work/cube.png" -- render "$work/cube.scad" -o "$work/cube.png" -W 64 -H 48
+if cmp -s "$work/deep1.png" "$work/deep2.png" && cmp -s "$work/deep1.png" "$work/flat.png" &&
+    ! cmp -s "$work/deep1.png" "$work/cube.png"; then
+    pass=$((pass + 1))
+else
+    echo "FAIL: the 30,000-deep difference does not draw what the flat one draws"
+    fail=$((fail + 1))
+fi
+# deeper than CSG_MAX_DEPTH (100,000 levels: an if, a union and a module call each level)
+echo 'module d(n) { if (n > 0) union() { d(n - 1); } else cube(); }
+d(34000);' >"$work/deeper.scad"
+expect 65 'deeper.scad:1:15: error: solids and operations nested more than 100000 levels deep' \
+    "!$work/deeper.png" -- render "$work/deeper.scad" -o "$work/deeper.png" -W 8 -H 8 \
+    --max-depth 400000
+# the language's limits, as qcsg check takes them
+expect 65 "deep.scad:1:41: error: Recursion detected calling module 'd'" "!$work/md.png" -- \
+    render "$work/deep.scad" -o "$work/md.png" -W 8 -H 8 --max-depth 50
+expect 65 'the scene has more than 2 solids' "!$work/mn.png" -- \
+    render "$work/flat.scad" -o "$work/mn.png" -W 8 -H 8 --max-nodes 2
+expect 64 '--max-depth needs a whole number' '' -- render "$s" -o "$work/b.png" --max-depth 0
+
 echo "render cli tests: $pass passed, $fail failed"
 [ $fail -eq 0 ]
