@@ -1020,8 +1020,11 @@ static void m_quadric(Lang *L, const Inst *in, Env *env, NodeList *out)
     if (!coef)
         lang_oom(L, in->span);
     n->u.quadric.coef = coef;
-    if (a.given[10]) {
-        const Value c = a.v[10];
+    /* the ten as one vector: coef = [...], or the first argument ([...] alone, as cube([...])
+     * takes its size) */
+    int vec = a.given[10] ? 10 : a.given[0] && a.v[0].type == VAL_VEC ? 0 : -1;
+    if (vec >= 0) {
+        const Value c = a.v[vec];
         bool ok = c.type == VAL_VEC && c.u.v->count == 10;
         for (size_t i = 0; ok && i < 10; i++)
             ok = c.u.v->items[i].type == VAL_NUM;
@@ -1029,10 +1032,14 @@ static void m_quadric(Lang *L, const Inst *in, Env *env, NodeList *out)
             for (size_t i = 0; i < 10; i++)
                 coef[i] = c.u.v->items[i].u.n;
         else
-            warn(L, a.sp[10], "quadric(coef=...) expects a vector of 10 numbers");
+            warn(L, a.sp[vec], "quadric(%s) expects a vector of 10 numbers",
+                 vec == 10 ? "coef=..." : "[...]");
     } else {
-        for (int i = 0; i < 10; i++)
+        for (int i = 0; i < 10; i++) {
+            if (a.given[i] && a.v[i].type != VAL_NUM && a.v[i].type != VAL_UNDEF)
+                warn(L, a.sp[i], "quadric(%s=...) expects a number; using 0", names[i]);
             coef[i] = num_or(&a, i, 0.0);
+        }
     }
     bool any = false;
     for (int i = 0; i < 9; i++)
