@@ -90,6 +90,16 @@ static double num_or(const Args *a, int k, double def)
 
 static bool is_num(const Args *a, int k) { return a->given[k] && a->v[k].type == VAL_NUM; }
 
+/* num_or for qcsg's own modules, which have no OpenSCAD behaviour to keep: an argument that
+ * is neither a number nor undef warns at its place, naming what is used instead. */
+static double ext_num(Lang *L, const Args *a, int k, const char *module,
+                      const char *const *names, double def)
+{
+    if (a->given[k] && a->v[k].type != VAL_NUM && a->v[k].type != VAL_UNDEF)
+        warn(L, a->sp[k], "%s(%s=...) expects a number; using %g", module, names[k], def);
+    return num_or(a, k, def);
+}
+
 static double dyn_num(Env *env, const Atom *name, double def)
 {
     Binding *b = env_lookup(env, name);
@@ -963,8 +973,8 @@ static void m_paraboloid(Lang *L, const Inst *in, Env *env, NodeList *out)
     Args a;
     args_get(L, in, env, names, &a);
     CsgNode *n = node_make(L, CSG_PARABOLOID, NULL, in->span);
-    n->u.paraboloid.r = num_or(&a, 0, 1.0);
-    n->u.paraboloid.h = num_or(&a, 1, 1.0);
+    n->u.paraboloid.r = ext_num(L, &a, 0, "paraboloid", names, 1.0);
+    n->u.paraboloid.h = ext_num(L, &a, 1, "paraboloid", names, 1.0);
     n->u.paraboloid.bounded = bounded_arg(&a, 2);
     args_fini(L, &a);
     leaf(L, n, in, out);
@@ -976,14 +986,15 @@ static void m_hyperboloid(Lang *L, const Inst *in, Env *env, NodeList *out)
     Args a;
     args_get(L, in, env, names, &a);
     CsgNode *n = node_make(L, CSG_HYPERBOLOID, NULL, in->span);
-    n->u.hyperboloid.r = num_or(&a, 0, 1.0);
-    n->u.hyperboloid.c = num_or(&a, 1, 1.0);
-    n->u.hyperboloid.sheets = (int)num_or(&a, 3, 1.0);
+    n->u.hyperboloid.r = ext_num(L, &a, 0, "hyperboloid", names, 1.0);
+    n->u.hyperboloid.c = ext_num(L, &a, 1, "hyperboloid", names, 1.0);
+    n->u.hyperboloid.sheets = (int)ext_num(L, &a, 3, "hyperboloid", names, 1.0);
     if (n->u.hyperboloid.sheets != 1 && n->u.hyperboloid.sheets != 2) {
         warn(L, a.sp[3], "hyperboloid(sheets=...) must be 1 or 2; using 1");
         n->u.hyperboloid.sheets = 1;
     }
-    n->u.hyperboloid.h = num_or(&a, 2, n->u.hyperboloid.sheets == 1 ? 2.0 : 4.0);
+    n->u.hyperboloid.h =
+        ext_num(L, &a, 2, "hyperboloid", names, n->u.hyperboloid.sheets == 1 ? 2.0 : 4.0);
     n->u.hyperboloid.center = !a.given[4] || val_truthy(a.v[4]);
     n->u.hyperboloid.bounded = bounded_arg(&a, 5);
     args_fini(L, &a);
@@ -1004,7 +1015,7 @@ static void m_plane(Lang *L, const Inst *in, Env *env, NodeList *out)
         v[2] = 1.0;
     }
     memcpy(n->u.plane.n, v, sizeof v);
-    n->u.plane.d = num_or(&a, 1, 0.0);
+    n->u.plane.d = ext_num(L, &a, 1, "plane", names, 0.0);
     args_fini(L, &a);
     leaf(L, n, in, out);
 }
@@ -1035,11 +1046,8 @@ static void m_quadric(Lang *L, const Inst *in, Env *env, NodeList *out)
             warn(L, a.sp[vec], "quadric(%s) expects a vector of 10 numbers",
                  vec == 10 ? "coef=..." : "[...]");
     } else {
-        for (int i = 0; i < 10; i++) {
-            if (a.given[i] && a.v[i].type != VAL_NUM && a.v[i].type != VAL_UNDEF)
-                warn(L, a.sp[i], "quadric(%s=...) expects a number; using 0", names[i]);
-            coef[i] = num_or(&a, i, 0.0);
-        }
+        for (int i = 0; i < 10; i++)
+            coef[i] = ext_num(L, &a, i, "quadric", names, 0.0);
     }
     bool any = false;
     for (int i = 0; i < 9; i++)
