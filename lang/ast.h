@@ -12,6 +12,7 @@ typedef struct Atom {
     bool dollar;          /* a $-variable: dynamically scoped */
     bool lexical;         /* $children: scoped by where the code is written, as OpenSCAD
                              2021.01 has it (a child block sees its writer's count) */
+    bool per_call;        /* $parent_modules: bound in every module call's scope */
     struct Atom *next;    /* hash chain */
 } Atom;
 

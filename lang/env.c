@@ -4,6 +4,13 @@
 
 #include <string.h>
 
+/* e->dskip from e->dyn (see struct Env); call whenever dyn is set. */
+static void env_set_dskip(Env *e)
+{
+    Env *d = e->dyn;
+    e->dskip = !d ? NULL : d->binds_dollar ? d : d->dskip;
+}
+
 Env *env_new(Lang *L, Env *parent, Env *dyn, const Block *block)
 {
     Env *e = csg_mem_realloc(L->mem, NULL, 0, sizeof *e);
@@ -18,6 +25,7 @@ Env *env_new(Lang *L, Env *parent, Env *dyn, const Block *block)
     L->objects.next = &e->o;
     e->parent = parent ? env_retain(parent) : NULL;
     e->dyn = dyn ? env_retain(dyn) : NULL;
+    env_set_dskip(e);
     e->block = block;
     return e;
 }
@@ -87,6 +95,8 @@ void env_set(Lang *L, Env *e, const Atom *name, Value v)
     e->vars[e->count].name = name;
     e->vars[e->count].v = v;
     e->count++;
+    if (name->dollar && !name->lexical && !name->per_call)
+        e->binds_dollar = true;
     uint32_t *idx = env_index(e);
     if (idx)
         *index_slot(e, idx, name) = (uint32_t)e->count;
@@ -100,7 +110,7 @@ Binding *env_local(Env *e, const Atom *name)
 Binding *env_lookup(Env *e, const Atom *name)
 {
     if (name->dollar && !name->lexical) {
-        for (; e; e = e->dyn) {
+        for (; e; e = name->per_call ? e->dyn : e->dskip) {
             Binding *b = find_here(e, name);
             if (b)
                 return b;
@@ -239,6 +249,7 @@ static Env *call_scope(Lang *L, Source *s, Env *e, bool *fresh)
                 s->top = TOP_IMPURE;
                 env_release(L, f->dyn);
                 f->dyn = env_retain(e);
+                env_set_dskip(f);
                 return f;
             }
             s->top = TOP_PURE;

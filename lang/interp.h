@@ -55,6 +55,13 @@ typedef struct Binding { const Atom *name; Value v; } Binding;
 struct Env {
     Obj o;
     Env *parent, *dyn;
+    /* The nearest scope up the dyn chain (not this one) that binds a dynamic $-name other
+     * than $parent_modules, which every module call binds: a lookup of $fn in a recursion N
+     * deep goes there directly instead of through N module scopes (env_lookup).  Set when
+     * dyn is, and valid while this scope is used: a scope on its dyn chain binds nothing new
+     * until the call that made this one returns (evaluation is synchronous). */
+    Env *dskip;
+    bool binds_dollar;      /* this scope binds such a $-name */
     const Block *block;     /* functions and modules defined in this scope, or NULL */
     struct Source *file;    /* the file whose top level this is (file scopes only) */
     size_t count, cap;

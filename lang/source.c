@@ -56,6 +56,7 @@ const Atom *atom_intern(AtomTable *t, const char *name, size_t len)
     a->hash = h;
     a->dollar = len > 0 && name[0] == '$';
     a->lexical = len == 9 && memcmp(name, "$children", 9) == 0;
+    a->per_call = len == 15 && memcmp(name, "$parent_modules", 15) == 0;
     a->next = t->buckets[h & (t->nbuckets - 1)];
     t->buckets[h & (t->nbuckets - 1)] = a;
     t->count++;
