@@ -61,6 +61,12 @@ typedef struct Pov {
     bool world;         /* built: its warnings name the non-finite solids but meshes */
 } Pov;
 
+/* POV-Ray 3.7's parser warns "Too many nested '{' braces" at each brace opened this deep
+ * (MAX_BRACES in its parser; measured: a difference nested 197 deep, 199 braces, is read
+ * quietly, 198 deep warns once). */
+enum { POV_MAX_BRACES = 200 };
+static int brace_depth(const char *buf, size_t n);
+
 enum {
     WARN_ALPHA = 1, WARN_NONFINITE = 4, WARN_PAR_FADE = 8, WARN_RESIZE = 16,
     WARN_ZERO_NORMAL = 32, WARN_NONZERO = 256, WARN_FLAT = 512
@@ -1294,6 +1300,11 @@ static int export(const CsgScene *s, const RenderCamera *c, const RenderPovOptio
         fclose(p.decls);
     if (p.out)
         fclose(p.out);
+    int braces = brace_depth(dbuf, dlen), ob = brace_depth(obuf, olen);
+    if (!p.oom && (braces > ob ? braces : ob) >= POV_MAX_BRACES)
+        rdiag_warn(d, "the scene's CSG nests %d braces deep: POV-Ray 3.7 warns \"Too many "
+                   "nested '{' braces\" at each brace %d or more deep (it reads the scene "
+                   "all the same)", braces > ob ? braces : ob, POV_MAX_BRACES);
     csg_mem_free(p.mem, p.tab, p.cap * sizeof *p.tab);
     csg_mem_free(p.mem, p.memo, p.memo_cap * sizeof *p.memo);
     if (!p.oom) {
@@ -1307,6 +1318,25 @@ static int export(const CsgScene *s, const RenderCamera *c, const RenderPovOptio
     if (p.oom)
         return rdiag_error(d, RENDER_EX_INTERNAL, "out of memory writing the POV-Ray scene");
     return RENDER_OK;
+}
+
+/* The deepest the braces of buf[0..n) nest, past // comments (the exporter writes no
+ * strings). */
+static int brace_depth(const char *buf, size_t n)
+{
+    int depth = 0, deepest = 0;
+    for (size_t i = 0; buf && i < n; i++) {
+        if (buf[i] == '/' && i + 1 < n && buf[i + 1] == '/') {
+            while (i < n && buf[i] != '\n')
+                i++;
+        } else if (buf[i] == '{') {
+            if (++depth > deepest)
+                deepest = depth;
+        } else if (buf[i] == '}') {
+            depth--;
+        }
+    }
+    return deepest;
 }
 
 void render_pov_options_init(RenderPovOptions *o)

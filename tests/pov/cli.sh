@@ -84,6 +84,21 @@ run -- pov "$work/nested.scad" -o "$work/nested.pov" -W 16 -H 12
 check "an eye inside a nested union's overlapping solids: the merge warning" \
     has "$work/err" 'inside a solid of a union under a difference'
 
+# CSG nested 198 deep is 200 braces in SDL, where POV-Ray starts to warn "Too many nested
+# '{' braces"; the export says so first, and at 197 deep neither warns
+printf '%s\n' 'module d(n) { if (n > 0) difference() { d(n - 1);' \
+    '    translate([1, 1, 1] * (0.6 - n * 1e-3)) cube(0.6); } else cube(2, center = true); }' \
+    'light(position = [5, -4, 3]); d(N);' >"$work/braces.scad"
+run -- pov "$work/braces.scad" -D N=198 -o "$work/b198.pov" -W 16 -H 12
+check "pov of CSG 198 deep warns about POV-Ray's brace limit" \
+    has "$work/err" "nests 200 braces deep: POV-Ray 3.7 warns \"Too many nested '{' braces\""
+povray -D +W16 +H12 -A +I"$work/b198.pov" +O"$work/b198.png" >"$work/err" 2>&1
+check "... and POV-Ray does warn" has "$work/err" "Too many nested '{'"
+run -- pov "$work/braces.scad" -D N=197 -o "$work/b197.pov" -W 16 -H 12
+check "pov of CSG 197 deep: no warning" [ "$rc" = 0 -a ! -s "$work/err" ]
+povray -D +W16 +H12 -A +I"$work/b197.pov" +O"$work/b197.png" >"$work/err" 2>&1
+check "... and POV-Ray none either" no_pov_warning "$work/err"
+
 # a solid with a non-finite parameter is left out by both renderers, with one warning
 printf '%s\n' 'light(position = [3, -4, 5]); ellipsoid([1 / 0, 1, 1]); cube(0.5);' \
     'translate([1, 0, 0]) sphere(0 / 0);' >"$work/nonfinite.scad"
