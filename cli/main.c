@@ -447,13 +447,14 @@ int main(int argc, char **argv)
     MainJob j = {argc, argv, 0};
     pthread_attr_t attr;
     pthread_t th;
-    if (pthread_attr_init(&attr) == 0 &&
-        pthread_attr_setstacksize(&attr, (size_t)CLI_STACK_MIB << 20) == 0 &&
+    bool init = pthread_attr_init(&attr) == 0;
+    if (init && pthread_attr_setstacksize(&attr, (size_t)CLI_STACK_MIB << 20) == 0 &&
         pthread_create(&th, &attr, main_thread, &j) == 0) {
         pthread_join(th, NULL);
     } else {
         j.rc = qcsg_main(argc, argv);  /* no thread: a shallower limit, the same commands */
     }
-    pthread_attr_destroy(&attr);
+    if (init)
+        pthread_attr_destroy(&attr);
     return j.rc;
 }

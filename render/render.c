@@ -329,13 +329,14 @@ static void run_pass(Job *jb, double t0)
     /* stacks for the kernel's recursive walks of trees CSG_MAX_DEPTH deep (reserved, not
      * committed: pages are touched only as deep as the tree goes) */
     pthread_attr_t attr;
-    bool big = pthread_attr_init(&attr) == 0 &&
-               pthread_attr_setstacksize(&attr, (size_t)RENDER_STACK_MIB << 20) == 0;
+    bool init = pthread_attr_init(&attr) == 0;
+    bool big = init && pthread_attr_setstacksize(&attr, (size_t)RENDER_STACK_MIB << 20) == 0;
     for (int i = 0; i < jb->nw; i++) {
         ok[i] = pthread_create(&jb->w[i].th, big ? &attr : NULL, work, &jb->w[i]) == 0;
         started += ok[i];
     }
-    pthread_attr_destroy(&attr);
+    if (init)
+        pthread_attr_destroy(&attr);
     if (started == 0) {  /* no threads at all: trace here */
         work(&jb->w[0]);
         return;
